@@ -1,0 +1,1 @@
+ka_module(agent DEPS sim_io track)

@@ -1,0 +1,1 @@
+ka_module(core DEPS nlohmann_json::nlohmann_json)

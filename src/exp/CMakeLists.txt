@@ -1,0 +1,1 @@
+ka_module(exp DEPS sim agent track keepaway rl simspark core nlohmann_json::nlohmann_json Threads::Threads)

@@ -1,0 +1,1 @@
+ka_module(keepaway DEPS agent rl)

@@ -1,0 +1,1 @@
+ka_module(rl DEPS core)

@@ -1,0 +1,1 @@
+ka_module(sim_io DEPS geometry)

@@ -1,0 +1,1 @@
+ka_module(simspark DEPS sim_io geometry core)

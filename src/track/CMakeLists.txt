@@ -1,0 +1,1 @@
+ka_module(track DEPS geometry core Eigen3::Eigen)
