@@ -1,0 +1,9 @@
+// Placeholders for commands whose modules are being built; each is replaced
+// by its own cmd_<name>.cc.
+#include "apps/commands.h"
+
+namespace ka::apps {
+void RegisterParams(CLI::App&, Context&) {}
+void RegisterTrack(CLI::App&, Context&) {}
+void RegisterSimspark(CLI::App&, Context&) {}
+}  // namespace ka::apps

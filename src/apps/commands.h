@@ -1,0 +1,36 @@
+// The `keepaway3d` command line: each command lives in its own cmd_*.cc and
+// registers itself through one function declared here and called from
+// main.cc. A command's callback sets ctx.exit_code; bad input is reported
+// through BadInput (one line on stderr, exit status 2).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "core/status.h"
+
+namespace ka::apps {
+
+struct Context {
+  int exit_code = 0;
+};
+
+// Options every experiment command takes.
+struct CommonOptions {
+  std::string config_file;         // --config FILE (TOML)
+  std::vector<std::string> sets;   // --set key=value, repeatable
+  std::string out = "out";         // --out DIR
+};
+void AddCommonOptions(CLI::App* cmd, CommonOptions* o);
+
+// Prints "keepaway3d: <message>" on stderr and returns exit status 2.
+int BadInput(const std::string& message);
+inline int BadInput(const Status& s) { return BadInput(s.message()); }
+
+void RegisterParams(CLI::App& app, Context& ctx);
+void RegisterTrack(CLI::App& app, Context& ctx);
+void RegisterSimspark(CLI::App& app, Context& ctx);
+
+}  // namespace ka::apps

@@ -1,0 +1,41 @@
+// Nao camera kinematics shared by the simulator (with the true pose) and the
+// agent (with its own estimate): where the camera is and how it is turned,
+// relative to the walking frame (the ground projection of the torso: x
+// forward, y left, z up, origin on the ground below the torso centre).
+//
+// Chain: walking frame -> torso (height, IMU roll/pitch/yaw sway) -> neck
+// joint (yaw hj1 about z, pitch hj2 about the lateral axis, positive looks
+// up, as SimSpark's hj2) -> head centre, where SimSpark's vision perceptor
+// sits.
+#pragma once
+
+#include "geometry/geometry.h"
+#include "sim/io/percept.h"
+
+namespace ka::sim {
+
+struct CameraGeometry {
+  double torso_height_m = 0.382;   // m, torso centre above ground when standing; head 0.537 m (simspark-measured.md) minus the offsets below
+  double neck_offset_z_m = 0.09;   // m, neck joint above torso centre (SimSpark naoneckhead.rsg)
+  double head_offset_z_m = 0.065;  // m, head centre above the neck joint (SimSpark naoneckhead.rsg)
+};
+
+// A rigid transform: rotation (as three orthonormal columns) and origin.
+struct CameraPose {
+  Vec3 origin;                 // camera position in the walking frame
+  Vec3 fwd, left, up;          // camera axes in the walking frame
+};
+
+// Camera pose in the walking frame from torso orientation and neck angles.
+CameraPose ComputeCameraPose(const CameraGeometry& g, const TorsoOrientation& torso, double neck_yaw_rad,
+                             double neck_pitch_rad);
+
+// A point in the walking frame seen from the camera: spherical coordinates
+// relative to the camera axes (horizontal positive left, vertical positive up).
+Spherical WalkToCamera(const CameraPose& cam, Vec3 p_walk);
+// The inverse: a camera-frame spherical percept placed in the walking frame.
+Vec3 CameraToWalk(const CameraPose& cam, const Spherical& s);
+
+inline Spherical ToSpherical(const Polar& p) { return {p.distance_m, p.horizontal_rad, p.vertical_rad}; }
+
+}  // namespace ka::sim
