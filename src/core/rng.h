@@ -33,6 +33,18 @@ class Rng {
 
   std::uint64_t seed() const { return seed_; }
 
+  // The full engine state, for checkpoints: restoring it continues the
+  // sequence exactly.
+  struct State {
+    std::uint64_t seed = 0;
+    std::array<std::uint64_t, 4> s{};
+  };
+  State state() const { return {seed_, s_}; }
+  void set_state(const State& st) {
+    seed_ = st.seed;
+    s_ = st.s;
+  }
+
  private:
   std::uint64_t seed_;
   std::array<std::uint64_t, 4> s_;

@@ -53,3 +53,17 @@ TEST(Rng, UniformIntCoversRangeWithoutBias) {
 
 }  // namespace
 }  // namespace ka
+
+namespace ka {
+namespace {
+TEST(Rng, StateRestoreContinuesSequence) {
+  Rng a(9);
+  a.NextU64();
+  const Rng::State st = a.state();
+  const std::uint64_t next = a.NextU64();
+  Rng b(0);
+  b.set_state(st);
+  EXPECT_EQ(b.NextU64(), next);
+}
+}  // namespace
+}  // namespace ka
