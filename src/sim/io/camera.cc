@@ -33,4 +33,14 @@ Vec3 CameraToWalk(const CameraPose& cam, const Spherical& s) {
   return cam.origin + cam.fwd * c.x + cam.left * c.y + cam.up * c.z;
 }
 
+CameraPose ToField(const CameraPose& c, const Pose2& robot) {
+  auto rot = [&](Vec3 v) { return RotateZ(v, robot.theta); };
+  CameraPose f;
+  f.origin = rot(c.origin) + Vec3{robot.p.x, robot.p.y, 0};
+  f.fwd = rot(c.fwd);
+  f.left = rot(c.left);
+  f.up = rot(c.up);
+  return f;
+}
+
 }  // namespace ka::sim

@@ -36,6 +36,10 @@ Spherical WalkToCamera(const CameraPose& cam, Vec3 p_walk);
 // The inverse: a camera-frame spherical percept placed in the walking frame.
 Vec3 CameraToWalk(const CameraPose& cam, const Spherical& s);
 
+// The same camera pose in the field frame, for a walking frame at `robot`
+// (the simulator uses this with the true robot pose).
+CameraPose ToField(const CameraPose& c, const Pose2& robot);
+
 inline Spherical ToSpherical(const Polar& p) { return {p.distance_m, p.horizontal_rad, p.vertical_rad}; }
 
 }  // namespace ka::sim
