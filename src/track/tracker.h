@@ -55,6 +55,7 @@ struct TrackerStats {
   long long rejected = 0;            // measurements gated out
   long long divergence_resets = 0;   // non-finite or exploding state reset
   long long jump_resets = 0;         // re-initialised on a confirmed jump (kick)
+  long long kick_updates = 0;        // gated measurements accepted under a kick model
 };
 
 class BallTracker {
