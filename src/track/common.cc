@@ -10,11 +10,24 @@ Cov2 FrameStep::Covariance(const Cov2& k) const {
           ss * k.xx - 2 * cs * k.xy + cc * k.yy};
 }
 
-Cov2 PolarCovariance(double bearing_rad, double sigma_range_m, double sigma_cross_m) {
-  // rotate diag(sr^2, sc^2) from the bearing direction into the torso axes
-  const double c = std::cos(bearing_rad), s = std::sin(bearing_rad);
+namespace {
+
+// rotate diag(sr^2, sc^2) from the direction (c, s) into the torso axes
+Cov2 RotatedDiagonal(double c, double s, double sigma_range_m, double sigma_cross_m) {
   const double r2 = sigma_range_m * sigma_range_m, x2 = sigma_cross_m * sigma_cross_m;
   return {c * c * r2 + s * s * x2, c * s * (r2 - x2), s * s * r2 + c * c * x2};
+}
+
+}  // namespace
+
+Cov2 PolarCovariance(double bearing_rad, double sigma_range_m, double sigma_cross_m) {
+  return RotatedDiagonal(std::cos(bearing_rad), std::sin(bearing_rad), sigma_range_m, sigma_cross_m);
+}
+
+Cov2 PolarCovarianceAt(Vec2 pos_m, double sigma_range_m, double sigma_cross_m) {
+  const double r = std::sqrt(pos_m.x * pos_m.x + pos_m.y * pos_m.y);
+  if (!(r > 0)) return RotatedDiagonal(1, 0, sigma_range_m, sigma_cross_m);
+  return RotatedDiagonal(pos_m.x / r, pos_m.y / r, sigma_range_m, sigma_cross_m);
 }
 
 BallMeasurement MakeBallMeasurement(Vec2 pos_m, double sigma_range_m, double sigma_cross_m) {

@@ -37,6 +37,9 @@ struct FrameStep {
 // The covariance of a measurement with sd `sigma_range_m` along the bearing
 // and `sigma_cross_m` across it: Rot(b) diag(sr^2, sc^2) Rot(b)^T.
 Cov2 PolarCovariance(double bearing_rad, double sigma_range_m, double sigma_cross_m);
+// The same with the bearing of `pos_m` (no trigonometry; straight ahead at
+// the origin).
+Cov2 PolarCovarianceAt(Vec2 pos_m, double sigma_range_m, double sigma_cross_m);
 
 // A measurement of the ball at `pos_m` (torso frame) with its polar form
 // filled in consistently.

@@ -54,6 +54,18 @@ TEST(PolarCovariance, RangeAlongBearingCrossAcross) {
   EXPECT_NEAR(diag.xy, 0.5 * (1e-4 - 9e-4), 1e-15);
 }
 
+TEST(PolarCovariance, AtAPositionMatchesTheBearingForm) {
+  for (const Vec2 p : {Vec2{3, 0}, Vec2{-1, 2}, Vec2{0.5, -4}, Vec2{-2, -2}}) {
+    const Cov2 a = PolarCovarianceAt(p, 0.004, 0.011), b = PolarCovariance(Heading(p), 0.004, 0.011);
+    EXPECT_NEAR(a.xx, b.xx, 1e-17);
+    EXPECT_NEAR(a.xy, b.xy, 1e-17);
+    EXPECT_NEAR(a.yy, b.yy, 1e-17);
+  }
+  const Cov2 o = PolarCovarianceAt({0, 0}, 0.01, 0.02);
+  EXPECT_NEAR(o.xx, 1e-4, 1e-18);
+  EXPECT_NEAR(o.yy, 4e-4, 1e-18);
+}
+
 TEST(MakeBallMeasurement, PolarFormIsConsistent) {
   const BallMeasurement z = MakeBallMeasurement({3, -4}, 0.01, 0.02);
   EXPECT_DOUBLE_EQ(z.range_m, 5);

@@ -19,7 +19,7 @@ void NaiveTracker::Update(const BallMeasurement& z) {
     return;
   }
   // the latest percept, with the covariance of its polar shape
-  const Cov2 k = PolarCovariance(Heading(z.pos_m), z.sigma_range_m, z.sigma_cross_m);
+  const Cov2 k = PolarCovarianceAt(z.pos_m, z.sigma_range_m, z.sigma_cross_m);
   est_ = BallEstimate{true, z.pos_m, {}, k.xx, k.yy, k.xy};
   ++stats_.updates;
 }

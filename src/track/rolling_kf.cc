@@ -190,7 +190,7 @@ void RollingKf::Update(const BallMeasurement& z) {
   if (z.from_teammate) floor = std::max(floor, params_.comm_sigma_floor_m);
   const double sr = std::max(std::abs(z.sigma_range_m), floor);
   const double sc = std::max(std::abs(z.sigma_cross_m), floor);
-  const Cov2 rc = PolarCovariance(Heading(z.pos_m), sr, sc);
+  const Cov2 rc = PolarCovarianceAt(z.pos_m, sr, sc);
   const double r[3] = {rc.xx, rc.xy, rc.yy};
 
   // the first measurement initialises
