@@ -3,7 +3,5 @@
 #include "apps/commands.h"
 
 namespace ka::apps {
-void RegisterParams(CLI::App&, Context&) {}
-void RegisterTrack(CLI::App&, Context&) {}
 void RegisterSimspark(CLI::App&, Context&) {}
 }  // namespace ka::apps

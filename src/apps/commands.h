@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/status.h"
+#include "exp/config.h"
 
 namespace ka::apps {
 
@@ -24,6 +25,13 @@ struct CommonOptions {
   std::string out = "out";         // --out DIR
 };
 void AddCommonOptions(CLI::App* cmd, CommonOptions* o);
+
+// The configuration: defaults, then --config, then each --set.
+struct LoadedConfig {
+  exp::Config config;
+  std::vector<std::string> overrides;  // as applied, for the record
+};
+Result<LoadedConfig> LoadConfig(const CommonOptions& o);
 
 // Prints "keepaway3d: <message>" on stderr and returns exit status 2.
 int BadInput(const std::string& message);

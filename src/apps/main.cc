@@ -16,6 +16,14 @@ void AddCommonOptions(CLI::App* cmd, CommonOptions* o) {
   cmd->add_option("--out", o->out, "output directory")->capture_default_str();
 }
 
+Result<LoadedConfig> LoadConfig(const CommonOptions& o) {
+  LoadedConfig lc;
+  auto applied = exp::ApplyOverrides(lc.config, o.config_file, o.sets);
+  if (!applied.ok()) return applied.status();
+  lc.overrides = std::move(applied).value();
+  return lc;
+}
+
 }  // namespace ka::apps
 
 int main(int argc, char** argv) {

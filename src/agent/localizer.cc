@@ -1,0 +1,130 @@
+#include "agent/localizer.h"
+
+#include <cmath>
+
+namespace ka::agent {
+
+Status LocalizerParams::Validate() const { return Status::Ok(); }
+
+void Describe(LocalizerParams& p, ParamRegistry& r) {
+  ParamRegistry::Scope s(r, "localizer");
+  r.Add("odo_sd_rel", &p.odo_sd_rel, "1", "relative sd of odometry per cycle", "ours: robot.motion_scale_sd plus drift", {0, 1});
+  r.Add("odo_sd_abs_m", &p.odo_sd_abs_m, "m", "sd per cycle added to each translation", "ours", {0, 1});
+  r.Add("odo_sd_theta_rad", &p.odo_sd_theta_rad, "rad", "sd per cycle of the heading increment", "ours", {0, 1});
+  r.Add("meas_sd_range_rel", &p.meas_sd_range_rel, "1", "landmark range sd relative to its distance", "ours", {0, 1});
+  r.Add("meas_sd_bearing_standing_rad", &p.meas_sd_bearing_standing_rad, "rad", "landmark bearing sd, standing", "ours: vision 0.15 deg + IMU 0.2 deg", {1e-5, 1});
+  r.Add("meas_sd_bearing_walking_rad", &p.meas_sd_bearing_walking_rad, "rad", "landmark bearing sd, walking", "ours: sway the IMU misses", {1e-5, 1});
+  r.Add("meas_sd_abs_m", &p.meas_sd_abs_m, "m", "floor of the landmark position sd", "ours", {1e-4, 10});
+  r.Add("gate_sigma", &p.gate_sigma, "1", "landmarks beyond this many sd are ignored", "ours", {0.5, 100});
+  r.Add("max_landmark_distance_m", &p.max_landmark_distance_m, "m", "farther landmarks are ignored", "ours", {0.5, 100});
+}
+
+FieldKnowledge MakeFieldKnowledge(double length_m, double width_m, double goal_width_m, double goal_height_m) {
+  const double hx = length_m / 2, hy = width_m / 2, gy = goal_width_m / 2;
+  FieldKnowledge f;
+  f.landmarks = {Vec3{-hx, hy, 0},           Vec3{-hx, -hy, 0},           Vec3{hx, hy, 0},
+                 Vec3{hx, -hy, 0},           Vec3{-hx, gy, goal_height_m}, Vec3{-hx, -gy, goal_height_m},
+                 Vec3{hx, gy, goal_height_m}, Vec3{hx, -gy, goal_height_m}};
+  return f;
+}
+
+void Localizer::Reset(const Pose2& pose, double sd_xy, double sd_th) {
+  pose_ = pose;
+  for (auto& row : P_)
+    for (double& v : row) v = 0;
+  P_[0][0] = P_[1][1] = sd_xy * sd_xy;
+  P_[2][2] = sd_th * sd_th;
+}
+
+void Localizer::Predict(const sim::Odometry& odo) {
+  const double c = std::cos(pose_.theta), s = std::sin(pose_.theta);
+  // pose update in the field frame
+  pose_.p.x += c * odo.dx_m - s * odo.dy_m;
+  pose_.p.y += s * odo.dx_m + c * odo.dy_m;
+  pose_.theta = NormalizeAngle(pose_.theta + odo.dtheta_rad);
+  // covariance: F P F^T + Q, F = d(pose')/d(pose)
+  const double f02 = -s * odo.dx_m - c * odo.dy_m, f12 = c * odo.dx_m - s * odo.dy_m;
+  double FP[3][3];
+  for (int j = 0; j < 3; ++j) {
+    FP[0][j] = P_[0][j] + f02 * P_[2][j];
+    FP[1][j] = P_[1][j] + f12 * P_[2][j];
+    FP[2][j] = P_[2][j];
+  }
+  double N[3][3];
+  for (int i = 0; i < 3; ++i) {
+    N[i][0] = FP[i][0] + FP[i][2] * f02;
+    N[i][1] = FP[i][1] + FP[i][2] * f12;
+    N[i][2] = FP[i][2];
+  }
+  // a standing robot barely drifts; a walking one slips and drifts
+  const double step = std::hypot(odo.dx_m, odo.dy_m);
+  walking_ = step > 1e-3 || std::abs(odo.dtheta_rad) > 2e-3;
+  const double idle = walking_ ? 1.0 : 0.05;
+  const double q_xy = std::pow(p_.odo_sd_rel * step + p_.odo_sd_abs_m * idle, 2);
+  const double q_th = std::pow(p_.odo_sd_rel * std::abs(odo.dtheta_rad) + p_.odo_sd_theta_rad * idle, 2);
+  N[0][0] += q_xy;
+  N[1][1] += q_xy;
+  N[2][2] += q_th;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) P_[i][j] = 0.5 * (N[i][j] + N[j][i]);
+}
+
+void Localizer::CorrectOne(Vec2 z, Vec2 L, double sd_range, double sd_cross) {
+  // h(pose) = R(-theta) (L - p)
+  const double c = std::cos(pose_.theta), s = std::sin(pose_.theta);
+  const Vec2 d = L - pose_.p;
+  const Vec2 h{c * d.x + s * d.y, -s * d.x + c * d.y};
+  // Jacobian rows for hx, hy w.r.t. (x, y, theta)
+  const double H[2][3] = {{-c, -s, -s * d.x + c * d.y}, {s, -c, -c * d.x - s * d.y}};
+  double PHt[3][2];
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 2; ++k) PHt[i][k] = P_[i][0] * H[k][0] + P_[i][1] * H[k][1] + P_[i][2] * H[k][2];
+  double S[2][2];
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) S[a][b] = H[a][0] * PHt[0][b] + H[a][1] * PHt[1][b] + H[a][2] * PHt[2][b];
+  // measurement covariance: range along the line of sight, bearing across it
+  const double zb = Heading(z), cb = std::cos(zb), sb = std::sin(zb);
+  const double vr = sd_range * sd_range, vc = sd_cross * sd_cross;
+  S[0][0] += cb * cb * vr + sb * sb * vc;
+  S[1][1] += sb * sb * vr + cb * cb * vc;
+  S[0][1] += cb * sb * (vr - vc);
+  S[1][0] += cb * sb * (vr - vc);
+  const double det = S[0][0] * S[1][1] - S[0][1] * S[1][0];
+  if (!(det > 0)) return;
+  const double Si[2][2] = {{S[1][1] / det, -S[0][1] / det}, {-S[1][0] / det, S[0][0] / det}};
+  const Vec2 innov = z - h;
+  // gate on the Mahalanobis distance
+  const double m2 = innov.x * (Si[0][0] * innov.x + Si[0][1] * innov.y) + innov.y * (Si[1][0] * innov.x + Si[1][1] * innov.y);
+  if (m2 > p_.gate_sigma * p_.gate_sigma) return;
+  double K[3][2];
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 2; ++k) K[i][k] = PHt[i][0] * Si[0][k] + PHt[i][1] * Si[1][k];
+  pose_.p.x += K[0][0] * innov.x + K[0][1] * innov.y;
+  pose_.p.y += K[1][0] * innov.x + K[1][1] * innov.y;
+  pose_.theta = NormalizeAngle(pose_.theta + K[2][0] * innov.x + K[2][1] * innov.y);
+  // P = (I - K H) P
+  double N[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double kh_p = 0;
+      for (int m = 0; m < 3; ++m) kh_p += (K[i][0] * H[0][m] + K[i][1] * H[1][m]) * P_[m][j];
+      N[i][j] = P_[i][j] - kh_p;
+    }
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) P_[i][j] = 0.5 * (N[i][j] + N[j][i]);
+  ++corrections_;
+}
+
+void Localizer::Correct(const sim::VisionFrame& frame, const sim::CameraPose& camera) {
+  for (const auto& lm : frame.landmarks) {
+    if (lm.polar.distance_m > p_.max_landmark_distance_m) continue;
+    const Vec3 w = sim::CameraToWalk(camera, sim::ToSpherical(lm.polar));
+    const Vec2 z{w.x, w.y};
+    const double d = Norm(z);
+    const double bearing_sd = walking_ ? p_.meas_sd_bearing_walking_rad : p_.meas_sd_bearing_standing_rad;
+    const Vec3 L = field_.landmarks[static_cast<int>(lm.id)];
+    CorrectOne(z, {L.x, L.y}, p_.meas_sd_abs_m + p_.meas_sd_range_rel * d, p_.meas_sd_abs_m + bearing_sd * d);
+  }
+}
+
+}  // namespace ka::agent

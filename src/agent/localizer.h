@@ -1,0 +1,59 @@
+// Self-localization: the agent's estimate of its own pose on the field, an
+// extended Kalman filter over (x, y, heading) driven by the walk engine's
+// odometry and corrected by the flags and goal posts its camera reports.
+// It sees only percepts; its error comes from the same camera-pose errors
+// that affect the ball.
+#pragma once
+
+#include <array>
+
+#include "core/params.h"
+#include "geometry/geometry.h"
+#include "sim/io/camera.h"
+#include "sim/io/percept.h"
+
+namespace ka::agent {
+
+struct LocalizerParams {
+  double odo_sd_rel = 0.10;         // 1, relative sd of odometry per cycle (walk slip), ours; robot.motion_scale_sd
+  double odo_sd_abs_m = 0.004;      // m, sd per cycle of each translation while walking: a 0.02 m/s drift with 1 s correlation as a random walk, sqrt(2 sd^2 tau dt)
+  double odo_sd_theta_rad = 0.006;  // rad, sd per cycle of the heading while walking: a 0.03 rad/s drift, same reasoning
+  double meas_sd_range_rel = 0.01;  // 1, sd of a landmark's range relative to its distance, ours (distance noise 0.1 % plus ground projection)
+  double meas_sd_bearing_standing_rad = 0.006;  // rad, sd of a landmark's bearing standing (vision 0.15 deg, IMU 0.2 deg), ours
+  double meas_sd_bearing_walking_rad = 0.025;   // rad, walking (torso sway the IMU misses, ~1.1 deg, plus its correlation), ours
+  double meas_sd_abs_m = 0.01;      // m, floor of the landmark position sd (calibration offset, rounding), ours
+  double gate_sigma = 4.0;          // 1, landmark observations beyond this many sd are ignored, ours
+  double max_landmark_distance_m = 12.0;  // m, farther landmarks are ignored (angle errors grow with distance), ours
+  Status Validate() const;
+};
+void Describe(LocalizerParams& p, ParamRegistry& r);
+
+// Landmark positions known to the agent (the field is known in advance).
+struct FieldKnowledge {
+  std::array<Vec3, sim::kNumLandmarks> landmarks{};
+};
+FieldKnowledge MakeFieldKnowledge(double length_m, double width_m, double goal_width_m, double goal_height_m);
+
+class Localizer {
+ public:
+  Localizer(const LocalizerParams& p, const FieldKnowledge& field) : p_(p), field_(field) {}
+  // Starts at a known pose (the beam position) with the given sd.
+  void Reset(const Pose2& pose, double sd_xy_m, double sd_theta_rad);
+  void Predict(const sim::Odometry& odo);
+  // Corrects with every landmark in the frame, given the agent's own camera pose estimate.
+  void Correct(const sim::VisionFrame& frame, const sim::CameraPose& camera);
+  const Pose2& pose() const { return pose_; }
+  double var_theta() const { return P_[2][2]; }
+  long long corrections() const { return corrections_; }
+
+ private:
+  void CorrectOne(Vec2 local_obs, Vec2 landmark, double sd_range, double sd_cross);
+  bool walking_ = false;
+  LocalizerParams p_;
+  FieldKnowledge field_;
+  Pose2 pose_;
+  double P_[3][3] = {};
+  long long corrections_ = 0;
+};
+
+}  // namespace ka::agent

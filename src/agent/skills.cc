@@ -1,0 +1,110 @@
+#include "agent/skills.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ka::agent {
+
+Status SkillParams::Validate() const { return Status::Ok(); }
+
+void Describe(SkillParams& p, ParamRegistry& r) {
+  ParamRegistry::Scope s(r, "skill");
+  r.Add("head_gain", &p.head_gain, "1/s", "neck speed per rad of pointing error", "ours", {0, 100});
+  r.Add("head_search_speed_rps", &p.head_search_speed_rps, "rad/s", "neck sweep speed while searching", "ours", {0, 10});
+  r.Add("head_search_yaw_rad", &p.head_search_yaw_rad, "rad", "neck sweep amplitude", "ours; neck limit 2.09 rad (simspark-facts.md 5)", {0, 2.1});
+  r.Add("head_lost_after_s", &p.head_lost_after_s, "s", "unseen this long, the ball counts as lost", "ours", {0, 100});
+  r.Add("head_pitch_rad", &p.head_pitch_rad, "rad", "neck pitch while searching", "ours", {-0.79, 0.79});
+  r.Add("walk_gain", &p.walk_gain, "1/s", "walk speed per metre near the target", "ours", {0, 100});
+  r.Add("turn_gain", &p.turn_gain, "1/s", "turn rate per rad of heading error", "ours", {0, 100});
+  r.Add("face_target_beyond_m", &p.face_target_beyond_m, "m", "farther, the robot faces where it walks", "ours", {0, 100});
+  r.Add("kick_behind_m", &p.kick_behind_m, "m", "ball ahead of the torso when kicking", "ours: middle of the kick zone", {0, 1});
+  r.Add("kick_foot_y_m", &p.kick_foot_y_m, "m", "ball lateral offset in front of the kicking foot", "Nao hip offset", {0, 0.5});
+  r.Add("kick_tol_x_m", &p.kick_tol_x_m, "m", "alignment tolerance along the kick", "ours", {0, 1});
+  r.Add("kick_tol_y_m", &p.kick_tol_y_m, "m", "lateral alignment tolerance", "ours", {0, 1});
+  r.Add("kick_tol_heading_rad", &p.kick_tol_heading_rad, "rad", "heading tolerance", "ours", {0, 3.2});
+  r.Add("kick_fresh_s", &p.kick_fresh_s, "s", "kick only on a ball seen this recently", "ours", {0, 100});
+  r.Add("circle_radius_m", &p.circle_radius_m, "m", "distance kept from the ball while walking around it", "ours", {0, 5});
+}
+
+static void PointHead(const sim::Percepts& per, const SkillParams& p, double yaw, double pitch, sim::Command* cmd) {
+  cmd->neck_yaw_speed_rps = p.head_gain * (yaw - per.neck_yaw_rad);
+  cmd->neck_pitch_speed_rps = p.head_gain * (pitch - per.neck_pitch_rad);
+}
+
+// Neck angles that centre a torso-frame ground point in the camera.
+static void AnglesTo(const WorldModel& wm, Vec2 local, double z, double* yaw, double* pitch) {
+  *yaw = std::clamp(Heading(local), -2.0, 2.0);
+  const double cam_h = wm.camera().origin.z;
+  *pitch = std::clamp(std::atan2(z - cam_h, std::max(Norm(local), 0.15)), -0.78, 0.78);
+}
+
+void LookAt(const WorldModel& wm, const SkillParams& p, const sim::Percepts& per, Vec2 target, sim::Command* cmd) {
+  double yaw, pitch;
+  AnglesTo(wm, ToLocal(wm.self(), target), 0.3, &yaw, &pitch);
+  PointHead(per, p, yaw, pitch, cmd);
+}
+
+void TrackBallWithHead(const WorldModel& wm, const SkillParams& p, const sim::Percepts& per, sim::Command* cmd) {
+  if (wm.ball_known() && wm.time_since_ball_seen() < p.head_lost_after_s) {
+    double yaw, pitch;
+    AnglesTo(wm, wm.ball_local(), 0.042, &yaw, &pitch);
+    PointHead(per, p, yaw, pitch, cmd);
+    return;
+  }
+  // sweep: a triangle wave of the neck yaw, from the side where the ball was last believed
+  const double period = 4 * p.head_search_yaw_rad / p.head_search_speed_rps;
+  const double lost_for = wm.time_since_ball_seen() - p.head_lost_after_s;
+  double phase = std::fmod(std::max(lost_for, 0.0) / period + 0.25, 1.0);
+  if (wm.ball_known() && wm.ball_local().y < 0) phase = std::fmod(phase + 0.5, 1.0);
+  const double tri = phase < 0.5 ? -1 + 4 * phase : 3 - 4 * phase;
+  PointHead(per, p, tri * p.head_search_yaw_rad, p.head_pitch_rad, cmd);
+}
+
+sim::WalkCommand WalkTo(const WorldModel& wm, const SkillParams& p, Vec2 target, std::optional<double> heading) {
+  const Pose2& me = wm.self();
+  const Vec2 local = ToLocal(me, target);
+  const double dist = Norm(local);
+  sim::WalkCommand w;
+  // far away: face the target and walk forwards
+  if (dist > p.face_target_beyond_m || !heading) {
+    const double err = Heading(local);
+    w.omega_rps = p.turn_gain * err;
+    const double v = std::min(1.0, p.walk_gain * dist) * std::max(0.0, std::cos(err));
+    w.vx_mps = v * 10;  // the walk engine clamps to its limits
+    w.vy_mps = std::sin(err) * std::min(1.0, p.walk_gain * dist) * 0.5;
+    if (dist < 0.02) w = {};
+    return w;
+  }
+  // near: walk omnidirectionally and turn to the wanted heading
+  w.vx_mps = p.walk_gain * local.x;
+  w.vy_mps = p.walk_gain * local.y;
+  w.omega_rps = p.turn_gain * NormalizeAngle(*heading - me.theta);
+  return w;
+}
+
+KickPlan PlanKick(const WorldModel& wm, const SkillParams& p, Vec2 aim) {
+  KickPlan plan;
+  const Vec2 ball = wm.ball();
+  const double dir = Heading(aim - ball);
+  // stand behind the ball, with the ball in front of the right foot
+  plan.kick_pose.theta = dir;
+  plan.kick_pose.p = ball - Rotate(Vec2{p.kick_behind_m, -p.kick_foot_y_m}, dir);
+  const Pose2& me = wm.self();
+  const Vec2 err = ToLocal(plan.kick_pose, me.p);
+  const double herr = NormalizeAngle(me.theta - dir);
+  plan.aligned = std::abs(err.x) < p.kick_tol_x_m && std::abs(err.y) < p.kick_tol_y_m &&
+                 std::abs(herr) < p.kick_tol_heading_rad && wm.time_since_ball_seen() < p.kick_fresh_s;
+  // on the wrong side of the ball: walk around it at a safe distance first
+  const Vec2 rel = Rotate(me.p - ball, -dir);  // ball frame, +x towards the aim
+  if (rel.x > -0.1 && Norm(rel) < p.circle_radius_m + 0.3) {
+    const double side = rel.y >= 0 ? 1.0 : -1.0;
+    const double ang = Heading(rel) + side * 0.9;
+    const Vec2 via = ball + Rotate(FromPolar(p.circle_radius_m, ang), dir);
+    plan.walk = WalkTo(wm, p, via, dir);
+    return plan;
+  }
+  plan.walk = WalkTo(wm, p, plan.kick_pose.p, dir);
+  return plan;
+}
+
+}  // namespace ka::agent

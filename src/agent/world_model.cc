@@ -1,0 +1,150 @@
+#include "agent/world_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "track/ball_codec.h"
+#include "track/comm_fallback.h"
+
+namespace ka::agent {
+
+Status PerceptionParams::Validate() const { return Status::Ok(); }
+
+void Describe(PerceptionParams& p, ParamRegistry& r) {
+  ParamRegistry::Scope s(r, "perception");
+  r.Add("sigma_range_rel", &p.sigma_range_rel, "1", "believed ball range sd relative to distance", "ours", {0, 1});
+  r.Add("sigma_range_floor_m", &p.sigma_range_floor_m, "m", "believed range sd floor (rounding, calibration)", "simspark-facts.md 3", {1e-4, 1});
+  r.Add("sigma_cross_standing_rad", &p.sigma_cross_standing_rad, "rad", "believed cross-range angle sd, standing", "ours: 0.148 deg noise + IMU", {1e-5, 1});
+  r.Add("sigma_cross_walking_rad", &p.sigma_cross_walking_rad, "rad", "believed cross-range angle sd, walking", "ours: sway the IMU misses", {1e-5, 1});
+  r.Add("walking_speed_mps", &p.walking_speed_mps, "m/s", "own speed above which the walking sd applies", "ours", {0, 10});
+  r.Add("player_timeout_s", &p.player_timeout_s, "s", "a player unseen this long is forgotten", "ours", {0, 1e3});
+  r.Add("say_interval_s", &p.say_interval_s, "s", "ball broadcast period", "SimSpark hear capacity: one message per 2 cycles", {0.02, 100});
+  r.Add("say_max_age_s", &p.say_max_age_s, "s", "only balls seen this recently are broadcast", "ours", {0, 100});
+}
+
+track::BallMeasurement MakeBallMeasurement(Vec2 pos, const sim::Odometry& odo, const PerceptionParams& pp,
+                                           double cycle_s) {
+  track::BallMeasurement z;
+  z.pos_m = pos;
+  z.range_m = Norm(pos);
+  z.bearing_rad = Heading(pos);
+  // walking or turning shakes the camera more than the IMU can follow
+  const double speed = std::hypot(odo.dx_m, odo.dy_m) / cycle_s;
+  const bool moving = speed > pp.walking_speed_mps || std::abs(odo.dtheta_rad) / cycle_s > 0.25;
+  const double cross = moving ? pp.sigma_cross_walking_rad : pp.sigma_cross_standing_rad;
+  z.sigma_range_m = pp.sigma_range_floor_m + pp.sigma_range_rel * z.range_m;
+  z.sigma_cross_m = pp.sigma_range_floor_m + cross * z.range_m;
+  return z;
+}
+
+WorldModel::WorldModel(const Config& config, std::vector<std::unique_ptr<track::BallTracker>> trackers, int control)
+    : config_(config), localizer_(config.localizer, config.field), trackers_(std::move(trackers)), control_(control) {
+  KA_CHECK(!trackers_.empty());
+  KA_CHECK(control_ >= 0 && control_ < num_trackers());
+}
+
+void WorldModel::Reset(const Pose2& start, double time_s) {
+  localizer_.Reset(start, 0.05, 0.05);
+  for (auto& t : trackers_) t->Reset();
+  time_s_ = time_s;
+  last_seen_s_ = -1e9;
+  players_.clear();
+  measurement_.reset();
+  heard_.reset();
+}
+
+void WorldModel::Update(const sim::Percepts& p) {
+  time_s_ = p.time_s;
+  cycle_ = p.cycle;
+  odometry_ = p.odometry;
+  measurement_.reset();
+  heard_.reset();
+
+  // self: odometry, then landmarks seen with the camera pose the agent believes
+  localizer_.Predict(p.odometry);
+  camera_ = sim::ComputeCameraPose(config_.camera, p.torso, p.neck_yaw_rad, p.neck_pitch_rad);
+  if (p.has_vision) localizer_.Correct(p.vision, camera_);
+
+  // trackers move with the torso frame every cycle
+  const track::Motion motion{p.odometry.dx_m, p.odometry.dy_m, p.odometry.dtheta_rad};
+  for (auto& t : trackers_) t->Predict(motion, config_.cycle_s);
+
+  // the ball percept, turned into the torso frame with the believed camera pose
+  if (p.has_vision && p.vision.ball) {
+    const Vec3 w = sim::CameraToWalk(camera_, sim::ToSpherical(*p.vision.ball));
+    const track::BallMeasurement z = MakeBallMeasurement({w.x, w.y}, p.odometry, config_.perception, config_.cycle_s);
+    measurement_ = z;
+    last_seen_s_ = time_s_;
+    for (auto& t : trackers_) t->Update(z);
+  } else {
+    UseHeard(p);
+  }
+  if (p.has_vision) UpdatePlayers(p.vision);
+}
+
+void WorldModel::UseHeard(const sim::Percepts& p) {
+  // the paper's fallback: a teammate's ball replaces the percept after 3 s unseen
+  const track::CommFallback fallback(config_.comm);
+  for (const auto& m : p.heard) {
+    if (m.self || !m.teammate) continue;
+    auto decoded = track::DecodeBall(m.text);
+    if (!decoded.ok()) continue;
+    const double age_s = static_cast<double>(track::CyclesSince(decoded->cycle, cycle_)) * config_.cycle_s;
+    if (!fallback.UseHeard(time_s_ - last_seen_s_, *decoded, age_s)) continue;
+    const track::BallMeasurement z =
+        track::HeardToMeasurement(*decoded, age_s, self(), config_.rolling_decay_per_s, config_.comm.heard_sigma_m);
+    measurement_ = z;
+    heard_ = Heard{*decoded, age_s};
+    for (auto& t : trackers_) t->Update(z);
+    return;
+  }
+}
+
+void WorldModel::UpdatePlayers(const sim::VisionFrame& v) {
+  for (const auto& pl : v.players) {
+    // position from the head if seen, else the mean of the seen parts
+    Vec2 sum;
+    int n = 0;
+    for (const auto& part : pl.parts) {
+      const Vec3 w = sim::CameraToWalk(camera_, sim::ToSpherical(part.polar));
+      if (part.part == sim::BodyPart::kHead) {
+        sum = {w.x, w.y};
+        n = 1;
+        break;
+      }
+      sum += Vec2{w.x, w.y};
+      ++n;
+    }
+    if (n == 0) continue;
+    const Vec2 g = ToGlobal(self(), sum / n);
+    auto it = std::find_if(players_.begin(), players_.end(),
+                           [&](const PlayerBelief& b) { return b.teammate == pl.teammate && b.unum == pl.unum; });
+    if (it == players_.end()) {
+      players_.push_back({pl.teammate, pl.unum, g, time_s_});
+    } else {
+      it->pos = g;
+      it->time_s = time_s_;
+    }
+  }
+  std::erase_if(players_, [&](const PlayerBelief& b) { return time_s_ - b.time_s > config_.perception.player_timeout_s; });
+}
+
+bool WorldModel::ball_known() const { return trackers_[control_]->Estimate().valid; }
+Vec2 WorldModel::ball_local() const { return trackers_[control_]->Estimate().pos_m; }
+Vec2 WorldModel::ball() const { return ToGlobal(self(), ball_local()); }
+Vec2 WorldModel::ball_velocity() const { return Rotate(trackers_[control_]->Estimate().vel_mps, self().theta); }
+Vec2 WorldModel::ball_global(int k) const { return ToGlobal(self(), trackers_[k]->Estimate().pos_m); }
+
+std::optional<std::string> WorldModel::SayMessage() const {
+  if (time_since_ball_seen() > config_.perception.say_max_age_s || !ball_known()) return std::nullopt;
+  track::CommBall b;
+  b.valid = true;
+  b.pos_m = ball();
+  b.vel_mps = ball_velocity();
+  b.cycle = cycle_;
+  auto text = track::EncodeBall(b);
+  if (!text.ok()) return std::nullopt;
+  return *text;
+}
+
+}  // namespace ka::agent

@@ -1,0 +1,118 @@
+// The agent's world model: everything it believes, built from its percepts
+// alone. It holds the self-localization, any number of ball trackers fed the
+// identical measurement stream (one of them, the "control" tracker, drives
+// the agent's skills), the communication fallback, and the positions of
+// other players as last seen.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agent/localizer.h"
+#include "core/params.h"
+#include "sim/io/camera.h"
+#include "sim/io/percept.h"
+#include "track/ball_codec.h"
+#include "track/params.h"
+#include "track/tracker.h"
+
+namespace ka::agent {
+
+struct PerceptionParams {
+  double sigma_range_rel = 0.01;      // 1, believed range sd relative to distance, ours (SimSpark 0.0965 % plus ground projection)
+  double sigma_range_floor_m = 0.005; // m, believed range sd floor: 0.01 rounding and calibration (simspark-facts.md 3)
+  double sigma_cross_standing_rad = 0.004;  // rad, believed cross-range angle sd standing: 0.148 deg noise + IMU (ours)
+  double sigma_cross_walking_rad = 0.02;    // rad, walking: torso sway the IMU misses (~1.1 deg), ours
+  double walking_speed_mps = 0.05;    // m/s, believed own speed above which the walking sigma applies, ours
+  double player_timeout_s = 4.0;      // s, a player not seen for this long is forgotten, ours
+  double say_interval_s = 0.04;       // s, how often the agent broadcasts its ball, every 2 cycles (SimSpark hear capacity)
+  double say_max_age_s = 0.5;         // s, only balls seen this recently are broadcast, ours
+  Status Validate() const;
+};
+void Describe(PerceptionParams& p, ParamRegistry& r);
+
+// The measurement the agent makes of a ball it sees at `pos_local` (torso
+// frame), with the noise model it believes: shared by the live world model
+// and by offline replay, so both hand the trackers identical inputs.
+track::BallMeasurement MakeBallMeasurement(Vec2 pos_local, const sim::Odometry& odo, const PerceptionParams& p,
+                                           double cycle_s);
+
+struct PlayerBelief {
+  bool teammate = false;
+  int unum = 0;
+  Vec2 pos;          // field frame
+  double time_s = -1e9;  // when last seen
+};
+
+class WorldModel {
+ public:
+  struct Config {
+    PerceptionParams perception;
+    LocalizerParams localizer;
+    sim::CameraGeometry camera;  // the agent's own knowledge of its body
+    FieldKnowledge field;
+    double cycle_s = 0.02;
+    track::CommParams comm;        // the paper's fallback: a heard ball replaces the percept after 3000 ms unseen
+    double rolling_decay_per_s = 1.0616;  // 1/s, to roll a heard ball forward to now (simspark-measured.md)
+    double field_length_m = 21, field_width_m = 14;
+  };
+
+  // `trackers` all see the same measurements; `control` indexes the one the
+  // skills use.
+  WorldModel(const Config& config, std::vector<std::unique_ptr<track::BallTracker>> trackers, int control);
+
+  // Starts an episode at a known pose (the beam).
+  void Reset(const Pose2& start_pose, double time_s);
+  // Takes one cycle's percepts.
+  void Update(const sim::Percepts& p);
+
+  // self
+  const Pose2& self() const { return localizer_.pose(); }
+  double time_s() const { return time_s_; }
+  // ball, from the control tracker
+  bool ball_known() const;
+  Vec2 ball() const;          // field frame
+  Vec2 ball_local() const;    // torso frame
+  Vec2 ball_velocity() const; // field frame
+  double time_since_ball_seen() const { return time_s_ - last_seen_s_; }
+  // every tracker
+  int num_trackers() const { return static_cast<int>(trackers_.size()); }
+  const track::BallTracker& tracker(int k) const { return *trackers_[k]; }
+  Vec2 ball_global(int k) const;
+  int control_index() const { return control_; }
+  // this cycle's inputs, for logging
+  const std::optional<track::BallMeasurement>& measurement() const { return measurement_; }
+  struct Heard {
+    track::CommBall ball;  // as decoded
+    double age_s = 0;      // how old the sender's estimate was
+  };
+  const std::optional<Heard>& heard() const { return heard_; }
+  const sim::Odometry& odometry() const { return odometry_; }
+  // the camera pose the agent believes it has (walking frame)
+  const sim::CameraPose& camera() const { return camera_; }
+  // players as last seen
+  const std::vector<PlayerBelief>& players() const { return players_; }
+  // The ball message to broadcast this cycle, if any.
+  std::optional<std::string> SayMessage() const;
+
+ private:
+  void UpdatePlayers(const sim::VisionFrame& v);
+  void UseHeard(const sim::Percepts& p);
+
+  Config config_;
+  Localizer localizer_;
+  std::vector<std::unique_ptr<track::BallTracker>> trackers_;
+  int control_ = 0;
+  double time_s_ = 0;
+  double last_seen_s_ = -1e9;
+  std::int64_t cycle_ = 0;
+  sim::CameraPose camera_;
+  sim::Odometry odometry_;
+  std::optional<track::BallMeasurement> measurement_;
+  std::optional<Heard> heard_;
+  std::vector<PlayerBelief> players_;
+};
+
+}  // namespace ka::agent

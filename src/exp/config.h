@@ -1,0 +1,42 @@
+// Every parameter of every experiment, in one struct, bound by key to the
+// registry that `keepaway3d params`, `--config` and `--set` use.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "agent/localizer.h"
+#include "agent/skills.h"
+#include "agent/world_model.h"
+#include "core/params.h"
+#include "exp/scenarios.h"
+#include "sim/simulator.h"
+#include "track/params.h"
+
+namespace ka::exp {
+
+struct Config {
+  sim::SimParams sim;
+  track::TrackParams track;
+  agent::PerceptionParams perception;
+  agent::LocalizerParams localizer;
+  agent::SkillParams skill;
+  SoccerScenarioParams soccer;
+  StandingScenarioParams standing;
+  Status Validate() const;
+};
+
+// Registers every field of `c` (the registry keeps pointers into `c`).
+void Describe(Config& c, ParamRegistry& r);
+
+// Applies a TOML file (tables or dotted keys, as `params` prints them) and
+// then the key=value overrides; returns the overrides applied, for the
+// record in the outputs.
+Result<std::vector<std::string>> ApplyOverrides(Config& c, const std::string& toml_file,
+                                                const std::vector<std::string>& sets);
+
+// Agent-side knowledge built from the configuration (the agent knows its
+// body and the field, not the world state).
+agent::WorldModel::Config MakeWorldModelConfig(const Config& c);
+
+}  // namespace ka::exp

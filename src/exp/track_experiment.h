@@ -1,0 +1,85 @@
+// `keepaway3d track`: the paper's Table I and Figures 1-2. One agent plays
+// the default soccer behaviour until a goal (or stands and watches rolled
+// balls, the real-server measurement's setup); every tracker sees the
+// identical percept stream; errors are measured against the true ball.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/status.h"
+#include "exp/config.h"
+
+namespace ka::exp {
+
+struct TrackOptions {
+  int runs = 15;                  // the paper: 15 test runs
+  std::uint64_t seed = 1;
+  int threads = 1;
+  std::string scenario = "soccer";  // or "standing"
+  std::string control_tracker = "ekf";  // the estimate the skills act on (the paper's agent used its EKF)
+  bool keep_log = false;          // build the per-cycle CSV log
+};
+
+// Error sums of one tracker over cycles.
+struct ErrorSums {
+  double abs_x = 0, abs_y = 0, sq = 0;  // global frame (through the agent's self-localization)
+  long long n = 0;
+  double in_abs_x = 0, in_abs_y = 0;    // cycles with the ball in view
+  long long in_n = 0;
+  double ego_abs_x = 0, ego_abs_y = 0;  // torso frame, against the truth in the true torso frame
+  void Add(const ErrorSums& o);
+};
+
+// Adds one cycle's error of an estimate `local` (torso frame; global through
+// the agent's pose estimate `self`) against the true ball.
+void ScoreEstimate(ErrorSums& e, const Pose2& self, Vec2 local, Vec2 truth, const Pose2& truth_pose, bool in_view);
+
+struct TrackerSummary {
+  std::string name;
+  double mae_x_m = 0, mae_y_m = 0, rmse_m = 0;
+  double inview_mae_x_m = 0, inview_mae_y_m = 0;
+  double ego_mae_x_m = 0, ego_mae_y_m = 0;
+  long long divergence_resets = 0, jump_resets = 0, rejected = 0;
+};
+
+// The ball and the estimates over time, for the figures (first run only).
+struct Series {
+  std::vector<double> t, true_x, true_y;
+  std::vector<std::vector<double>> est_x, est_y;  // per tracker
+};
+
+struct RunOutcome {
+  double sim_seconds = 0;
+  long long cycles = 0;
+  bool goal = false;
+  long long kicks = 0, falls = 0, frames = 0, frames_with_ball = 0, heard_used = 0;
+  double self_loc_abs_x = 0, self_loc_abs_y = 0;  // sums over cycles
+  std::vector<ErrorSums> errors;       // per tracker
+  std::vector<long long> resets, jumps, rejected;
+  std::string log_csv;                 // rows without header, if kept
+  Series series;                       // filled for run 0
+};
+
+struct TrackResult {
+  TrackOptions options;
+  std::vector<std::string> trackers;
+  std::vector<RunOutcome> runs;
+  std::vector<TrackerSummary> summary;
+  double sim_seconds = 0;
+  double wall_seconds = 0;
+  std::string replayed_from;           // set by replay
+};
+
+// Column header of the `--log` CSV.
+std::string TrackLogHeader(const std::vector<std::string>& trackers);
+
+Result<TrackResult> RunTrackExperiment(const Config& config, const TrackOptions& options);
+// Runs the trackers offline on a `--log` file's text; errors as in the live run.
+Result<TrackResult> ReplayTrackLog(const Config& config, const std::string& log_text, const std::string& name);
+
+// Fills result.summary from the runs.
+void Summarize(TrackResult& result);
+
+}  // namespace ka::exp

@@ -1,0 +1,201 @@
+#include "exp/track_output.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/io.h"
+#include "core/version.h"
+#include "exp/plot.h"
+
+namespace ka::exp {
+
+namespace {
+
+const TrackerSummary* Find(const TrackResult& r, const std::string& name) {
+  for (const auto& s : r.summary)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+double Improvement(double naive, double ours) { return naive > 0 ? 100.0 * (naive - ours) / naive : 0.0; }
+
+// The index of the largest naive error in the series, to centre the zoomed panel on.
+double ZoomCentre(const Series& s, int naive, bool x_axis) {
+  double best = -1, t = 0;
+  for (std::size_t i = 0; i < s.t.size(); ++i) {
+    const double e = x_axis ? std::abs(s.est_x[naive][i] - s.true_x[i]) : std::abs(s.est_y[naive][i] - s.true_y[i]);
+    if (e > best) best = e, t = s.t[i];
+  }
+  return t;
+}
+
+}  // namespace
+
+nlohmann::json RunMetadata(const std::string& command, std::uint64_t seed, const std::vector<std::string>& overrides) {
+  nlohmann::json j;
+  j["version"] = kVersion;
+  j["command"] = command;
+  j["seed"] = seed;
+  j["overrides"] = overrides;
+  return j;
+}
+
+nlohmann::json TrackSummaryJson(const TrackResult& r, const std::vector<std::string>& overrides) {
+  nlohmann::json j = RunMetadata(r.replayed_from.empty() ? "track" : "track --replay", r.options.seed, overrides);
+  j["runs"] = r.runs.size();
+  j["scenario"] = r.replayed_from.empty() ? r.options.scenario : "replay";
+  if (!r.replayed_from.empty()) j["replayed_from"] = r.replayed_from;
+  j["control_tracker"] = r.options.control_tracker;
+  j["sim_seconds"] = r.sim_seconds;
+  j["wall_seconds"] = r.wall_seconds;
+  j["speed_x_realtime"] = r.wall_seconds > 0 ? r.sim_seconds / r.wall_seconds : 0.0;
+  const TrackerSummary* naive = Find(r, "naive");
+  const TrackerSummary* ekf = Find(r, "ekf");
+  if (naive && ekf) {
+    j["table1"]["x"] = {{"naive_m", naive->mae_x_m}, {"ekf_m", ekf->mae_x_m},
+                        {"improvement_pct", Improvement(naive->mae_x_m, ekf->mae_x_m)}};
+    j["table1"]["y"] = {{"naive_m", naive->mae_y_m}, {"ekf_m", ekf->mae_y_m},
+                        {"improvement_pct", Improvement(naive->mae_y_m, ekf->mae_y_m)}};
+  }
+  j["paper"]["table1"]["x"] = {{"naive_m", PaperTable1::kNaiveX}, {"ekf_m", PaperTable1::kEkfX}, {"improvement_pct", PaperTable1::kImprX}};
+  j["paper"]["table1"]["y"] = {{"naive_m", PaperTable1::kNaiveY}, {"ekf_m", PaperTable1::kEkfY}, {"improvement_pct", PaperTable1::kImprY}};
+  for (const auto& s : r.summary) {
+    j["trackers"][s.name] = {{"mae_x_m", s.mae_x_m},
+                             {"mae_y_m", s.mae_y_m},
+                             {"rmse_m", s.rmse_m},
+                             {"inview_mae_x_m", s.inview_mae_x_m},
+                             {"inview_mae_y_m", s.inview_mae_y_m},
+                             {"ego_mae_x_m", s.ego_mae_x_m},
+                             {"ego_mae_y_m", s.ego_mae_y_m},
+                             {"divergence_resets", s.divergence_resets},
+                             {"jump_resets", s.jump_resets},
+                             {"gated_measurements", s.rejected}};
+  }
+  // what happened in the runs
+  long long cycles = 0, goals = 0, kicks = 0, falls = 0, frames = 0, with_ball = 0, heard = 0;
+  double sl_x = 0, sl_y = 0;
+  for (const auto& run : r.runs) {
+    cycles += run.cycles;
+    goals += run.goal ? 1 : 0;
+    kicks += run.kicks;
+    falls += run.falls;
+    frames += run.frames;
+    with_ball += run.frames_with_ball;
+    heard += run.heard_used;
+    sl_x += run.self_loc_abs_x;
+    sl_y += run.self_loc_abs_y;
+  }
+  j["episodes"] = {{"scored_cycles", cycles}, {"goals", goals}, {"kicks", kicks}, {"falls", falls},
+                   {"camera_frames", frames},
+                   {"frames_with_ball_fraction", frames > 0 ? static_cast<double>(with_ball) / static_cast<double>(frames) : 0.0},
+                   {"heard_balls_used", heard},
+                   {"self_localization_mae_x_m", cycles > 0 ? sl_x / static_cast<double>(cycles) : 0.0},
+                   {"self_localization_mae_y_m", cycles > 0 ? sl_y / static_cast<double>(cycles) : 0.0}};
+  return j;
+}
+
+std::string FormatTrackTable(const TrackResult& r) {
+  std::string out;
+  char buf[256];
+  const TrackerSummary* naive = Find(r, "naive");
+  const TrackerSummary* ekf = Find(r, "ekf");
+  std::snprintf(buf, sizeof buf, "Table I (%zu runs, scenario %s): mean absolute error of the global ball estimate\n",
+                r.runs.size(), r.replayed_from.empty() ? r.options.scenario.c_str() : "replay");
+  out += buf;
+  out += "axis  naive (m)  ekf (m)  improvement  |  paper: naive   ekf    improvement\n";
+  if (naive && ekf) {
+    std::snprintf(buf, sizeof buf, "x     %8.4f  %7.4f  %9.1f %%  |         %6.3f  %6.3f  %6.1f %%\n", naive->mae_x_m,
+                  ekf->mae_x_m, Improvement(naive->mae_x_m, ekf->mae_x_m), PaperTable1::kNaiveX, PaperTable1::kEkfX,
+                  PaperTable1::kImprX);
+    out += buf;
+    std::snprintf(buf, sizeof buf, "y     %8.4f  %7.4f  %9.1f %%  |         %6.3f  %6.3f  %6.1f %%\n", naive->mae_y_m,
+                  ekf->mae_y_m, Improvement(naive->mae_y_m, ekf->mae_y_m), PaperTable1::kNaiveY, PaperTable1::kEkfY,
+                  PaperTable1::kImprY);
+    out += buf;
+  }
+  out += "\ntracker      mae_x    mae_y    rmse     inview_x inview_y ego_x    ego_y    resets\n";
+  for (const auto& s : r.summary) {
+    std::snprintf(buf, sizeof buf, "%-12s %.4f   %.4f   %.4f   %.4f   %.4f   %.4f   %.4f   %lld\n", s.name.c_str(),
+                  s.mae_x_m, s.mae_y_m, s.rmse_m, s.inview_mae_x_m, s.inview_mae_y_m, s.ego_mae_x_m, s.ego_mae_y_m,
+                  s.divergence_resets + s.jump_resets);
+    out += buf;
+  }
+  if (r.wall_seconds > 0) {
+    std::snprintf(buf, sizeof buf, "\nsimulated %.1f s in %.2f s wall: %.0fx real time\n", r.sim_seconds,
+                  r.wall_seconds, r.sim_seconds / r.wall_seconds);
+    out += buf;
+  }
+  return out;
+}
+
+Status WriteTrackOutputs(const TrackResult& r, const std::vector<std::string>& overrides, const std::string& dir,
+                         const std::string& log_path) {
+  KA_RETURN_IF_ERROR(EnsureDirectory(dir));
+  // per-run errors
+  CsvBuilder err;
+  err.Field("run").Field("tracker").Field("cycles").Field("mae_x_m").Field("mae_y_m").Field("rmse_m")
+      .Field("inview_cycles").Field("inview_mae_x_m").Field("inview_mae_y_m");
+  err.EndRow();
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    for (std::size_t k = 0; k < r.trackers.size(); ++k) {
+      const ErrorSums& e = r.runs[i].errors[k];
+      const double n = std::max<double>(1, static_cast<double>(e.n)), in = std::max<double>(1, static_cast<double>(e.in_n));
+      err.Field(static_cast<long long>(i)).Field(r.trackers[k]).Field(e.n).Field(e.abs_x / n).Field(e.abs_y / n)
+          .Field(std::sqrt(e.sq / n)).Field(e.in_n).Field(e.in_abs_x / in).Field(e.in_abs_y / in);
+      err.EndRow();
+    }
+  }
+  KA_RETURN_IF_ERROR(WriteFileAtomic(dir + "/errors.csv", err.text()));
+  // the figure data: run 0 over time
+  if (!r.runs.empty() && !r.runs[0].series.t.empty()) {
+    const Series& s = r.runs[0].series;
+    CsvBuilder csv;
+    csv.Field("time_s").Field("true_x").Field("true_y");
+    for (const auto& t : r.trackers) csv.Field("est_" + t + "_x").Field("est_" + t + "_y");
+    csv.EndRow();
+    for (std::size_t i = 0; i < s.t.size(); ++i) {
+      csv.Field(s.t[i]).Field(s.true_x[i]).Field(s.true_y[i]);
+      for (std::size_t k = 0; k < r.trackers.size(); ++k) csv.Field(s.est_x[k][i]).Field(s.est_y[k][i]);
+      csv.EndRow();
+    }
+    KA_RETURN_IF_ERROR(WriteFileAtomic(dir + "/series.csv", csv.text()));
+    int naive = 0, ekf = 0;
+    for (int k = 0; k < static_cast<int>(r.trackers.size()); ++k) {
+      if (r.trackers[k] == "naive") naive = k;
+      if (r.trackers[k] == "ekf") ekf = k;
+    }
+    for (int axis = 0; axis < 2; ++axis) {
+      const bool x = axis == 0;
+      const std::string a = x ? "x" : "y";
+      const double c = ZoomCentre(s, naive, x);
+      const double lo = std::max(s.t.front(), c - 3.5), hi = std::min(s.t.back(), lo + 7.0);
+      Figure f;
+      f.png_path = dir + (x ? "/fig1_ball_x.png" : "/fig2_ball_y.png");
+      f.data_path = dir + "/series.csv";
+      const int col_true = x ? 2 : 3;
+      const int col_naive = 4 + 2 * naive + (x ? 0 : 1), col_ekf = 4 + 2 * ekf + (x ? 0 : 1);
+      for (int zoom = 0; zoom < 2; ++zoom) {
+        Panel p;
+        p.title = zoom ? "(b) zoomed" : "(a) ball " + a + " in the field frame until the goal (run 0)";
+        p.xlabel = "time (s)";
+        p.ylabel = a + " (m)";
+        if (zoom) p.xmin = lo, p.xmax = hi;
+        p.lines = {{"ground truth", col_true, "lines", "black", 2.0},
+                   {"naive", col_naive, "lines", "#d62728", 1.2},
+                   {"EKF (paper)", col_ekf, "lines", "#1f77b4", 1.2}};
+        f.panels.push_back(p);
+      }
+      KA_RETURN_IF_ERROR(DrawFigure(f));
+    }
+  }
+  if (!log_path.empty()) {
+    std::string text = TrackLogHeader(r.trackers);
+    for (const auto& run : r.runs) text += run.log_csv;
+    KA_RETURN_IF_ERROR(WriteFileAtomic(log_path, text));
+  }
+  KA_RETURN_IF_ERROR(WriteFileAtomic(dir + "/summary.json", TrackSummaryJson(r, overrides).dump(2) + "\n"));
+  return Status::Ok();
+}
+
+}  // namespace ka::exp

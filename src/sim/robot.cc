@@ -1,0 +1,139 @@
+#include "sim/robot.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ka::sim {
+
+Status RobotParams::Validate() const {
+  if (kick_contact_s >= kick_duration_s) return Status::Error("robot.kick_contact_s must be below robot.kick_duration_s");
+  if (kick_zone_min_x_m >= kick_zone_max_x_m) return Status::Error("robot.kick_zone_min_x_m must be below robot.kick_zone_max_x_m");
+  if (neck_pitch_min_rad >= neck_pitch_max_rad) return Status::Error("robot.neck_pitch_min_rad must be below robot.neck_pitch_max_rad");
+  return Status::Ok();
+}
+
+void Describe(RobotParams& p, ParamRegistry& r) {
+  ParamRegistry::Scope s(r, "robot");
+  const Range pos{0, 1e3}, unit{0, 1};
+  r.Add("body_radius_m", &p.body_radius_m, "m", "collision radius of a robot", "Nao torso box 0.1 m plus arms (simspark-facts.md 5)", {0.01, 1});
+  r.Add("ball_restitution", &p.ball_restitution, "1", "normal speed kept by a ball bouncing off a robot", "ours: soft contact", unit);
+  r.Add("max_forward_mps", &p.max_forward_mps, "m/s", "forward walk speed limit", "UT Austin Villa 2011 sprint walk 0.64-0.71 m/s (simspark-facts.md 5)", {0.01, 5});
+  r.Add("max_backward_mps", &p.max_backward_mps, "m/s", "backward walk speed limit", "ours: half the forward speed", {0.01, 5});
+  r.Add("max_side_mps", &p.max_side_mps, "m/s", "sideways walk speed limit", "ours: half the forward speed", {0.01, 5});
+  r.Add("max_turn_rps", &p.max_turn_rps, "rad/s", "turn rate limit", "ours: ~90 deg/s", {0.01, 20});
+  r.Add("accel_mps2", &p.accel_mps2, "m/s^2", "walk acceleration limit", "ours: full speed in ~0.9 s", {0.01, 50});
+  r.Add("turn_accel_rps2", &p.turn_accel_rps2, "rad/s^2", "turn acceleration limit", "ours", {0.01, 100});
+  r.Add("motion_scale_sd", &p.motion_scale_sd, "1", "sd of the per-step speed scale error (slip)", "ours", unit);
+  r.Add("motion_drift_sd_mps", &p.motion_drift_sd_mps, "m/s", "sd of slowly varying walk drift", "ours", pos);
+  r.Add("motion_turn_drift_sd_rps", &p.motion_turn_drift_sd_rps, "rad/s", "sd of slowly varying turn drift", "ours", pos);
+  r.Add("motion_drift_tau_s", &p.motion_drift_tau_s, "s", "correlation time of the drifts", "ours: about two steps", {0.01, 100});
+  r.Add("step_frequency_hz", &p.step_frequency_hz, "Hz", "gait cycle frequency", "ours: ~0.25 s per step", {0.1, 10});
+  r.Add("sway_roll_rad", &p.sway_roll_rad, "rad", "torso roll amplitude at full walk speed", "ours (~2 deg)", {0, 0.5});
+  r.Add("sway_pitch_rad", &p.sway_pitch_rad, "rad", "torso pitch amplitude at full walk speed", "ours (~1.1 deg)", {0, 0.5});
+  r.Add("sway_yaw_rad", &p.sway_yaw_rad, "rad", "torso yaw amplitude at full walk speed", "ours (~2 deg)", {0, 0.5});
+  r.Add("imu_error_standing_rad", &p.imu_error_standing_rad, "rad", "sd of the torso-orientation estimate error, standing", "ours (~0.2 deg)", {0, 0.5});
+  r.Add("imu_error_walking_rad", &p.imu_error_walking_rad, "rad", "sd of the torso-orientation estimate error at full walk speed", "ours (~1.1 deg)", {0, 0.5});
+  r.Add("imu_error_tau_s", &p.imu_error_tau_s, "s", "correlation time of the IMU error", "ours", {0.01, 100});
+  r.Add("odometry_noise_sd", &p.odometry_noise_sd, "1", "relative sd of the reported odometry increment", "ours", unit);
+  r.Add("neck_yaw_max_rad", &p.neck_yaw_max_rad, "rad", "neck yaw limit (hj1 +-120 deg)", "SimSpark naoneckhead.rsg (simspark-facts.md 5)", {0, 3.2});
+  r.Add("neck_pitch_min_rad", &p.neck_pitch_min_rad, "rad", "neck pitch lower limit (hj2 -45 deg)", "SimSpark (simspark-facts.md 5)", {-1.6, 1.6});
+  r.Add("neck_pitch_max_rad", &p.neck_pitch_max_rad, "rad", "neck pitch upper limit (hj2 +45 deg)", "SimSpark (simspark-facts.md 5)", {-1.6, 1.6});
+  r.Add("neck_max_speed_rps", &p.neck_max_speed_rps, "rad/s", "joint speed limit (351.77 deg/s)", "SimSpark hingejoint.rsg (simspark-facts.md 5)", {0.01, 50});
+  r.Add("kick_duration_s", &p.kick_duration_s, "s", "length of the kick motion", "ours: ~1 s for a 2011 kick", {0.05, 10});
+  r.Add("kick_contact_s", &p.kick_contact_s, "s", "time from kick start to foot contact", "ours", {0.01, 10});
+  r.Add("kick_zone_min_x_m", &p.kick_zone_min_x_m, "m", "nearest ball distance ahead of the torso the foot reaches", "ours (foot 0.16 m long)", {0, 1});
+  r.Add("kick_zone_max_x_m", &p.kick_zone_max_x_m, "m", "farthest ball distance the foot reaches", "ours", {0, 1});
+  r.Add("kick_foot_y_m", &p.kick_foot_y_m, "m", "lateral offset of a foot", "Nao hip offset 0.055 m (simspark-facts.md 5)", {0, 0.5});
+  r.Add("kick_zone_half_width_m", &p.kick_zone_half_width_m, "m", "lateral tolerance around the foot", "ours", {0.001, 0.5});
+  r.Add("kick_max_distance_m", &p.kick_max_distance_m, "m", "longest rolling distance of a kick", "ours: weak 2011 kicks (the paper)", {0.1, 50});
+  r.Add("kick_distance_sd", &p.kick_distance_sd, "1", "relative sd of the kick distance", "ours", unit);
+  r.Add("kick_direction_sd_rad", &p.kick_direction_sd_rad, "rad", "sd of the kick direction", "ours (~4 deg)", {0, 1});
+  r.Add("kick_offcentre_gain", &p.kick_offcentre_gain, "rad/m", "direction error per metre the foot misses the ball's centre", "ours", {0, 100});
+  r.Add("kick_max_angle_rad", &p.kick_max_angle_rad, "rad", "largest kick direction off the body axis", "ours", {0, 1.6});
+  r.Add("kick_fall_probability", &p.kick_fall_probability, "1", "chance a kick topples the kicker", "ours", unit);
+  r.Add("collision_fall_speed_mps", &p.collision_fall_speed_mps, "m/s", "relative speed above which robots may topple on contact", "ours", pos);
+  r.Add("collision_fall_probability", &p.collision_fall_probability, "1", "chance of falling in such a collision", "ours", unit);
+  r.Add("getup_time_s", &p.getup_time_s, "s", "time lying plus getting up", "ours: several seconds in 2011", {0, 60});
+}
+
+bool MotionBusy(const RobotState& s) { return s.kick_timer >= 0 || s.fallen_timer >= 0; }
+
+// Moves v towards target by at most max_step.
+static double Approach(double v, double target, double max_step) {
+  return v + std::clamp(target - v, -max_step, max_step);
+}
+
+// One step of an Ornstein-Uhlenbeck process with stationary sd `sd`.
+static double OuStep(double x, double sd, double tau, double dt, Rng& rng) {
+  const double a = std::exp(-dt / tau);
+  return a * x + sd * std::sqrt(1 - a * a) * rng.Normal();
+}
+
+void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double dt_s, Rng& rng) {
+  // neck: joint speeds persist until changed, clamped to the motor limit and the joint range
+  s.neck_yaw_speed = std::clamp(cmd.neck_yaw_speed_rps, -p.neck_max_speed_rps, p.neck_max_speed_rps);
+  s.neck_pitch_speed = std::clamp(cmd.neck_pitch_speed_rps, -p.neck_max_speed_rps, p.neck_max_speed_rps);
+  s.neck_yaw = std::clamp(s.neck_yaw + s.neck_yaw_speed * dt_s, -p.neck_yaw_max_rad, p.neck_yaw_max_rad);
+  s.neck_pitch = std::clamp(s.neck_pitch + s.neck_pitch_speed * dt_s, p.neck_pitch_min_rad, p.neck_pitch_max_rad);
+
+  // walk target: zero while a motion runs
+  WalkCommand w = MotionBusy(s) ? WalkCommand{} : cmd.walk;
+  w.vx_mps = std::clamp(w.vx_mps, -p.max_backward_mps, p.max_forward_mps);
+  w.vy_mps = std::clamp(w.vy_mps, -p.max_side_mps, p.max_side_mps);
+  w.omega_rps = std::clamp(w.omega_rps, -p.max_turn_rps, p.max_turn_rps);
+  if (s.fallen_timer >= 0) s.vel_body = {}, s.omega = 0;
+  s.vel_body.x = Approach(s.vel_body.x, w.vx_mps, p.accel_mps2 * dt_s);
+  s.vel_body.y = Approach(s.vel_body.y, w.vy_mps, p.accel_mps2 * dt_s);
+  s.omega = Approach(s.omega, w.omega_rps, p.turn_accel_rps2 * dt_s);
+
+  // how hard the robot is walking, 0..1, drives sway and IMU error
+  const double effort = std::clamp(std::max({std::abs(s.vel_body.x) / p.max_forward_mps,
+                                             std::abs(s.vel_body.y) / p.max_side_mps,
+                                             std::abs(s.omega) / p.max_turn_rps}),
+                                   0.0, 1.0);
+
+  // true motion: the plan scaled by slip and shifted by slowly varying drift
+  s.drift.x = OuStep(s.drift.x, p.motion_drift_sd_mps * effort, p.motion_drift_tau_s, dt_s, rng);
+  s.drift.y = OuStep(s.drift.y, p.motion_drift_sd_mps * effort, p.motion_drift_tau_s, dt_s, rng);
+  s.turn_drift = OuStep(s.turn_drift, p.motion_turn_drift_sd_rps * effort, p.motion_drift_tau_s, dt_s, rng);
+  const double scale = 1.0 + p.motion_scale_sd * rng.Normal();
+  const Vec2 true_v = s.vel_body * scale + s.drift;
+  const double true_w = s.omega * scale + s.turn_drift;
+  const double dth = true_w * dt_s;
+  // integrate along the arc's mid heading
+  const Vec2 d_body = Rotate(true_v * dt_s, dth / 2);
+  s.pose.p += Rotate(d_body, s.pose.theta);
+  s.pose.theta = NormalizeAngle(s.pose.theta + dth);
+
+  // odometry: the walk engine's plan, with its own small error
+  const Vec2 plan_body = Rotate(s.vel_body * dt_s, s.omega * dt_s / 2);
+  const double on = 1.0 + p.odometry_noise_sd * rng.Normal();
+  s.odometry = {plan_body.x * on, plan_body.y * on, s.omega * dt_s * on};
+
+  // torso sway with the gait, and the IMU estimate's error
+  if (effort > 0.02) s.gait_phase = std::fmod(s.gait_phase + 2 * kPi * p.step_frequency_hz * dt_s, 2 * kPi);
+  s.sway.roll_rad = p.sway_roll_rad * effort * std::sin(s.gait_phase);
+  s.sway.pitch_rad = p.sway_pitch_rad * effort * std::sin(2 * s.gait_phase);
+  s.sway.yaw_rad = p.sway_yaw_rad * effort * std::sin(s.gait_phase + 0.5);
+  const double imu_sd = p.imu_error_standing_rad + (p.imu_error_walking_rad - p.imu_error_standing_rad) * effort;
+  s.imu_error.roll_rad = OuStep(s.imu_error.roll_rad, imu_sd, p.imu_error_tau_s, dt_s, rng);
+  s.imu_error.pitch_rad = OuStep(s.imu_error.pitch_rad, imu_sd, p.imu_error_tau_s, dt_s, rng);
+  s.imu_error.yaw_rad = OuStep(s.imu_error.yaw_rad, imu_sd, p.imu_error_tau_s, dt_s, rng);
+
+  // motion timers
+  if (s.kick_timer >= 0) {
+    s.kick_timer += dt_s;
+    if (s.kick_timer >= p.kick_duration_s) s.kick_timer = -1, s.kick_contact_done = false;
+  }
+  if (s.fallen_timer >= 0) {
+    s.fallen_timer += dt_s;
+    if (s.fallen_timer >= p.getup_time_s) s.fallen_timer = -1;
+  }
+  if (!MotionBusy(s) && cmd.kick) {
+    s.kick_timer = 0;
+    s.kick_contact_done = false;
+    s.kick = *cmd.kick;
+  }
+}
+
+}  // namespace ka::sim

@@ -1,0 +1,286 @@
+#include "sim/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/io/say.h"
+
+namespace ka::sim {
+
+// Random stream numbers, fixed so that adding a stream never shifts another.
+namespace stream {
+constexpr std::uint64_t kPhysics = 1;
+constexpr std::uint64_t kRobotBase = 1000;
+constexpr std::uint64_t kVisionBase = 2000;
+constexpr std::uint64_t kSetupBase = 3000;
+}  // namespace stream
+
+Status SimParams::Validate() const {
+  KA_RETURN_IF_ERROR(field.Validate());
+  KA_RETURN_IF_ERROR(robot.Validate());
+  KA_RETURN_IF_ERROR(ka::sim::Validate(ball));
+  KA_RETURN_IF_ERROR(ka::sim::Validate(vision));
+  return Status::Ok();
+}
+
+void DescribeCamera(CameraGeometry& g, ParamRegistry& r) {
+  ParamRegistry::Scope s(r, "camera");
+  r.Add("torso_height_m", &g.torso_height_m, "m", "torso centre above ground, standing",
+        "head height 0.537 m (simspark-measured.md) minus neck and head offsets", {0.05, 2});
+  r.Add("neck_offset_z_m", &g.neck_offset_z_m, "m", "neck joint above torso centre", "SimSpark naoneckhead.rsg", {0, 1});
+  r.Add("head_offset_z_m", &g.head_offset_z_m, "m", "head centre (camera) above the neck joint", "SimSpark naoneckhead.rsg", {0, 1});
+}
+
+void Describe(SimParams& p, ParamRegistry& r) {
+  {
+    ParamRegistry::Scope s(r, "timing");
+    r.Add("cycle_s", &p.timing.cycle_s, "s", "simulation step", "SimSpark SetSimStep(0.02) (simspark-facts.md 2.1)", {0.001, 1});
+    r.Add("action_delay_cycles", &p.timing.action_delay_cycles, "cycles",
+          "cycles a command waits before acting (reply to n acts in n+2)", "simspark-measured.md timing", {0, 10});
+  }
+  Describe(p.field, r);
+  Describe(p.ball, r);
+  Describe(p.robot, r);
+  DescribeCamera(p.camera, r);
+  Describe(p.vision, r);
+  Describe(p.hear, r);
+}
+
+Simulator::Simulator(const SimParams& params, std::uint64_t seed)
+    : params_(params), physics_rng_(Rng(seed).Split(stream::kPhysics)) {
+  world_.ball.pos = {0, 0, params_.ball.rest_height_m};
+}
+
+int Simulator::AddRobot(Team team, int unum, const Pose2& pose) {
+  const int i = num_robots();
+  const Rng root(physics_rng_.seed());
+  RobotTruth r;
+  r.team = team;
+  r.unum = unum;
+  r.state.pose = pose;
+  // the camera's fixed calibration offset and phase, drawn once per robot
+  Rng setup = root.Split(stream::kSetupBase + static_cast<std::uint64_t>(i));
+  r.calibration = DrawCalibrationOffset(params_.vision, setup);
+  r.vision_phase = static_cast<int>(setup.UniformInt(static_cast<std::uint64_t>(params_.vision.interval_cycles)));
+  world_.robots.push_back(r);
+  robot_rngs_.push_back(root.Split(stream::kRobotBase + static_cast<std::uint64_t>(i)));
+  vision_rngs_.push_back(root.Split(stream::kVisionBase + static_cast<std::uint64_t>(i)));
+  pending_.emplace_back();
+  active_.emplace_back();
+  inbox_.emplace_back();
+  hear_capacity_.emplace_back(params_.hear);
+  return i;
+}
+
+void Simulator::PlaceBall(Vec3 pos, Vec3 vel) {
+  world_.ball = BallState{};
+  world_.ball.pos = pos;
+  if (vel.x != 0 || vel.y != 0 || vel.z != 0) SetBallVelocity(world_.ball, vel);
+}
+
+void Simulator::PlaceRobot(int i, const Pose2& pose) {
+  RobotState& s = world_.robots[i].state;
+  s.pose = pose;
+  s.vel_body = {};
+  s.omega = 0;
+  s.kick_timer = -1;
+  s.fallen_timer = -1;
+}
+
+void Simulator::SenseVision(int i, VisionFrame* out) {
+  const RobotTruth& me = world_.robots[i];
+  const RobotState& s = me.state;
+  const CameraPose cam = ToField(ComputeCameraPose(params_.camera, s.sway, s.neck_yaw, s.neck_pitch), s.pose);
+  Rng& rng = vision_rngs_[i];
+  // the ball
+  out->ball = Observe(params_.vision, cam, world_.ball.pos, me.calibration, rng);
+  // flags and goal posts
+  for (int l = 0; l < kNumLandmarks; ++l) {
+    const auto id = static_cast<Landmark>(l);
+    if (auto p = Observe(params_.vision, cam, LandmarkPosition(params_.field, id), me.calibration, rng))
+      out->landmarks.push_back({id, *p});
+  }
+  // other robots: head and feet
+  for (int j = 0; j < num_robots(); ++j) {
+    if (j == i) continue;
+    const RobotTruth& o = world_.robots[j];
+    const Pose2& op = o.state.pose;
+    const double head_z = params_.camera.torso_height_m + params_.camera.neck_offset_z_m + params_.camera.head_offset_z_m;
+    const Vec2 lf = ToGlobal(op, {0, params_.robot.kick_foot_y_m});
+    const Vec2 rf = ToGlobal(op, {0, -params_.robot.kick_foot_y_m});
+    PlayerPercept pp;
+    pp.teammate = o.team == me.team;
+    pp.unum = o.unum;
+    if (auto h = Observe(params_.vision, cam, {op.p.x, op.p.y, o.state.fallen_timer >= 0 ? 0.1 : head_z}, me.calibration, rng))
+      pp.parts.push_back({BodyPart::kHead, *h});
+    if (auto f = Observe(params_.vision, cam, {rf.x, rf.y, 0.02}, me.calibration, rng))
+      pp.parts.push_back({BodyPart::kRightFoot, *f});
+    if (auto f = Observe(params_.vision, cam, {lf.x, lf.y, 0.02}, me.calibration, rng))
+      pp.parts.push_back({BodyPart::kLeftFoot, *f});
+    if (!pp.parts.empty()) out->players.push_back(std::move(pp));
+  }
+}
+
+void Simulator::Sense(int i, Percepts* out) {
+  const RobotTruth& me = world_.robots[i];
+  const RobotState& s = me.state;
+  out->cycle = world_.cycle;
+  out->time_s = world_.time_s;
+  out->play_mode = PlayMode::kPlayOn;
+  out->neck_yaw_rad = s.neck_yaw;
+  out->neck_pitch_rad = s.neck_pitch;
+  // the IMU's estimate: the true sway plus the estimate's error
+  out->torso = {s.sway.roll_rad + s.imu_error.roll_rad, s.sway.pitch_rad + s.imu_error.pitch_rad,
+                s.sway.yaw_rad + s.imu_error.yaw_rad};
+  out->odometry = s.odometry;
+  out->fallen = s.fallen_timer >= 0;
+  out->motion_busy = MotionBusy(s);
+  out->vision.Clear();
+  // the camera fires every interval cycles at this robot's phase; a lying robot sees nothing useful
+  out->has_vision = (world_.cycle + me.vision_phase) % params_.vision.interval_cycles == 0 && !out->fallen;
+  if (out->has_vision) SenseVision(i, &out->vision);
+  out->heard.swap(inbox_[i]);
+  inbox_[i].clear();
+}
+
+void Simulator::Act(int i, const Command& command) { pending_[i].queue.push_back(command); }
+
+void Simulator::DeliverSay(int speaker, const std::string& text) {
+  if (!ValidateSayMessage(text).ok()) return;  // the server drops invalid messages
+  const RobotTruth& sp = world_.robots[speaker];
+  for (int j = 0; j < num_robots(); ++j) {
+    const RobotTruth& l = world_.robots[j];
+    HeardMessage m;
+    m.time_s = world_.time_s;
+    m.text = text;
+    if (j == speaker) {
+      m.self = true;
+      m.teammate = true;
+      inbox_[j].push_back(std::move(m));
+      continue;
+    }
+    const Vec2 d = sp.state.pose.p - l.state.pose.p;
+    if (Norm(d) > params_.hear.range_m) continue;
+    m.teammate = sp.team == l.team;
+    if (!hear_capacity_[j].TryAccept(m.teammate)) continue;
+    m.direction_rad = Heading(d);
+    inbox_[j].push_back(std::move(m));
+  }
+}
+
+void Simulator::ResolveKick(int i) {
+  RobotTruth& r = world_.robots[i];
+  RobotState& s = r.state;
+  const RobotParams& p = params_.robot;
+  s.kick_contact_done = true;
+  BallState& ball = world_.ball;
+  const Vec2 b = ToLocal(s.pose, XY(ball.pos));
+  const double foot_y = s.kick.foot == Foot::kLeft ? p.kick_foot_y_m : -p.kick_foot_y_m;
+  const double lateral = b.y - foot_y;
+  const bool on_ground = ball.pos.z < 2.5 * params_.ball.radius_m;
+  const bool in_zone = b.x >= p.kick_zone_min_x_m && b.x <= p.kick_zone_max_x_m &&
+                       std::abs(lateral) <= p.kick_zone_half_width_m && on_ground;
+  if (in_zone) {
+    // an off-centre contact sends the ball off-line and shorter
+    const double rel = lateral / p.kick_zone_half_width_m;
+    const double depth = (b.x - p.kick_zone_min_x_m) / (p.kick_zone_max_x_m - p.kick_zone_min_x_m);
+    const double quality = (1.0 - 0.5 * rel * rel) * (1.0 - 0.4 * (depth - 0.5) * (depth - 0.5) * 4);
+    const double dir = std::clamp(s.kick.direction_rad, -p.kick_max_angle_rad, p.kick_max_angle_rad) +
+                       p.kick_offcentre_gain * lateral + p.kick_direction_sd_rad * physics_rng_.Normal();
+    const double want = std::clamp(s.kick.distance_m, 0.0, p.kick_max_distance_m);
+    const double dist = std::max(0.0, want * quality * (1.0 + p.kick_distance_sd * physics_rng_.Normal()));
+    const Vec2 v = Rotate(FromPolar(dist * params_.ball.rolling_decay_per_s / params_.ball.rolling_ratio, dir), s.pose.theta);
+    SetBallVelocity(ball, {v.x, v.y, 0});
+    world_.last_touch = i;
+    ++world_.kicks;
+  } else {
+    ++world_.kick_misses;
+  }
+  // a kick may topple the kicker
+  if (physics_rng_.Bernoulli(p.kick_fall_probability)) {
+    s.kick_timer = -1;
+    s.fallen_timer = 0;
+    ++world_.falls;
+  }
+}
+
+void Simulator::ResolveCollisions() {
+  const RobotParams& p = params_.robot;
+  BallState& ball = world_.ball;
+  // robot against robot: push apart; a hard bump may topple
+  for (int i = 0; i < num_robots(); ++i) {
+    for (int j = i + 1; j < num_robots(); ++j) {
+      RobotState& a = world_.robots[i].state;
+      RobotState& b = world_.robots[j].state;
+      const Vec2 d = b.pose.p - a.pose.p;
+      const double dist = Norm(d);
+      const double min_d = 2 * p.body_radius_m;
+      if (dist >= min_d) continue;
+      const Vec2 n = dist > 1e-9 ? d / dist : Vec2{1, 0};
+      const Vec2 push = n * (0.5 * (min_d - dist));
+      a.pose.p -= push;
+      b.pose.p += push;
+      const Vec2 va = Rotate(a.vel_body, a.pose.theta), vb = Rotate(b.vel_body, b.pose.theta);
+      if (std::abs(Dot(va - vb, n)) > p.collision_fall_speed_mps) {
+        for (RobotState* s : {&a, &b}) {
+          if (s->fallen_timer < 0 && physics_rng_.Bernoulli(p.collision_fall_probability)) {
+            s->fallen_timer = 0;
+            s->kick_timer = -1;
+            ++world_.falls;
+          }
+        }
+      }
+    }
+  }
+  // robot against ball: the ball is pushed out of the body and bounces off it
+  if (ball.pos.z > 0.5) return;
+  for (int i = 0; i < num_robots(); ++i) {
+    const RobotState& s = world_.robots[i].state;
+    const Vec2 d = XY(ball.pos) - s.pose.p;
+    const double dist = Norm(d);
+    const double min_d = p.body_radius_m + params_.ball.radius_m;
+    if (dist >= min_d) continue;
+    const Vec2 n = dist > 1e-9 ? d / dist : Vec2{1, 0};
+    ball.pos.x = s.pose.p.x + n.x * min_d;
+    ball.pos.y = s.pose.p.y + n.y * min_d;
+    const Vec2 vr = s.fallen_timer >= 0 ? Vec2{} : Rotate(s.vel_body, s.pose.theta);
+    const Vec2 vb{ball.vel.x, ball.vel.y};
+    const double vn = Dot(vb - vr, n);
+    if (vn < 0) {
+      const Vec2 nv = vb - n * ((1.0 + params_.robot.ball_restitution) * vn);
+      ball.vel.x = nv.x;
+      ball.vel.y = nv.y;
+    }
+    world_.last_touch = i;
+  }
+}
+
+void Simulator::Step() {
+  const double dt = params_.timing.cycle_s;
+  // each robot executes the command whose latency has passed
+  for (int i = 0; i < num_robots(); ++i) {
+    auto& q = pending_[i].queue;
+    while (static_cast<int>(q.size()) > params_.timing.action_delay_cycles) {
+      active_[i] = std::move(q.front());
+      q.erase(q.begin());
+    }
+    Command& c = active_[i];
+    if (c.say) DeliverSay(i, *c.say);
+    StepRobot(world_.robots[i].state, params_.robot, c, dt, robot_rngs_[i]);
+    // a one-shot request (kick, say) acts once
+    c.kick.reset();
+    c.say.reset();
+  }
+  // kicks meet the ball at the contact time of their motion
+  for (int i = 0; i < num_robots(); ++i) {
+    const RobotState& s = world_.robots[i].state;
+    if (s.kick_timer >= params_.robot.kick_contact_s && !s.kick_contact_done) ResolveKick(i);
+  }
+  StepBall(world_.ball, params_.ball, dt);
+  ResolveCollisions();
+  for (auto& h : hear_capacity_) h.Tick();
+  ++world_.cycle;
+  world_.time_s = static_cast<double>(world_.cycle) * dt;
+}
+
+}  // namespace ka::sim
