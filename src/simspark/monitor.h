@@ -1,0 +1,110 @@
+// The monitor protocol on port 3200 (reference/simspark-facts.md §8): the
+// scene graph as full frames `(header)(RSG 0 1)(scene)` and deltas
+// `(header)(RDS 0 1)(scene)`, decoded enough to give the true ball position
+// and each robot's torso pose; and the trainer commands a monitor may send.
+//
+// A full frame lists every node with its type and, for transforms, a
+// column-major 4x4 local matrix `(SLT m0 .. m15)` (translation m12..m14). A
+// delta lists the same nodes in the same order as bare `(nd ...)`, with an
+// SLT only where the matrix changed; MonitorScene applies it node by node.
+// Robots are found by their body mesh (models/naobody*.obj) and its
+// materials (matLeft / matRight, matNum<N>), the ball by models/soccerball.obj.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/status.h"
+#include "geometry/geometry.h"
+#include "simspark/perceptors.h"
+#include "simspark/sexp.h"
+
+namespace ka::simspark {
+
+using Matrix4 = std::array<double, 16>;  // column-major, as SLT
+Matrix4 IdentityMatrix();
+Matrix4 Multiply(const Matrix4& a, const Matrix4& b);
+inline Vec3 Translation(const Matrix4& m) { return {m[12], m[13], m[14]}; }
+
+struct RobotTruth {
+  Side side = Side::kNone;
+  int unum = 0;          // 0 if the body carries no matNum material
+  Vec3 torso_m;          // torso centre, field frame
+  Pose2 pose;            // ground projection; theta = heading of the Nao's forward axis (its local +Y)
+};
+
+struct MonitorHeader {
+  std::optional<double> time_s;        // (time T): the game clock
+  std::optional<int> play_mode;        // (play_mode IDX)
+  std::optional<std::string> team_left, team_right;
+  std::optional<int> score_left, score_right, half;
+};
+
+class MonitorScene {
+ public:
+  // Applies one monitor message. A delta before any full frame, or one that
+  // does not fit the full frame's node structure, is an error and leaves
+  // the scene as it was.
+  Status Apply(std::string_view message);
+
+  bool has_scene() const { return !nodes_.empty(); }
+  int full_frames() const { return full_frames_; }
+  int delta_frames() const { return delta_frames_; }
+
+  // The latest header values (each one as last sent).
+  double time_s() const { return time_s_; }
+  int play_mode() const { return play_mode_; }
+  const std::string& team_left() const { return team_left_; }
+  const std::string& team_right() const { return team_right_; }
+
+  // The ball centre in the field frame.
+  std::optional<Vec3> Ball() const;
+  // Every robot of the scene, in scene order.
+  std::vector<RobotTruth> Robots() const;
+  std::optional<RobotTruth> Robot(Side side, int unum) const;
+
+  std::size_t node_count() const { return nodes_.size(); }
+
+ private:
+  struct Node {
+    std::int32_t parent = -1;
+    std::int32_t first_child = -1;
+    std::int32_t next = -1;
+    bool has_matrix = false;
+    Matrix4 m{};
+  };
+  struct RobotRef {
+    std::int32_t torso = -1;  // the transform node that carries the torso pose
+    Side side = Side::kNone;
+    int unum = 0;
+  };
+
+  Status ApplyFull(SexpView scene);
+  Status ApplyDelta(SexpView scene);
+  void ApplyHeader(SexpView header);
+  Matrix4 WorldMatrix(std::int32_t node) const;
+
+  SexpDoc doc_;
+  std::vector<Node> nodes_;
+  std::int32_t ball_ = -1;
+  std::vector<RobotRef> robots_;
+  double time_s_ = 0;
+  int play_mode_ = 0;
+  std::string team_left_, team_right_;
+  int full_frames_ = 0, delta_frames_ = 0;
+};
+
+// Trainer commands (monitor -> server; trainercommandparser.cpp).
+std::string TrainerKickOff(Side side);                   // (kickOff Left)
+Result<std::string> TrainerPlayMode(ServerPlayMode mode);  // (playMode PlayOn)
+std::string TrainerDropBall();                           // (dropBall)
+std::string TrainerBall(Vec3 pos_m, Vec3 vel_mps);       // (ball (pos x y z) (vel vx vy vz))
+// (agent (team Left)(unum N)(move x y z dir)): field frame, degrees.
+Result<std::string> TrainerAgent(Side side, int unum, Vec3 pos_m, double dir_deg);
+std::string TrainerRequestFullState();                   // (reqfullstate)
+
+}  // namespace ka::simspark

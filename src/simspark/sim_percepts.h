@@ -1,0 +1,50 @@
+// From a decoded SimSpark message to the percept types the embedded
+// simulator produces (sim/io/percept.h), so an agent runs unchanged on the
+// real server; and the ball's head-frame polar turned into the torso
+// (walking) frame with the neck joint angles (sim/io/camera.h).
+//
+// Frames: SimSpark's torso frame has +y forward and +x to the right (the
+// Nao model's local forward axis is +Y, reference/simspark-facts.md §1.3);
+// ours has x forward, y left. Vision needs no change: the horizontal angle
+// is already measured from the camera's forward axis, positive to the left.
+#pragma once
+
+#include <string_view>
+
+#include "core/params.h"
+#include "core/status.h"
+#include "sim/io/camera.h"
+#include "sim/io/percept.h"
+#include "simspark/perceptors.h"
+
+namespace ka::simspark {
+
+struct PerceptOptions {
+  // Torso roll and pitch from the accelerometer; off: an upright torso
+  // (TorsoOrientation{}), right for a standing robot.
+  bool tilt_from_accelerometer = false;  // ours: off, the standing robot of the measured setup (simspark-measured.md)
+  double accel_tolerance_mps2 = 1.0;     // m/s^2, use ACC only when |a| is this close to g (not accelerating); ours
+  Status Validate() const;
+};
+void Describe(PerceptOptions& p, ParamRegistry& r);  // keys "simspark.<field>"
+
+// SimSpark torso frame (x right, y forward) to ours (x forward, y left).
+inline Vec3 FromServerTorsoFrame(Vec3 v) { return {v.y, -v.x, v.z}; }
+
+// Roll and pitch of the torso from a resting accelerometer reading (in our
+// torso frame): the reading is the up direction (reference/simspark-facts.md
+// §1.4: it reads +9.81 on z at rest). Yaw is 0.
+sim::TorsoOrientation TiltFromAccelerometer(Vec3 acc_torso);
+
+// Fills `p` from the message: time (simulation time), play mode, neck
+// angles, torso orientation, the vision frame (teammates are the players of
+// `own_team`) and heard messages. `p->cycle` and the odometry (zero: the
+// server sends none) are left to the caller.
+void ToPercepts(const AgentMessage& m, std::string_view own_team, const PerceptOptions& opt, sim::Percepts* p);
+
+// The ball's polar in the head frame placed in the walking frame below the
+// torso, with the neck angles and torso orientation of the same message.
+Vec3 HeadPolarToTorso(const sim::Polar& polar, double neck_yaw_rad, double neck_pitch_rad,
+                      const sim::TorsoOrientation& torso, const sim::CameraGeometry& geometry = {});
+
+}  // namespace ka::simspark
