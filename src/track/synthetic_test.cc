@@ -16,7 +16,9 @@ TEST(Synthetic, NoiselessMeasurementsAreTheTruthEveryThirdCycle) {
   ASSERT_EQ(s.size(), 30u);
   for (std::size_t i = 0; i < s.size(); ++i) {
     EXPECT_EQ(s[i].seen, i % 3 == 0);
-    if (s[i].seen) EXPECT_EQ(s[i].z.pos_m, s[i].truth_pos_m);
+    if (s[i].seen) {
+      EXPECT_EQ(s[i].z.pos_m, s[i].truth_pos_m);
+    }
   }
 }
 
