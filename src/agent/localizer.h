@@ -20,7 +20,7 @@ struct LocalizerParams {
   double odo_sd_theta_rad = 0.006;  // rad, sd per cycle of the heading while walking: a 0.03 rad/s drift, same reasoning
   double meas_sd_range_rel = 0.01;  // 1, sd of a landmark's range relative to its distance, ours (distance noise 0.1 % plus ground projection)
   double meas_sd_bearing_standing_rad = 0.006;  // rad, sd of a landmark's bearing standing (vision 0.15 deg, IMU 0.2 deg), ours
-  double meas_sd_bearing_walking_rad = 0.025;   // rad, walking (torso sway the IMU misses, ~1.1 deg, plus its correlation), ours
+  double meas_sd_bearing_walking_rad = 0.04;    // rad, walking: the IMU error follows the gait (~1.5 deg amplitude), correlated from frame to frame, so its sd is inflated to ~2.3 deg, ours
   double meas_sd_abs_m = 0.01;      // m, floor of the landmark position sd (calibration offset, rounding), ours
   double gate_sigma = 4.0;          // 1, landmark observations beyond this many sd are ignored, ours
   double max_landmark_distance_m = 12.0;  // m, farther landmarks are ignored (angle errors grow with distance), ours

@@ -14,6 +14,10 @@ void Describe(SkillParams& p, ParamRegistry& r) {
   r.Add("head_search_yaw_rad", &p.head_search_yaw_rad, "rad", "neck sweep amplitude", "ours; neck limit 2.09 rad (simspark-facts.md 5)", {0, 2.1});
   r.Add("head_lost_after_s", &p.head_lost_after_s, "s", "unseen this long, the ball counts as lost", "ours", {0, 100});
   r.Add("head_pitch_rad", &p.head_pitch_rad, "rad", "neck pitch while searching", "ours", {-0.79, 0.79});
+  r.Add("glance_interval_s", &p.glance_interval_s, "s", "how often the head glances at a landmark", "ours: 2011 agents scanned for flags", {0.1, 1e4});
+  r.Add("glance_dwell_s", &p.glance_dwell_s, "s", "time the camera rests on the landmark", "ours: at least one 60 ms frame", {0, 10});
+  r.Add("glance_timeout_s", &p.glance_timeout_s, "s", "a glance is abandoned after this long", "ours", {0.05, 10});
+  r.Add("glance_min_offset_rad", &p.glance_min_offset_rad, "rad", "landmarks this close to the ball's direction are seen anyway", "ours: cone +-60 deg", {0, 3.2});
   r.Add("walk_gain", &p.walk_gain, "1/s", "walk speed per metre near the target", "ours", {0, 100});
   r.Add("turn_gain", &p.turn_gain, "1/s", "turn rate per rad of heading error", "ours", {0, 100});
   r.Add("face_target_beyond_m", &p.face_target_beyond_m, "m", "farther, the robot faces where it walks", "ours", {0, 100});
@@ -58,6 +62,54 @@ void TrackBallWithHead(const WorldModel& wm, const SkillParams& p, const sim::Pe
   if (wm.ball_known() && wm.ball_local().y < 0) phase = std::fmod(phase + 0.5, 1.0);
   const double tri = phase < 0.5 ? -1 + 4 * phase : 3 - 4 * phase;
   PointHead(per, p, tri * p.head_search_yaw_rad, p.head_pitch_rad, cmd);
+}
+
+std::optional<Vec2> HeadController::ChooseLandmark(const WorldModel& wm) const {
+  // the landmark the neck can reach that is off the ball's line of sight but nearest to it
+  const double ball_dir = wm.ball_known() ? Heading(wm.ball_local()) : 0.0;
+  std::optional<Vec2> best;
+  double best_cost = 1e9;
+  for (const Vec3& l : wm.field().landmarks) {
+    const Vec2 local = ToLocal(wm.self(), {l.x, l.y});
+    const double dir = Heading(local);
+    const double off = std::abs(NormalizeAngle(dir - ball_dir));
+    if (std::abs(dir) > p_.head_search_yaw_rad || off < p_.glance_min_offset_rad) continue;
+    if (Norm(local) > 12.0) continue;
+    if (off < best_cost) best_cost = off, best = Vec2{l.x, l.y};
+  }
+  return best;
+}
+
+void HeadController::GlanceAt(double now_s, Vec2 target) {
+  if (glancing()) return;
+  glance_start_s_ = now_s;
+  on_target_s_ = -1;
+  target_ = target;
+}
+
+void HeadController::Control(const WorldModel& wm, const sim::Percepts& per, bool allow_glance, sim::Command* cmd) {
+  const double now = wm.time_s();
+  // start a glance when it is time, the behaviour allows it and the ball is under control
+  if (!glancing() && allow_glance && now - last_glance_s_ > p_.glance_interval_s && wm.ball_known() &&
+      wm.time_since_ball_seen() < 0.2) {
+    if (auto l = ChooseLandmark(wm)) GlanceAt(now, *l);
+    else last_glance_s_ = now;
+  }
+  if (glancing()) {
+    // look at the target; end after it rested there for the dwell time, or on timeout
+    const Vec2 local = ToLocal(wm.self(), target_);
+    const bool on = std::abs(NormalizeAngle(Heading(local) - per.neck_yaw_rad)) < 0.15;
+    if (on && on_target_s_ < 0) on_target_s_ = now;
+    const bool done = (on_target_s_ >= 0 && now - on_target_s_ >= p_.glance_dwell_s) ||
+                      now - glance_start_s_ > p_.glance_timeout_s;
+    if (!done) {
+      LookAt(wm, p_, per, target_, cmd);
+      return;
+    }
+    glance_start_s_ = -1;
+    last_glance_s_ = now;
+  }
+  TrackBallWithHead(wm, p_, per, cmd);
 }
 
 sim::WalkCommand WalkTo(const WorldModel& wm, const SkillParams& p, Vec2 target, std::optional<double> heading) {

@@ -18,6 +18,10 @@ struct SkillParams {
   double head_search_yaw_rad = 1.9;   // rad, sweep amplitude (neck limit 2.09, simspark-facts.md 5), ours
   double head_lost_after_s = 0.6;     // s, the ball counts as lost when unseen this long, ours
   double head_pitch_rad = -0.45;      // rad, neck pitch while searching, ours
+  double glance_interval_s = 2.0;     // s, how often the head leaves the ball to look at a landmark, ours: 2011 agents scanned for flags to localize
+  double glance_dwell_s = 0.1;        // s, time the camera rests on the landmark (at least one 60 ms frame), ours
+  double glance_timeout_s = 0.8;      // s, a glance is abandoned after this long, ours
+  double glance_min_offset_rad = 0.9; // rad, landmarks this close to the ball's direction are seen anyway (cone +-60 deg), ours
   // walking
   double walk_gain = 1.5;             // 1/s, walk speed per metre of remaining distance near the target, ours
   double turn_gain = 2.5;             // 1/s, turn rate per rad of heading error, ours
@@ -39,6 +43,28 @@ void Describe(SkillParams& p, ParamRegistry& r);
 void TrackBallWithHead(const WorldModel& wm, const SkillParams& p, const sim::Percepts& percepts, sim::Command* cmd);
 // Neck speeds that point the camera at a field point.
 void LookAt(const WorldModel& wm, const SkillParams& p, const sim::Percepts& percepts, Vec2 target, sim::Command* cmd);
+
+// The head: the ball in view, with a glance at a landmark now and then
+// (with a 120 degree cone, what the agent does not look at it does not see;
+// localization needs landmarks).
+class HeadController {
+ public:
+  explicit HeadController(const SkillParams& p) : p_(p) {}
+  // Sets the neck speeds. `allow_glance` says whether the behaviour can
+  // spare the ball now; `field` gives the landmarks to glance at.
+  void Control(const WorldModel& wm, const sim::Percepts& per, bool allow_glance, sim::Command* cmd);
+  // Glances at `target` (field frame) now, if not already glancing.
+  void GlanceAt(double now_s, Vec2 target);
+  bool glancing() const { return glance_start_s_ >= 0; }
+
+ private:
+  std::optional<Vec2> ChooseLandmark(const WorldModel& wm) const;
+  SkillParams p_;
+  double last_glance_s_ = 0;
+  double glance_start_s_ = -1;
+  double on_target_s_ = -1;
+  Vec2 target_;
+};
 
 // Walk command towards `target` (field frame); when `heading` is given, the
 // robot arrives facing it.

@@ -7,7 +7,9 @@ namespace ka::agent {
 
 sim::Command SoccerAgent::Decide(const WorldModel& wm, const sim::Percepts& per) {
   sim::Command cmd;
-  TrackBallWithHead(wm, p_, per, &cmd);
+  // glance at landmarks only while the ball is not about to be kicked
+  const bool near_ball = wm.ball_known() && Norm(wm.ball_local()) < 0.6;
+  head_.Control(wm, per, !near_ball && state_ != State::kKick, &cmd);
   if (per.fallen) return cmd;
 
   // a kick motion runs until it ends; then approach again

@@ -13,7 +13,7 @@ namespace ka::agent {
 class SoccerAgent {
  public:
   SoccerAgent(const SkillParams& skills, Vec2 goal_centre, double kick_distance_m)
-      : p_(skills), goal_(goal_centre), kick_distance_m_(kick_distance_m) {}
+      : p_(skills), head_(skills), goal_(goal_centre), kick_distance_m_(kick_distance_m) {}
 
   // One cycle: the world model has been updated with `percepts`.
   sim::Command Decide(const WorldModel& wm, const sim::Percepts& percepts);
@@ -23,6 +23,7 @@ class SoccerAgent {
 
  private:
   SkillParams p_;
+  HeadController head_;
   Vec2 goal_;
   double kick_distance_m_;
   State state_ = State::kSearch;

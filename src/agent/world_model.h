@@ -92,6 +92,7 @@ class WorldModel {
   const sim::Odometry& odometry() const { return odometry_; }
   // the camera pose the agent believes it has (walking frame)
   const sim::CameraPose& camera() const { return camera_; }
+  const FieldKnowledge& field() const { return config_.field; }
   // players as last seen
   const std::vector<PlayerBelief>& players() const { return players_; }
   // The ball message to broadcast this cycle, if any.

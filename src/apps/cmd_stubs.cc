@@ -4,4 +4,7 @@
 
 namespace ka::apps {
 void RegisterSimspark(CLI::App&, Context&) {}
+void RegisterBaselines(CLI::App&, Context&) {}
+void RegisterLearn(CLI::App&, Context&) {}
+void RegisterReproduce(CLI::App&, Context&) {}
 }  // namespace ka::apps

@@ -40,5 +40,8 @@ inline int BadInput(const Status& s) { return BadInput(s.message()); }
 void RegisterParams(CLI::App& app, Context& ctx);
 void RegisterTrack(CLI::App& app, Context& ctx);
 void RegisterSimspark(CLI::App& app, Context& ctx);
+void RegisterBaselines(CLI::App& app, Context& ctx);
+void RegisterLearn(CLI::App& app, Context& ctx);
+void RegisterReproduce(CLI::App& app, Context& ctx);
 
 }  // namespace ka::apps

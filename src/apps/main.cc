@@ -34,6 +34,9 @@ int main(int argc, char** argv) {
   ka::apps::RegisterParams(app, ctx);
   ka::apps::RegisterTrack(app, ctx);
   ka::apps::RegisterSimspark(app, ctx);
+  ka::apps::RegisterBaselines(app, ctx);
+  ka::apps::RegisterLearn(app, ctx);
+  ka::apps::RegisterReproduce(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -31,9 +31,10 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("sway_roll_rad", &p.sway_roll_rad, "rad", "torso roll amplitude at full walk speed", "ours (~2 deg)", {0, 0.5});
   r.Add("sway_pitch_rad", &p.sway_pitch_rad, "rad", "torso pitch amplitude at full walk speed", "ours (~1.1 deg)", {0, 0.5});
   r.Add("sway_yaw_rad", &p.sway_yaw_rad, "rad", "torso yaw amplitude at full walk speed", "ours (~2 deg)", {0, 0.5});
-  r.Add("imu_error_standing_rad", &p.imu_error_standing_rad, "rad", "sd of the torso-orientation estimate error, standing", "ours (~0.2 deg)", {0, 0.5});
-  r.Add("imu_error_walking_rad", &p.imu_error_walking_rad, "rad", "sd of the torso-orientation estimate error at full walk speed", "ours (~1.1 deg)", {0, 0.5});
-  r.Add("imu_error_tau_s", &p.imu_error_tau_s, "s", "correlation time of the IMU error", "ours", {0.01, 100});
+  r.Add("imu_error_standing_rad", &p.imu_error_standing_rad, "rad", "sd of the slow torso-orientation estimate error", "ours (~0.2 deg)", {0, 0.5});
+  r.Add("imu_error_tau_s", &p.imu_error_tau_s, "s", "correlation time of the slow IMU error", "ours", {0.01, 100});
+  r.Add("imu_error_walking_rad", &p.imu_error_walking_rad, "rad", "amplitude at full walk speed of the IMU error that follows the gait", "ours (~1.5 deg): step accelerations corrupt the gravity reference", {0, 0.5});
+  r.Add("imu_error_noise_rad", &p.imu_error_noise_rad, "rad", "sd at full walk speed of a fast IMU error", "ours (~0.2 deg)", {0, 0.5});
   r.Add("odometry_noise_sd", &p.odometry_noise_sd, "1", "relative sd of the reported odometry increment", "ours", unit);
   r.Add("neck_yaw_max_rad", &p.neck_yaw_max_rad, "rad", "neck yaw limit (hj1 +-120 deg)", "SimSpark naoneckhead.rsg (simspark-facts.md 5)", {0, 3.2});
   r.Add("neck_pitch_min_rad", &p.neck_pitch_min_rad, "rad", "neck pitch lower limit (hj2 -45 deg)", "SimSpark (simspark-facts.md 5)", {-1.6, 1.6});
@@ -115,10 +116,14 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double d
   s.sway.roll_rad = p.sway_roll_rad * effort * std::sin(s.gait_phase);
   s.sway.pitch_rad = p.sway_pitch_rad * effort * std::sin(2 * s.gait_phase);
   s.sway.yaw_rad = p.sway_yaw_rad * effort * std::sin(s.gait_phase + 0.5);
-  const double imu_sd = p.imu_error_standing_rad + (p.imu_error_walking_rad - p.imu_error_standing_rad) * effort;
-  s.imu_error.roll_rad = OuStep(s.imu_error.roll_rad, imu_sd, p.imu_error_tau_s, dt_s, rng);
-  s.imu_error.pitch_rad = OuStep(s.imu_error.pitch_rad, imu_sd, p.imu_error_tau_s, dt_s, rng);
-  s.imu_error.yaw_rad = OuStep(s.imu_error.yaw_rad, imu_sd, p.imu_error_tau_s, dt_s, rng);
+  // the IMU estimate's error: slow drift, a part that follows the gait, and fast noise
+  s.imu_drift.roll_rad = OuStep(s.imu_drift.roll_rad, p.imu_error_standing_rad, p.imu_error_tau_s, dt_s, rng);
+  s.imu_drift.pitch_rad = OuStep(s.imu_drift.pitch_rad, p.imu_error_standing_rad, p.imu_error_tau_s, dt_s, rng);
+  s.imu_drift.yaw_rad = OuStep(s.imu_drift.yaw_rad, p.imu_error_standing_rad, p.imu_error_tau_s, dt_s, rng);
+  const double gait = p.imu_error_walking_rad * effort, fast = p.imu_error_noise_rad * effort;
+  s.imu_error.roll_rad = s.imu_drift.roll_rad + gait * std::sin(s.gait_phase + 1.0) + fast * rng.Normal();
+  s.imu_error.pitch_rad = s.imu_drift.pitch_rad + gait * 0.5 * std::sin(2 * s.gait_phase + 2.0) + fast * rng.Normal();
+  s.imu_error.yaw_rad = s.imu_drift.yaw_rad + gait * std::sin(s.gait_phase + 2.5) + fast * rng.Normal();
 
   // motion timers
   if (s.kick_timer >= 0) {

@@ -36,9 +36,10 @@ struct RobotParams {
   double sway_pitch_rad = 0.020;      // rad, ~1.1 deg pitch oscillation amplitude at full speed, ours
   double sway_yaw_rad = 0.035;        // rad, ~2 deg yaw oscillation at full speed, ours
   // IMU estimate of the torso orientation (gyro integration + accelerometer)
-  double imu_error_standing_rad = 0.0035;  // rad, ~0.2 deg sd standing, ours
-  double imu_error_walking_rad = 0.020;    // rad, ~1.1 deg sd while walking at full speed, ours
-  double imu_error_tau_s = 0.3;            // s, correlation time of the IMU error, ours
+  double imu_error_standing_rad = 0.0035;  // rad, ~0.2 deg sd of the slow (drift) error, ours
+  double imu_error_tau_s = 2.0;            // s, correlation time of the slow error (gyro drift corrected by gravity), ours
+  double imu_error_walking_rad = 0.026;    // rad, ~1.5 deg amplitude at full walk speed of the error that follows the gait: the accelerometer's gravity reference is corrupted by the step accelerations, ours
+  double imu_error_noise_rad = 0.004;      // rad, ~0.2 deg sd of a fast (0.1 s) error while walking at full speed, ours
   // odometry: the walk engine's belief
   double odometry_noise_sd = 0.02;    // 1, relative sd of the reported increment, ours
   // neck (SimSpark joint limits, simspark-facts.md 5)
@@ -78,6 +79,7 @@ struct RobotState {
   double gait_phase = 0;
   TorsoOrientation sway;           // true torso orientation relative to the walking frame
   TorsoOrientation imu_error;      // the IMU estimate's error
+  TorsoOrientation imu_drift;      // its slow part
   Vec2 drift;                      // slowly varying body-frame velocity error
   double turn_drift = 0;
   // motions
