@@ -23,7 +23,7 @@ struct BallParams {
   double mass_kg = 0.026;                    // kg, ball mass (SimSpark ball.rsg, BallMass)
   double gravity_mps2 = 9.81;                // m/s^2, gravity (SimSpark spark.rb, sparkResetScene)
   double air_drag_nspm = 0.01;               // N s/m, linear drag force per speed in flight (SimSpark ball.rsg DragController)
-  double restitution = 0.666;                // 1, effective vertical restitution; fit to the measured bounce apexes of a 1 m drop (simspark-measured.md, testdata/ball/ball_drop_1m*.tsv); the server configures 0.8, its soft contact absorbs the rest
+  double restitution = 0.667;                // 1, effective vertical restitution; fit to the measured bounce apexes of a 1 m drop (simspark-measured.md, testdata/ball/ball_drop_1m*.tsv); the server configures 0.8, its soft contact absorbs the rest
   double min_bounce_speed_mps = 0.8;         // m/s, impacts slower than this do not bounce (SimSpark ball contact handler, simspark-facts.md §4.1)
   double rolling_ratio = 0.719;              // 1, speed kept when a spinless ball starts rolling (measured 0.719, simspark-measured.md; 5/7 for a solid sphere)
   double rolling_decay_per_s = 1.0616;       // 1/s, exponential decay of the rolling speed, v' = -k v (simspark-measured.md)
@@ -51,8 +51,10 @@ bool BallOnGround(const BallState& b, const BallParams& p);
 // speed is reflected times the restitution, slower impacts put the ball on
 // the ground; the first contact of a sliding ball keeps rolling_ratio of
 // the horizontal speed; on the ground the speed decays as exp(-k t) and the
-// ball stops below stop_speed_mps. Any dt_s > 0 works; results do not depend
-// on how a span of time is cut into steps except through impacts and stops.
+// ball stops below stop_speed_mps. Any dt_s >= 0 works: flight and rolling
+// are integrated exactly and impacts are found within the step, so cutting
+// a span of time into other steps changes the result only through the stop
+// test (made at the end of each step) and rounding.
 void StepBall(BallState& b, const BallParams& p, double dt_s);
 
 // Starts the ball moving as a kick or the trainer does (sets `sliding`).

@@ -255,6 +255,47 @@ TEST(Ball, BounceApexesOfAOneMetreDropMatchTheRealServer) {
   EXPECT_NEAR(landed_s, 1.8, 0.15);
 }
 
+// apexes of a simulated 1 m drop, sampled every cycle
+std::vector<double> DropApexes(const BallParams& p) {
+  BallState b;
+  b.pos = {0, 0, 1.0};
+  std::vector<double> z{b.pos.z};
+  for (int i = 0; i < 200; ++i) {
+    StepBall(b, p, kDt);
+    z.push_back(b.pos.z);
+  }
+  return Apexes(z);
+}
+
+TEST(Ball, DefaultRestitutionIsTheLeastSquaresFitToTheRecordedDrops) {
+  // the fit: the restitution whose simulated apex heights above the rest
+  // height best match both recordings in the log (least squares)
+  const Track a = ReadTrack("ball_drop_1m.tsv");
+  const Track bb = ReadTrack("ball_drop_1m_b.tsv");
+  std::vector<double> rec = Apexes({a.z.begin() + static_cast<long>(StartIndex(a)) + 1, a.z.end()});
+  const std::vector<double> rec_b = Apexes({bb.z.begin() + static_cast<long>(StartIndex(bb)) + 1, bb.z.end()});
+  rec.insert(rec.end(), rec_b.begin(), rec_b.end());
+  ASSERT_EQ(rec.size(), 8u);
+  BallParams p;
+  double best_e = 0, best_err = 1e300;
+  for (double e = 0.50; e <= 0.80; e += 0.001) {
+    p.restitution = e;
+    const std::vector<double> sim = DropApexes(p);
+    if (sim.size() < 4) continue;
+    double err = 0;
+    for (std::size_t i = 0; i < rec.size(); ++i) {
+      const double r = std::log(rec[i] - p.rest_height_m) - std::log(sim[i % 4] - p.rest_height_m);
+      err += r * r;
+    }
+    if (err < best_err) best_err = err, best_e = e;
+  }
+  std::printf("[ball] restitution fit to the recorded drops: %.3f (default %.3f)\n", best_e, BallParams{}.restitution);
+  EXPECT_NEAR(BallParams{}.restitution, best_e, 0.002);
+  // the server's configured 0.8 would bounce far too high
+  p.restitution = 0.8;
+  EXPECT_GT(DropApexes(p)[0], 1.3 * 0.387);
+}
+
 TEST(Ball, SlowImpactDoesNotBounce) {
   const BallParams p;
   BallState b;

@@ -1,17 +1,76 @@
 #include "sim/vision.h"
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace ka::sim {
 namespace {
 
-// rounds to a multiple of q; for q = 1/n (n whole, as 0.01) the result is
-// the double nearest to k/n, i.e. what parsing the server's text gives
-double RoundTo(double x, double q, double inv_q, bool inv_whole) {
-  if (q <= 0) return x;
-  const double k = std::nearbyint(x * inv_q);
-  return inv_whole ? k / inv_q : k * q;
+// the nearest whole number (ties away from zero) by truncation, which
+// compiles to one instruction where std::nearbyint is a library call
+double RoundWhole(double x) {
+  if (!(std::abs(x) < 1e15)) return std::nearbyint(x);
+  return static_cast<double>(static_cast<std::int64_t>(x + (x >= 0 ? 0.5 : -0.5)));
+}
+
+// true when the direction (a, b) lies within `half_deg` of the a axis, i.e.
+// |atan2(b, a)| <= half_deg, tested without the arctangent given
+// tan_half = tan(half_deg) (for half_deg < 90) or tan(180 - half_deg)
+bool WithinHalfCone(double a, double b, double half_deg, double tan_half) {
+  if (half_deg >= 180) return true;
+  if (half_deg >= 90) return a >= 0 || std::abs(b) >= tan_half * -a;
+  return a > 0 && std::abs(b) <= tan_half * a;
+}
+
+// what Observe derives from the parameters, cached per thread because the
+// parameters rarely change: the tangents WithinHalfCone needs for the two
+// half cones, and the rounding step as a divisor (for q = 1/n, n whole,
+// k / n is the double nearest to the decimal, i.e. what parsing the
+// server's text gives)
+struct Derived {
+  double h_half = -1, v_half = -1, rounding = -1;
+  double tan_h = 0, tan_v = 0;
+  double inv_q = 0;        // 1 / rounding, made whole when it nearly is
+  bool divide = false;     // round as k / inv_q (else k * rounding)
+};
+const Derived& Derive(const VisionParams& p) {
+  thread_local Derived c;
+  const double h = 0.5 * p.cone_horizontal_deg, v = 0.5 * p.cone_vertical_deg;
+  if (h != c.h_half || v != c.v_half || p.rounding != c.rounding) {
+    auto tan_of = [](double half) { return std::tan((half < 90 ? half : 180 - half) * kDegToRad); };
+    c.h_half = h, c.v_half = v, c.rounding = p.rounding;
+    c.tan_h = tan_of(h), c.tan_v = tan_of(v);
+    c.inv_q = p.rounding > 0 ? 1.0 / p.rounding : 0.0;
+    c.divide = p.rounding > 0 && std::abs(c.inv_q - std::nearbyint(c.inv_q)) < 1e-9 * c.inv_q;
+    if (c.divide) c.inv_q = std::nearbyint(c.inv_q);
+  }
+  return c;
+}
+
+// x rounded to a multiple of the rounding step
+double RoundTo(double x, const Derived& c) {
+  if (c.rounding <= 0) return x;
+  const double k = RoundWhole(x * c.inv_q);
+  return c.divide ? k / c.inv_q : k * c.rounding;
+}
+
+// two independent standard normals by Marsaglia's polar method: no
+// trigonometry, one 64-bit draw per attempt (two 32-bit coordinates, ample
+// resolution for sensor noise), deterministic given the stream (the
+// rejection loop consumes a varying but reproducible number of draws)
+void NormalPair(Rng& rng, double* n1, double* n2) {
+  constexpr double kScale = 2.0 / 4294967296.0;  // 2 / 2^32
+  double u, v, s;
+  do {
+    const std::uint64_t bits = rng.NextU64();
+    u = static_cast<double>(bits >> 32) * kScale - 1.0;
+    v = static_cast<double>(bits & 0xffffffffu) * kScale - 1.0;
+    s = u * u + v * v;
+  } while (s >= 1.0 || s == 0.0);
+  const double f = std::sqrt(-2.0 * std::log(s) / s);
+  *n1 = u * f;
+  *n2 = v * f;
 }
 
 Status CheckNonNegative(double v, const char* key) {
@@ -77,25 +136,27 @@ std::optional<Polar> Observe(const VisionParams& p, const CameraPose& camera_in_
   const double x = Dot(d, camera_in_field.fwd);
   const double y = Dot(d, camera_in_field.left);
   const double z = Dot(d, camera_in_field.up);
-  double h_deg = std::atan2(y, x) * kRadToDeg;
-  double v_deg = std::atan2(z, std::sqrt(x * x + y * y)) * kRadToDeg;
   // the view cone, before noise (noisy angles may exceed it slightly)
-  if (std::abs(h_deg) > 0.5 * p.cone_horizontal_deg || std::abs(v_deg) > 0.5 * p.cone_vertical_deg)
+  const double rho = std::sqrt(x * x + y * y);
+  const Derived& c = Derive(p);
+  if (!WithinHalfCone(x, y, c.h_half, c.tan_h) || !WithinHalfCone(rho, z, c.v_half, c.tan_v))
     return std::nullopt;
+  double h_deg = std::atan2(y, x) * kRadToDeg;
+  double v_deg = std::atan2(z, rho) * kRadToDeg;
   // Gaussian noise: distance in percent of itself, then the two angles
   if (p.noise) {
-    dist += rng.Normal(0.0, p.sigma_distance_pct) * dist / 100.0;
-    h_deg += rng.Normal(0.0, p.sigma_horizontal_deg);
-    v_deg += rng.Normal(0.0, p.sigma_vertical_deg);
+    double n_dist, n_h, n_v, unused;
+    NormalPair(rng, &n_dist, &n_h);
+    NormalPair(rng, &n_v, &unused);
+    dist += n_dist * p.sigma_distance_pct * dist / 100.0;
+    h_deg += n_h * p.sigma_horizontal_deg;
+    v_deg += n_v * p.sigma_vertical_deg;
   }
   // rounding as the server prints, in metres and degrees
-  const double inv_q = p.rounding > 0 ? 1.0 / p.rounding : 0.0;
-  const bool inv_whole = p.rounding > 0 && std::abs(inv_q - std::nearbyint(inv_q)) < 1e-9 * inv_q;
-  const double inv = inv_whole ? std::nearbyint(inv_q) : inv_q;
   Polar out;
-  out.distance_m = RoundTo(dist, p.rounding, inv, inv_whole);
-  out.horizontal_rad = RoundTo(h_deg, p.rounding, inv, inv_whole) * kDegToRad;
-  out.vertical_rad = RoundTo(v_deg, p.rounding, inv, inv_whole) * kDegToRad;
+  out.distance_m = RoundTo(dist, c);
+  out.horizontal_rad = RoundTo(h_deg, c) * kDegToRad;
+  out.vertical_rad = RoundTo(v_deg, c) * kDegToRad;
   return out;
 }
 

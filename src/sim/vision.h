@@ -13,7 +13,7 @@
 //     is seen; no range limit, no occlusion;
 //  4. Gaussian noise: distance += N(0, sigma_distance_pct) * d / 100,
 //     horizontal += N(0, sigma_horizontal_deg), vertical += N(0,
-//     sigma_vertical_deg), drawn in this order only for points in the cone;
+//     sigma_vertical_deg), drawn only for points in the cone;
 //  5. rounding to `rounding` in metres and degrees (the server prints two
 //     decimals), then conversion to radians.
 #pragma once
@@ -54,8 +54,8 @@ Vec3 DrawCalibrationOffset(const VisionParams& p, Rng& rng);
 
 // What the camera reports of a point: nullopt outside the cone or too close;
 // else polar in the camera frame, noisy and rounded as described above,
-// radians in the result. Draws three normals from `rng` when the point is
-// seen and noise is on, none otherwise. No allocation.
+// radians in the result. Draws from `rng` only when the point is seen and
+// noise is on (three normals, Marsaglia's polar method). No allocation.
 std::optional<Polar> Observe(const VisionParams& p, const CameraPose& camera_in_field, Vec3 point_in_field,
                              Vec3 calibration_offset, Rng& rng);
 

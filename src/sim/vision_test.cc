@@ -106,6 +106,8 @@ TEST(Vision, AngleErrorsAreGaussian) {
     const double ev = std::abs(o->vertical_rad * kRadToDeg + 10) / p.sigma_vertical_deg;
     h1 += eh <= 1, h2 += eh <= 2, v1 += ev <= 1, v2 += ev <= 2;
   }
+  std::printf("[vision] within 1 sd: horizontal %.4f vertical %.4f; within 2 sd: %.4f %.4f (Gaussian 0.6827, 0.9545)\n",
+              h1 / double(n), v1 / double(n), h2 / double(n), v2 / double(n));
   EXPECT_NEAR(h1 / double(n), 0.6827, 0.01);
   EXPECT_NEAR(h2 / double(n), 0.9545, 0.005);
   EXPECT_NEAR(v1 / double(n), 0.6827, 0.01);
