@@ -50,12 +50,13 @@ TileCodedLearner::TileCodedLearner(const SarsaParams& params, TileCoder coder)
       step_(params.alpha / coder_.active_per_action()),
       w_(static_cast<std::size_t>(coder_.num_features()), params.initial_weight),
       traces_(coder_.num_features(), params.max_traces, params.min_trace),
-      feats_(static_cast<std::size_t>(coder_.active_per_action() * coder_.num_actions())),
+      direct_(!coder_.hashed() && params.lambda == 0.0),
+      runs_(static_cast<std::size_t>(coder_.runs_per_action() * coder_.num_actions())),
       q_(static_cast<std::size_t>(coder_.num_actions())),
       epsilon_(params.epsilon) {
   KA_CHECK(params.Validate().ok());
   KA_CHECK_MSG(params.max_traces >= 2 * coder_.active_per_action(), "max_traces below twice the active features");
-  last_feats_.reserve(static_cast<std::size_t>(coder_.active_per_action()));
+  last_runs_.reserve(static_cast<std::size_t>(coder_.runs_per_action()));
 }
 
 void TileCodedLearner::SetEpsilon(double epsilon) {
@@ -63,15 +64,42 @@ void TileCodedLearner::SetEpsilon(double epsilon) {
   epsilon_ = epsilon;
 }
 
-std::span<const int> TileCodedLearner::FeaturesOf(int action) const {
-  const std::size_t m = static_cast<std::size_t>(coder_.active_per_action());
-  return std::span<const int>(feats_).subspan(static_cast<std::size_t>(action) * m, m);
+std::span<const int> TileCodedLearner::RunsOf(int action) const {
+  const std::size_t per = static_cast<std::size_t>(coder_.runs_per_action());
+  return std::span<const int>(runs_).subspan(static_cast<std::size_t>(action) * per, per);
 }
 
-double TileCodedLearner::Dot(std::span<const int> features) const {
-  double s = 0.0;
-  for (int f : features) s += w_[static_cast<std::size_t>(f)];
-  return s;
+double TileCodedLearner::Dot(std::span<const int> runs) const {
+  const int len = coder_.run_length();
+  const double* w = w_.data();
+  if (len % 8 == 0) {
+    // eight partial sums, combined pairwise: a fixed order the compiler keeps
+    double a0 = 0, a1 = 0, a2 = 0, a3 = 0, a4 = 0, a5 = 0, a6 = 0, a7 = 0;
+    for (int s : runs) {
+      const double* p = w + s;
+      for (int k = 0; k < len; k += 8) {
+        a0 += p[k];
+        a1 += p[k + 1];
+        a2 += p[k + 2];
+        a3 += p[k + 3];
+        a4 += p[k + 4];
+        a5 += p[k + 5];
+        a6 += p[k + 6];
+        a7 += p[k + 7];
+      }
+    }
+    return ((a0 + a1) + (a2 + a3)) + ((a4 + a5) + (a6 + a7));
+  }
+  double sum = 0.0;
+  ForEachFeature(runs, [&](int f) { sum += w[f]; });
+  return sum;
+}
+
+void TileCodedLearner::AddAlongRuns(std::span<const int> runs, double c) {
+  const int len = coder_.run_length();
+  double* w = w_.data();
+  for (int s : runs)
+    for (int k = 0; k < len; ++k) w[s + k] += c;
 }
 
 double TileCodedLearner::Discount(double duration_s) const {
@@ -80,17 +108,17 @@ double TileCodedLearner::Discount(double duration_s) const {
 }
 
 void TileCodedLearner::Evaluate(std::span<const double> state) {
-  coder_.AllActionFeatures(state, feats_);
-  for (int a = 0; a < num_actions(); ++a) q_[static_cast<std::size_t>(a)] = Dot(FeaturesOf(a));
+  coder_.ActiveRuns(state, runs_);
+  for (int a = 0; a < num_actions(); ++a) q_[static_cast<std::size_t>(a)] = Dot(RunsOf(a));
 }
 
 void TileCodedLearner::ActionValues(std::span<const double> state, std::span<double> q) const {
   KA_CHECK(q.size() == static_cast<std::size_t>(num_actions()));
-  std::vector<int> f(static_cast<std::size_t>(coder_.active_per_action()));
-  for (int a = 0; a < num_actions(); ++a) {
-    coder_.ActiveFeatures(state, a, f);
-    q[static_cast<std::size_t>(a)] = Dot(f);
-  }
+  const std::size_t per = static_cast<std::size_t>(coder_.runs_per_action());
+  std::vector<int> runs(per * static_cast<std::size_t>(num_actions()));
+  coder_.ActiveRuns(state, runs);
+  for (int a = 0; a < num_actions(); ++a)
+    q[static_cast<std::size_t>(a)] = Dot(std::span<const int>(runs).subspan(static_cast<std::size_t>(a) * per, per));
 }
 
 int TileCodedLearner::Select(Rng& rng) const {
@@ -123,8 +151,8 @@ void TileCodedLearner::UpdateAlongTraces(double delta) {
 }
 
 void TileCodedLearner::Remember(int action) {
-  const std::span<const int> f = FeaturesOf(action);
-  last_feats_.assign(f.begin(), f.end());
+  const std::span<const int> r = RunsOf(action);
+  last_runs_.assign(r.begin(), r.end());
   last_action_ = action;
   last_q_ = q_[static_cast<std::size_t>(action)];
 }
@@ -139,7 +167,7 @@ LearnerData TileCodedLearner::Snapshot() const {
   d.epsilon = epsilon_;
   d.in_episode = in_episode_;
   d.last_action = in_episode_ ? last_action_ : -1;
-  if (in_episode_) d.last_features = last_feats_;
+  if (in_episode_) d.last_runs = last_runs_;
   d.last_q = last_q_;
   d.q_old = q_old_;
   d.last_discount = last_discount_;
@@ -157,14 +185,15 @@ Status TileCodedLearner::Restore(const LearnerData& d) {
     if (!std::isfinite(v)) return Status::Error("learner state has a non-finite weight");
   if (!(d.epsilon >= 0 && d.epsilon <= 1)) return Status::Error("learner state has epsilon outside [0, 1]");
   if (d.episodes < 0 || d.decisions < 0) return Status::Error("learner state has negative counters");
-  const std::size_t m = static_cast<std::size_t>(coder_.active_per_action());
+  const std::size_t per = static_cast<std::size_t>(coder_.runs_per_action());
   if (d.in_episode) {
     if (d.last_action < 0 || d.last_action >= num_actions())
       return Status::Error("learner state has an action out of range");
-    if (d.last_features.size() != m) return Status::Error("learner state has the wrong number of active features");
-    for (int f : d.last_features)
-      if (f < 0 || f >= coder_.num_features()) return Status::Error("learner state has a feature out of range");
-  } else if (!d.last_features.empty() || !d.trace_index.empty()) {
+    if (d.last_runs.size() != per) return Status::Error("learner state has the wrong number of feature runs");
+    for (int s : d.last_runs)
+      if (s < 0 || s > coder_.num_features() - coder_.run_length())
+        return Status::Error("learner state has a feature out of range");
+  } else if (!d.last_runs.empty() || !d.trace_index.empty()) {
     return Status::Error("learner state outside an episode carries traces");
   }
   if (!std::isfinite(d.last_q) || !std::isfinite(d.q_old) || !std::isfinite(d.last_discount))
@@ -178,7 +207,7 @@ Status TileCodedLearner::Restore(const LearnerData& d) {
   epsilon_ = d.epsilon;
   in_episode_ = d.in_episode;
   last_action_ = d.last_action;
-  last_feats_ = d.last_features;
+  last_runs_ = d.last_runs;
   last_q_ = d.last_q;
   q_old_ = d.q_old;
   last_discount_ = d.last_discount;
@@ -192,11 +221,11 @@ void SarsaLambda::ReplaceTraces(int action) {
   if (traces_.size() > 0) {
     for (int b = 0; b < num_actions(); ++b) {
       if (b == action) continue;
-      for (int f : FeaturesOf(b)) traces_.Remove(f);
+      ForEachFeature(RunsOf(b), [&](int f) { traces_.Remove(f); });
     }
   }
   // the chosen action's features get trace 1 (replacing traces)
-  for (int f : FeaturesOf(action)) traces_.Set(f, 1.0);
+  ForEachFeature(RunsOf(action), [&](int f) { traces_.Set(f, 1.0); });
 }
 
 int SarsaLambda::DoStart(std::span<const double> state, Rng& rng) {
@@ -204,7 +233,7 @@ int SarsaLambda::DoStart(std::span<const double> state, Rng& rng) {
   traces_.Clear();
   Evaluate(state);
   const int a = Select(rng);
-  if (learning_) ReplaceTraces(a);
+  if (learning_ && !direct_) ReplaceTraces(a);
   Remember(a);
   in_episode_ = true;
   ++decisions_;
@@ -218,11 +247,17 @@ int SarsaLambda::DoStep(double reward, double duration_s, std::span<const double
   const double discount = Discount(duration_s);
   if (learning_) {
     const double delta = reward - last_q_ + discount * q_[static_cast<std::size_t>(a)];
-    UpdateAlongTraces(delta);
+    if (direct_) {
+      AddAlongRuns(last_runs_, step_ * delta);
+    } else {
+      // w += step delta e, and e *= gamma^tau lambda, in one pass
+      const double c = step_ * delta;
+      traces_.VisitAndScale(discount * params_.lambda,
+                            [&](int f, double e) { w_[static_cast<std::size_t>(f)] += c * e; });
+      ReplaceTraces(a);
+    }
     // the next TD error needs Q(s', a') under the new weights
-    q_[static_cast<std::size_t>(a)] = Dot(FeaturesOf(a));
-    traces_.Scale(discount * params_.lambda);
-    ReplaceTraces(a);
+    q_[static_cast<std::size_t>(a)] = Dot(RunsOf(a));
   }
   Remember(a);
   ++decisions_;
@@ -231,9 +266,15 @@ int SarsaLambda::DoStep(double reward, double duration_s, std::span<const double
 
 void SarsaLambda::DoEnd(double reward) {
   // terminal: no bootstrap
-  if (learning_) UpdateAlongTraces(reward - last_q_);
+  if (learning_) {
+    if (direct_) {
+      AddAlongRuns(last_runs_, step_ * (reward - last_q_));
+    } else {
+      UpdateAlongTraces(reward - last_q_);
+    }
+  }
   traces_.Clear();
-  last_feats_.clear();
+  last_runs_.clear();
   in_episode_ = false;
   ++episodes_;
 }

@@ -52,7 +52,7 @@ struct LearnerData {
   double epsilon = 0.0;
   bool in_episode = false;
   int last_action = -1;
-  std::vector<int> last_features;   // active features of the last decision (empty outside an episode)
+  std::vector<int> last_runs;       // active feature runs of the last decision (empty outside an episode)
   double last_q = 0.0;              // Sarsa: Q of the last decision
   double q_old = 0.0;               // true online Sarsa: Q_old
   double last_discount = 0.0;       // true online Sarsa: discount of the last transition
@@ -89,17 +89,29 @@ class TileCodedLearner : public SmdpLearner {
   Status Restore(const LearnerData& d);
 
  protected:
-  // Features and action values of `state` into feats_ and q_.
+  // Feature runs and action values of `state` into runs_ and q_.
   void Evaluate(std::span<const double> state);
   // Epsilon-greedy on q_, ties broken uniformly through the Rng. Draws one
   // uniform for the exploration test, then one integer if exploring or tied.
   int Select(Rng& rng) const;
-  std::span<const int> FeaturesOf(int action) const;
-  double Dot(std::span<const int> features) const;
+  // The feature runs (TileCoder::ActiveRuns) of `action` in the current state.
+  std::span<const int> RunsOf(int action) const;
+  // Sum of the weights of the features in `runs`, in a fixed order (eight
+  // interleaved partial sums when the runs allow it: same bits every run).
+  double Dot(std::span<const int> runs) const;
+  // Calls fn(feature) for every feature of `runs`.
+  template <class Fn>
+  void ForEachFeature(std::span<const int> runs, Fn&& fn) const {
+    const int len = coder_.run_length();
+    for (int s : runs)
+      for (int k = 0; k < len; ++k) fn(s + k);
+  }
+  // w += c over the features of `runs` (the trace-free path).
+  void AddAlongRuns(std::span<const int> runs, double c);
   double Discount(double duration_s) const;
   // w += step * delta * trace over the nonzero traces.
   void UpdateAlongTraces(double delta);
-  // Remembers the decision's features and value.
+  // Remembers the decision's feature runs and value.
   void Remember(int action);
 
   SarsaParams params_;
@@ -107,9 +119,12 @@ class TileCodedLearner : public SmdpLearner {
   double step_;
   std::vector<double> w_;
   SparseTraces traces_;
-  std::vector<int> feats_;  // all actions' features of the current state, action-major
+  // lambda = 0 with dense coding: a decision's traces are exactly its own
+  // features at 1 (no duplicates), so updates go along them directly
+  bool direct_;
+  std::vector<int> runs_;   // all actions' feature runs of the current state, action-major
   std::vector<double> q_;   // action values of the current state
-  std::vector<int> last_feats_;
+  std::vector<int> last_runs_;
   bool learning_ = true;
   double epsilon_;
   bool in_episode_ = false;

@@ -219,7 +219,7 @@ void WriteLearner(ByteWriter& w, const TileCodedLearner& learner, bool full) {
   w.F64(d.epsilon);
   w.Bool(d.in_episode);
   w.I32(d.last_action);
-  w.I32s(d.last_features);
+  w.I32s(d.last_runs);
   w.F64(d.last_q);
   w.F64(d.q_old);
   w.F64(d.last_discount);
@@ -269,7 +269,7 @@ Result<std::unique_ptr<TileCodedLearner>> ReadLearner(ByteReader& r, bool full) 
     d.epsilon = r.F64();
     d.in_episode = r.Bool();
     d.last_action = r.I32();
-    d.last_features = r.I32s();
+    d.last_runs = r.I32s();
     d.last_q = r.F64();
     d.q_old = r.F64();
     d.last_discount = r.F64();

@@ -50,7 +50,7 @@ Status TileCoderConfig::Validate() const {
       const double span = (tv.hi - tv.lo) / tv.width * num_tilings;
       if (span > static_cast<double>(kMaxDenseFeatures))
         return Status::Error(name + ": range / width too large for dense coding");
-      total += (static_cast<std::int64_t>(std::floor(span)) / num_tilings + 2) * num_tilings;
+      total += static_cast<std::int64_t>(std::floor(span)) + num_tilings;
     }
   }
   if (table_size == 0 && total * num_actions > kMaxDenseFeatures)
@@ -75,14 +75,14 @@ TileCoder::TileCoder(TileCoderConfig config) : config_(std::move(config)) {
     num_features_ = config_.table_size;
     return;
   }
-  // dense layout: per action, per variable, per tiling, a row of tiles
+  // dense layout: per action, per variable, coordinates 0 .. s_max plus one run
   int offset = 0;
   for (int v = 0; v < num_vars(); ++v) {
     const std::int64_t s_max = Quantize(v, config_.vars[static_cast<std::size_t>(v)].hi);
-    const int tiles = static_cast<int>(s_max / nt + 2);
-    tiles_per_tiling_.push_back(tiles);
+    const int size = static_cast<int>(s_max) + nt;
+    var_size_.push_back(size);
     var_offset_.push_back(offset);
-    offset += tiles * nt;
+    offset += size;
   }
   action_stride_ = offset;
   num_features_ = offset * config_.num_actions;
@@ -98,20 +98,6 @@ std::int64_t TileCoder::Quantize(int var, double value) const {
   return static_cast<std::int64_t>(std::floor(u));
 }
 
-void TileCoder::DenseAction0(std::span<const double> state, std::span<int> out) const {
-  const int nt = config_.num_tilings;
-  for (int v = 0; v < num_vars(); ++v) {
-    // tile of tiling t is floor((s + t) / nt) = q + (r + t >= nt)
-    const std::int64_t s = Quantize(v, state[static_cast<std::size_t>(v)]);
-    const int q = static_cast<int>(s / nt);
-    const int r = static_cast<int>(s % nt);
-    const int n = tiles_per_tiling_[static_cast<std::size_t>(v)];
-    const int base = var_offset_[static_cast<std::size_t>(v)] + q;
-    int* o = out.data() + static_cast<std::ptrdiff_t>(v) * nt;
-    for (int t = 0; t < nt; ++t) o[t] = base + t * n + (t + r >= nt ? 1 : 0);
-  }
-}
-
 int TileCoder::HashedIndex(int action, int var, int tiling, std::int64_t tile) const {
   // the tiling's key mixed with the tile coordinate through SplitMix64
   const std::size_t id = static_cast<std::size_t>((action * num_vars() + var) * config_.num_tilings + tiling);
@@ -124,39 +110,47 @@ void TileCoder::ActiveFeatures(std::span<const double> state, int action, std::s
   KA_CHECK(out.size() == static_cast<std::size_t>(active_per_action()));
   KA_CHECK(action >= 0 && action < num_actions());
   const int nt = config_.num_tilings;
-  if (!hashed()) {
-    // dense: action 0's indices shifted by the action's block
-    DenseAction0(state, out);
-    const int shift = action * action_stride_;
-    for (int& f : out) f += shift;
-    return;
-  }
-  // hashed: one hash per (variable, tiling)
   for (int v = 0; v < num_vars(); ++v) {
+    // tiling t's tile is floor((s + t) / nt); with rho = (s + t) mod nt
     const std::int64_t s = Quantize(v, state[static_cast<std::size_t>(v)]);
     const std::int64_t q = FloorDiv(s, nt);
-    const std::int64_t r = s - q * nt;
-    for (int t = 0; t < nt; ++t)
-      out[static_cast<std::size_t>(v * nt + t)] = HashedIndex(action, v, t, q + (t + r >= nt ? 1 : 0));
+    const int r = static_cast<int>(s - q * nt);
+    int* o = out.data() + static_cast<std::ptrdiff_t>(v) * nt;
+    if (!hashed()) {
+      // dense: tile * nt + nt - 1 - t = s + nt - 1 - rho, inside the run at s
+      const int run = action * action_stride_ + var_offset_[static_cast<std::size_t>(v)] + static_cast<int>(s);
+      for (int t = 0; t < nt; ++t) {
+        const int rho = r + t < nt ? r + t : r + t - nt;
+        o[t] = run + nt - 1 - rho;
+      }
+      continue;
+    }
+    // hashed: one hash per (variable, tiling)
+    for (int t = 0; t < nt; ++t) o[t] = HashedIndex(action, v, t, q + (t + r >= nt ? 1 : 0));
   }
 }
 
 void TileCoder::AllActionFeatures(std::span<const double> state, std::span<int> out) const {
-  KA_CHECK(state.size() == static_cast<std::size_t>(num_vars()));
   const std::size_t m = static_cast<std::size_t>(active_per_action());
   KA_CHECK(out.size() == m * static_cast<std::size_t>(num_actions()));
-  if (!hashed()) {
-    // dense: compute action 0 once, the others are fixed shifts of it
-    DenseAction0(state, out.first(m));
-    for (int a = 1; a < num_actions(); ++a) {
-      const int shift = a * action_stride_;
-      const int* src = out.data();
-      int* dst = out.data() + static_cast<std::size_t>(a) * m;
-      for (std::size_t i = 0; i < m; ++i) dst[i] = src[i] + shift;
-    }
+  for (int a = 0; a < num_actions(); ++a) ActiveFeatures(state, a, out.subspan(static_cast<std::size_t>(a) * m, m));
+}
+
+void TileCoder::ActiveRuns(std::span<const double> state, std::span<int> starts) const {
+  KA_CHECK(state.size() == static_cast<std::size_t>(num_vars()));
+  const std::size_t per = static_cast<std::size_t>(runs_per_action());
+  KA_CHECK(starts.size() == per * static_cast<std::size_t>(num_actions()));
+  if (hashed()) {
+    // runs of one: the features themselves
+    AllActionFeatures(state, starts);
     return;
   }
-  for (int a = 0; a < num_actions(); ++a) ActiveFeatures(state, a, out.subspan(static_cast<std::size_t>(a) * m, m));
+  // dense: each variable's run starts at its coordinate; actions are shifts
+  for (int v = 0; v < num_vars(); ++v)
+    starts[static_cast<std::size_t>(v)] =
+        var_offset_[static_cast<std::size_t>(v)] + static_cast<int>(Quantize(v, state[static_cast<std::size_t>(v)]));
+  for (int a = 1; a < num_actions(); ++a)
+    for (std::size_t v = 0; v < per; ++v) starts[static_cast<std::size_t>(a) * per + v] = starts[v] + a * action_stride_;
 }
 
 FeatureBlock TileCoder::Block(int action, int var) const {
@@ -164,7 +158,7 @@ FeatureBlock TileCoder::Block(int action, int var) const {
   KA_CHECK(action >= 0 && action < num_actions() && var >= 0 && var < num_vars());
   const std::size_t v = static_cast<std::size_t>(var);
   const int begin = action * action_stride_ + var_offset_[v];
-  return {begin, begin + tiles_per_tiling_[v] * config_.num_tilings};
+  return {begin, begin + var_size_[v]};
 }
 
 }  // namespace ka::rl

@@ -70,14 +70,22 @@ class TileCoder {
   // tiling t. state.size() == num_vars(), every value finite. No allocation.
   void ActiveFeatures(std::span<const double> state, int action, std::span<int> out) const;
   // The same for every action at once, action-major (out has
-  // num_actions() * active_per_action() entries); cheaper than one call per
-  // action because the tile coordinates are computed once.
+  // num_actions() * active_per_action() entries).
   void AllActionFeatures(std::span<const double> state, std::span<int> out) const;
 
-  // Dense coding only: the indices variable `var` of `action` can take; its
-  // tiling t owns the sub-block begin + t * TilesPerTiling(var) onwards.
+  // The fast form the learners use: the active features as runs of
+  // run_length() consecutive indices. Dense coding lays each variable's
+  // weights out so that its num_tilings active tiles are always adjacent
+  // (tile k of tiling t sits at k * num_tilings + num_tilings - 1 - t), so a
+  // variable is one run of num_tilings; hashed coding has runs of length 1.
+  // `starts` gets num_actions() * runs_per_action() run starts, action-major.
+  int run_length() const { return hashed() ? 1 : config_.num_tilings; }
+  int runs_per_action() const { return hashed() ? active_per_action() : num_vars(); }
+  void ActiveRuns(std::span<const double> state, std::span<int> starts) const;
+
+  // Dense coding only: the indices variable `var` of `action` can take;
+  // tiling t owns those at begin + (num_tilings - 1 - t) + k * num_tilings.
   FeatureBlock Block(int action, int var) const;
-  int TilesPerTiling(int var) const { return tiles_per_tiling_[static_cast<std::size_t>(var)]; }
 
   // The quantised coordinate of a value in units of width / num_tilings
   // (floor), after clamping; neighbouring values share num_tilings - |ds|
@@ -85,12 +93,10 @@ class TileCoder {
   std::int64_t Quantize(int var, double value) const;
 
  private:
-  // Features of action 0 in dense coding, or raw coordinates for hashing.
-  void DenseAction0(std::span<const double> state, std::span<int> out) const;
   int HashedIndex(int action, int var, int tiling, std::int64_t tile) const;
 
   TileCoderConfig config_;
-  std::vector<int> tiles_per_tiling_;  // dense: tiles in one tiling of each variable
+  std::vector<int> var_size_;          // dense: weights of each variable within an action
   std::vector<int> var_offset_;        // dense: first index of each variable within an action
   std::vector<std::uint64_t> tiling_key_;  // hashed: Mix64 of each (action, variable, tiling) id
   int action_stride_ = 0;              // dense: indices per action

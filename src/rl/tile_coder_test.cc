@@ -51,14 +51,17 @@ TEST(TileCoder, ExactlyOneTilePerTilingOfEveryVariable) {
     const int a = static_cast<int>(rng.UniformInt(3));
     c.ActiveFeatures(s, a, f);
     for (int v = 0; v < 15; ++v) {
-      // the variable's 32 features lie in its block, one in each tiling's row
+      // the variable's 32 features lie in its block, each in its tiling's
+      // residue class, and form one run of adjacent indices
       const FeatureBlock b = c.Block(a, v);
-      const int n = c.TilesPerTiling(v);
+      const auto first = f.begin() + v * 32;
       for (int t = 0; t < 32; ++t) {
-        const int idx = f[static_cast<std::size_t>(v * 32 + t)];
-        ASSERT_GE(idx, b.begin + t * n);
-        ASSERT_LT(idx, b.begin + (t + 1) * n);
+        const int idx = first[t];
+        ASSERT_GE(idx, b.begin);
+        ASSERT_LT(idx, b.end);
+        ASSERT_EQ((idx - b.begin) % 32, 31 - t);
       }
+      EXPECT_EQ(*std::max_element(first, first + 32) - *std::min_element(first, first + 32), 31);
     }
     EXPECT_EQ(std::set<int>(f.begin(), f.end()).size(), f.size());
   }
@@ -93,6 +96,25 @@ TEST(TileCoder, NeighboursShareTilesAsTheOffsetsImply) {
   }
   // k offsets apart, away from rounding: exactly 32 - k shared
   for (int k = 0; k <= 32; ++k) EXPECT_EQ(SharedTiles(c, 3.5 * step, (3.5 + k) * step), 32 - k) << k;
+}
+
+TEST(TileCoder, RunsCoverExactlyTheActiveFeatures) {
+  for (int table_size : {0, 1 << 16}) {
+    const TileCoder c = MakeCoder(table_size);
+    Rng rng(13);
+    std::vector<double> s(15);
+    std::vector<int> all(static_cast<std::size_t>(3 * c.active_per_action()));
+    std::vector<int> runs(static_cast<std::size_t>(3 * c.runs_per_action()));
+    for (int trial = 0; trial < 100; ++trial) {
+      testing::RandomState(rng, s);
+      c.AllActionFeatures(s, all);
+      c.ActiveRuns(s, runs);
+      std::multiset<int> from_runs, from_features(all.begin(), all.end());
+      for (int r : runs)
+        for (int k = 0; k < c.run_length(); ++k) from_runs.insert(r + k);
+      ASSERT_EQ(from_runs, from_features) << table_size;
+    }
+  }
 }
 
 TEST(TileCoder, ActionsUseDisjointWeightsWhenDense) {

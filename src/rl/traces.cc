@@ -72,8 +72,7 @@ void SparseTraces::Scale(double factor) {
     Clear();
     return;
   }
-  for (int f : list_) value_[static_cast<std::size_t>(f)] *= factor;
-  Cull();
+  VisitAndScale(factor, [](int, double) {});
 }
 
 bool SparseTraces::Restore(std::span<const int> indices, std::span<const double> values, double min_trace) {

@@ -3,6 +3,7 @@
 // traces, culled below a minimum, the minimum raised when the list is full).
 #pragma once
 
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -27,6 +28,19 @@ class SparseTraces {
   // Multiplies every trace by `factor`, dropping those that fall below the
   // minimum; factor 0 clears.
   void Scale(double factor);
+  // Calls fn(f, trace) for every nonzero trace, then scales it as Scale
+  // does, in one pass over the list.
+  template <class Fn>
+  void VisitAndScale(double factor, Fn&& fn) {
+    // walk backwards so a swap-removal only moves visited entries
+    for (std::size_t k = list_.size(); k-- > 0;) {
+      const int f = list_[k];
+      double& v = value_[static_cast<std::size_t>(f)];
+      fn(f, v);
+      v *= factor;
+      if (std::fabs(v) < min_trace_ || v == 0.0) Remove(f);
+    }
+  }
 
   int size() const { return static_cast<int>(list_.size()); }
   // The nonzero features, in list order.

@@ -29,7 +29,7 @@ class TrueOnlineSarsaLambda : public TileCodedLearner {
   void DoEnd(double reward) override;
 
  private:
-  // The dutch-trace and weight update for the transition out of last_feats_,
+  // The dutch-trace and weight update for the transition out of last_runs_,
   // with next_q = Q' (0 when terminal) and discount g.
   void Update(double reward, double discount, double next_q);
 };
