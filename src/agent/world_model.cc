@@ -45,6 +45,7 @@ WorldModel::WorldModel(const Config& config, std::vector<std::unique_ptr<track::
 
 void WorldModel::Reset(const Pose2& start, double time_s) {
   localizer_.Reset(start, 0.05, 0.05);
+  self_frame_ = Frame2(localizer_.pose());
   for (auto& t : trackers_) t->Reset();
   time_s_ = time_s;
   last_seen_s_ = -1e9;
@@ -64,6 +65,7 @@ void WorldModel::Update(const sim::Percepts& p) {
   localizer_.Predict(p.odometry);
   camera_ = sim::ComputeCameraPose(config_.camera, p.torso, p.neck_yaw_rad, p.neck_pitch_rad);
   if (p.has_vision) localizer_.Correct(p.vision, camera_);
+  self_frame_ = Frame2(localizer_.pose());
 
   // trackers move with the torso frame every cycle
   const track::Motion motion{p.odometry.dx_m, p.odometry.dy_m, p.odometry.dtheta_rad};
@@ -116,7 +118,7 @@ void WorldModel::UpdatePlayers(const sim::VisionFrame& v) {
       ++n;
     }
     if (n == 0) continue;
-    const Vec2 g = ToGlobal(self(), sum / n);
+    const Vec2 g = self_frame_.ToGlobal(sum / n);
     auto it = std::find_if(players_.begin(), players_.end(),
                            [&](const PlayerBelief& b) { return b.teammate == pl.teammate && b.unum == pl.unum; });
     if (it == players_.end()) {
@@ -131,9 +133,9 @@ void WorldModel::UpdatePlayers(const sim::VisionFrame& v) {
 
 bool WorldModel::ball_known() const { return trackers_[control_]->Estimate().valid; }
 Vec2 WorldModel::ball_local() const { return trackers_[control_]->Estimate().pos_m; }
-Vec2 WorldModel::ball() const { return ToGlobal(self(), ball_local()); }
-Vec2 WorldModel::ball_velocity() const { return Rotate(trackers_[control_]->Estimate().vel_mps, self().theta); }
-Vec2 WorldModel::ball_global(int k) const { return ToGlobal(self(), trackers_[k]->Estimate().pos_m); }
+Vec2 WorldModel::ball() const { return self_frame_.ToGlobal(ball_local()); }
+Vec2 WorldModel::ball_velocity() const { return self_frame_.RotateToGlobal(trackers_[control_]->Estimate().vel_mps); }
+Vec2 WorldModel::ball_global(int k) const { return self_frame_.ToGlobal(trackers_[k]->Estimate().pos_m); }
 
 std::optional<std::string> WorldModel::SayMessage() const {
   if (time_since_ball_seen() > config_.perception.say_max_age_s || !ball_known()) return std::nullopt;

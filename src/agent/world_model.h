@@ -70,6 +70,8 @@ class WorldModel {
 
   // self
   const Pose2& self() const { return localizer_.pose(); }
+  // the same with its rotation precomputed
+  const Frame2& self_frame() const { return self_frame_; }
   double time_s() const { return time_s_; }
   // ball, from the control tracker
   bool ball_known() const;
@@ -110,6 +112,7 @@ class WorldModel {
   double last_seen_s_ = -1e9;
   std::int64_t cycle_ = 0;
   sim::CameraPose camera_;
+  Frame2 self_frame_;
   sim::Odometry odometry_;
   std::optional<track::BallMeasurement> measurement_;
   std::optional<Heard> heard_;

@@ -55,11 +55,15 @@ std::uint64_t Rng::UniformInt(std::uint64_t n) {
 }
 
 double Rng::Normal(double mean, double sd) {
-  // u1 in (0, 1] so the logarithm is finite
-  const double u1 = 1.0 - Uniform();
-  const double u2 = Uniform();
-  const double r = std::sqrt(-2.0 * std::log(u1));
-  return mean + sd * r * std::cos(2.0 * std::numbers::pi * u2);
+  // Marsaglia's polar method: no trigonometry; the second value of the pair
+  // is discarded so a draw depends only on the engine state
+  double u, v, q;
+  do {
+    u = 2.0 * Uniform() - 1.0;
+    v = 2.0 * Uniform() - 1.0;
+    q = u * u + v * v;
+  } while (q >= 1.0 || q == 0.0);
+  return mean + sd * u * std::sqrt(-2.0 * std::log(q) / q);
 }
 
 }  // namespace ka

@@ -68,13 +68,14 @@ void LogRow(CsvBuilder& csv, int run, const sim::Percepts& per, Vec3 ball, const
 void Score(RunOutcome& out, const agent::WorldModel& wm, Vec3 ball, const Pose2& truth_pose, bool in_view, bool record,
            double t) {
   const Vec2 truth{ball.x, ball.y};
+  const Frame2 self(wm.self()), truth_frame(truth_pose);
   for (int k = 0; k < wm.num_trackers(); ++k) {
     const auto e = wm.tracker(k).Estimate();
     // a tracker without an estimate (after a reset) is scored at the robot's feet
     const Vec2 local = e.valid ? e.pos_m : Vec2{};
-    ScoreEstimate(out.errors[k], wm.self(), local, truth, truth_pose, in_view);
+    ScoreEstimate(out.errors[k], self, local, truth, truth_frame, in_view);
     if (record) {
-      const Vec2 g = ToGlobal(wm.self(), local);
+      const Vec2 g = self.ToGlobal(local);
       out.series.est_x[k].push_back(g.x);
       out.series.est_y[k].push_back(g.y);
     }
@@ -194,9 +195,9 @@ Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::str
 
 }  // namespace
 
-void ScoreEstimate(ErrorSums& e, const Pose2& self, Vec2 local, Vec2 truth, const Pose2& truth_pose, bool in_view) {
-  const Vec2 est = ToGlobal(self, local);
-  const Vec2 ego_truth = ToLocal(truth_pose, truth);
+void ScoreEstimate(ErrorSums& e, const Frame2& self, Vec2 local, Vec2 truth, const Frame2& truth_pose, bool in_view) {
+  const Vec2 est = self.ToGlobal(local);
+  const Vec2 ego_truth = truth_pose.ToLocal(truth);
   const double dx = est.x - truth.x, dy = est.y - truth.y;
   e.abs_x += std::abs(dx);
   e.abs_y += std::abs(dy);

@@ -34,7 +34,10 @@ struct ErrorSums {
 
 // Adds one cycle's error of an estimate `local` (torso frame; global through
 // the agent's pose estimate `self`) against the true ball.
-void ScoreEstimate(ErrorSums& e, const Pose2& self, Vec2 local, Vec2 truth, const Pose2& truth_pose, bool in_view);
+void ScoreEstimate(ErrorSums& e, const Frame2& self, Vec2 local, Vec2 truth, const Frame2& truth_pose, bool in_view);
+inline void ScoreEstimate(ErrorSums& e, const Pose2& self, Vec2 local, Vec2 truth, const Pose2& truth_pose, bool in_view) {
+  ScoreEstimate(e, Frame2(self), local, truth, Frame2(truth_pose), in_view);
+}
 
 struct TrackerSummary {
   std::string name;

@@ -121,9 +121,10 @@ Result<TrackResult> ReplayTrackLog(const Config& c, const std::string& text, con
     const Vec2 truth{get("ball_x"), get("ball_y")};
     const Pose2 truth_pose{{get("agent_x"), get("agent_y")}, get("agent_theta")};
     const bool in_view = get("in_view") != 0;
+    const Frame2 self_frame(self), truth_frame(truth_pose);
     for (int k = 0; k < nt; ++k) {
       const auto e = trackers[k]->Estimate();
-      ScoreEstimate(out->errors[k], self, e.valid ? e.pos_m : Vec2{}, truth, truth_pose, in_view);
+      ScoreEstimate(out->errors[k], self_frame, e.valid ? e.pos_m : Vec2{}, truth, truth_frame, in_view);
     }
     ++out->cycles;
     out->sim_seconds = get("time_s") + dt;

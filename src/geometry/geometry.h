@@ -123,4 +123,19 @@ inline Pose2 Inverse(const Pose2& a) { return {Rotate(-a.p, -a.theta), Normalize
 // The motion from a to b expressed in a's frame: Compose(a, Between(a, b)) == b.
 inline Pose2 Between(const Pose2& a, const Pose2& b) { return Compose(Inverse(a), b); }
 
+// A pose with its rotation precomputed, for transforming many points.
+struct Frame2 {
+  Vec2 p;
+  double c = 1, s = 0;
+  Frame2() = default;
+  explicit Frame2(const Pose2& pose) : p(pose.p), c(std::cos(pose.theta)), s(std::sin(pose.theta)) {}
+  Vec2 ToGlobal(Vec2 local) const { return {p.x + c * local.x - s * local.y, p.y + s * local.x + c * local.y}; }
+  Vec2 ToLocal(Vec2 global) const {
+    const Vec2 d = global - p;
+    return {c * d.x + s * d.y, -s * d.x + c * d.y};
+  }
+  Vec2 RotateToGlobal(Vec2 v) const { return {c * v.x - s * v.y, s * v.x + c * v.y}; }
+  Vec2 RotateToLocal(Vec2 v) const { return {c * v.x + s * v.y, -s * v.x + c * v.y}; }
+};
+
 }  // namespace ka

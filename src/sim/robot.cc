@@ -67,6 +67,7 @@ static double Approach(double v, double target, double max_step) {
 // One step of an Ornstein-Uhlenbeck process with stationary sd `sd`.
 static double OuStep(double x, double sd, double tau, double dt, Rng& rng) {
   const double a = std::exp(-dt / tau);
+  if (sd == 0) return a * x;
   return a * x + sd * std::sqrt(1 - a * a) * rng.Normal();
 }
 
@@ -97,33 +98,41 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double d
   s.drift.x = OuStep(s.drift.x, p.motion_drift_sd_mps * effort, p.motion_drift_tau_s, dt_s, rng);
   s.drift.y = OuStep(s.drift.y, p.motion_drift_sd_mps * effort, p.motion_drift_tau_s, dt_s, rng);
   s.turn_drift = OuStep(s.turn_drift, p.motion_turn_drift_sd_rps * effort, p.motion_drift_tau_s, dt_s, rng);
-  const double scale = 1.0 + p.motion_scale_sd * rng.Normal();
+  const double scale = effort > 0 ? 1.0 + p.motion_scale_sd * rng.Normal() : 1.0;
   const Vec2 true_v = s.vel_body * scale + s.drift;
   const double true_w = s.omega * scale + s.turn_drift;
   const double dth = true_w * dt_s;
   // integrate along the arc's mid heading
-  const Vec2 d_body = Rotate(true_v * dt_s, dth / 2);
-  s.pose.p += Rotate(d_body, s.pose.theta);
+  s.pose.p += Rotate(true_v * dt_s, s.pose.theta + dth / 2);
   s.pose.theta = NormalizeAngle(s.pose.theta + dth);
 
   // odometry: the walk engine's plan, with its own small error
-  const Vec2 plan_body = Rotate(s.vel_body * dt_s, s.omega * dt_s / 2);
-  const double on = 1.0 + p.odometry_noise_sd * rng.Normal();
+  // (the half-step turn is a few milliradians: its rotation to second order)
+  const double h = s.omega * dt_s / 2, ch = 1 - h * h / 2;
+  const Vec2 plan_body{(ch * s.vel_body.x - h * s.vel_body.y) * dt_s, (h * s.vel_body.x + ch * s.vel_body.y) * dt_s};
+  const double on = effort > 0 ? 1.0 + p.odometry_noise_sd * rng.Normal() : 1.0;
   s.odometry = {plan_body.x * on, plan_body.y * on, s.omega * dt_s * on};
 
   // torso sway with the gait, and the IMU estimate's error
   if (effort > 0.02) s.gait_phase = std::fmod(s.gait_phase + 2 * kPi * p.step_frequency_hz * dt_s, 2 * kPi);
-  s.sway.roll_rad = p.sway_roll_rad * effort * std::sin(s.gait_phase);
-  s.sway.pitch_rad = p.sway_pitch_rad * effort * std::sin(2 * s.gait_phase);
-  s.sway.yaw_rad = p.sway_yaw_rad * effort * std::sin(s.gait_phase + 0.5);
+  // sines of the gait phase and its shifts, by the angle-addition formulas
+  const double sp = std::sin(s.gait_phase), cp = std::cos(s.gait_phase);
+  auto shifted = [&](double sin_a, double cos_a) { return sp * cos_a + cp * sin_a; };
+  const double s2p = 2 * sp * cp, c2p = cp * cp - sp * sp;
+  s.sway.roll_rad = p.sway_roll_rad * effort * sp;
+  s.sway.pitch_rad = p.sway_pitch_rad * effort * s2p;
+  s.sway.yaw_rad = p.sway_yaw_rad * effort * shifted(0.479425538604203, 0.8775825618903728);  // phase + 0.5
   // the IMU estimate's error: slow drift, a part that follows the gait, and fast noise
   s.imu_drift.roll_rad = OuStep(s.imu_drift.roll_rad, p.imu_error_standing_rad, p.imu_error_tau_s, dt_s, rng);
   s.imu_drift.pitch_rad = OuStep(s.imu_drift.pitch_rad, p.imu_error_standing_rad, p.imu_error_tau_s, dt_s, rng);
   s.imu_drift.yaw_rad = OuStep(s.imu_drift.yaw_rad, p.imu_error_standing_rad, p.imu_error_tau_s, dt_s, rng);
   const double gait = p.imu_error_walking_rad * effort, fast = p.imu_error_noise_rad * effort;
-  s.imu_error.roll_rad = s.imu_drift.roll_rad + gait * std::sin(s.gait_phase + 1.0) + fast * rng.Normal();
-  s.imu_error.pitch_rad = s.imu_drift.pitch_rad + gait * 0.5 * std::sin(2 * s.gait_phase + 2.0) + fast * rng.Normal();
-  s.imu_error.yaw_rad = s.imu_drift.yaw_rad + gait * std::sin(s.gait_phase + 2.5) + fast * rng.Normal();
+  const double fr = fast > 0 ? fast * rng.Normal() : 0, fp = fast > 0 ? fast * rng.Normal() : 0,
+               fy = fast > 0 ? fast * rng.Normal() : 0;
+  s.imu_error.roll_rad = s.imu_drift.roll_rad + gait * shifted(0.8414709848078965, 0.5403023058681398) + fr;  // phase + 1
+  s.imu_error.pitch_rad =
+      s.imu_drift.pitch_rad + gait * 0.5 * (s2p * -0.4161468365471424 + c2p * 0.9092974268256817) + fp;  // 2 phase + 2
+  s.imu_error.yaw_rad = s.imu_drift.yaw_rad + gait * shifted(0.5984721441039564, -0.8011436155469337) + fy;  // phase + 2.5
 
   // motion timers
   if (s.kick_timer >= 0) {
