@@ -58,7 +58,8 @@ class SmdpLearner {
   virtual int num_actions() const = 0;
   virtual int num_vars() const = 0;
   virtual bool in_episode() const = 0;
-  // The current estimate Q(state, a) for every action (q.size() == num_actions()).
+  // The current estimate Q(state, a) for every action (q.size() == num_actions());
+  // for inspection and reports (it may allocate), not for the decision loop.
   virtual void ActionValues(std::span<const double> state, std::span<double> q) const = 0;
   // The algorithm's name, as the factory and the file formats spell it.
   virtual std::string_view kind() const = 0;

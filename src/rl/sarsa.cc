@@ -90,9 +90,11 @@ double TileCodedLearner::Dot(std::span<const int> runs) const {
     }
     return ((a0 + a1) + (a2 + a3)) + ((a4 + a5) + (a6 + a7));
   }
-  double sum = 0.0;
-  ForEachFeature(runs, [&](int f) { sum += w[f]; });
-  return sum;
+  // short runs (hashing): four partial sums in feature order
+  double acc[4] = {0, 0, 0, 0};
+  int i = 0;
+  ForEachFeature(runs, [&](int f) { acc[i++ & 3] += w[f]; });
+  return (acc[0] + acc[1]) + (acc[2] + acc[3]);
 }
 
 void TileCodedLearner::AddAlongRuns(std::span<const int> runs, double c) {

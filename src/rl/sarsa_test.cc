@@ -91,11 +91,15 @@ class BothLearners : public ::testing::TestWithParam<std::string_view> {};
 
 TEST_P(BothLearners, ChainConvergesToTheExpectedRemainingTime) {
   const testing::Chain chain{{0.2, 1.0, 0.5, 2.0}};
-  for (double lambda : {0.0, 0.5, 0.9}) {
-    auto l = Make(GetParam(), SarsaParams{.alpha = 0.1, .epsilon = 0.1, .lambda = lambda}, chain.Vars(), 1);
-    const std::vector<double> q = LearnChain(*l, chain, 4000, 2000, 42);
-    for (int i = 0; i < chain.size(); ++i)
-      EXPECT_NEAR(q[static_cast<std::size_t>(i)], chain.Value(i), 0.08) << "lambda " << lambda << " state " << i;
+  for (int table_size : {0, 4096}) {
+    for (double lambda : {0.0, 0.5, 0.9}) {
+      auto l = Make(GetParam(), SarsaParams{.alpha = 0.1, .epsilon = 0.1, .lambda = lambda, .table_size = table_size},
+                    chain.Vars(), 1);
+      const std::vector<double> q = LearnChain(*l, chain, 4000, 2000, 42);
+      for (int i = 0; i < chain.size(); ++i)
+        EXPECT_NEAR(q[static_cast<std::size_t>(i)], chain.Value(i), 0.08)
+            << "lambda " << lambda << " table " << table_size << " state " << i;
+    }
   }
 }
 
@@ -209,8 +213,10 @@ INSTANTIATE_TEST_SUITE_P(Rl, BothLearners, ::testing::Values(SarsaLambda::kKind,
 
 // Dense, textbook Sarsa(lambda) with replacing traces on the coder's
 // features, for comparison with the sparse learner.
-TEST(Sarsa, MatchesADenseReferenceImplementation) {
-  const SarsaParams p{.epsilon = 0.2, .lambda = 0.8, .min_trace = 0.0, .max_traces = 1 << 20};
+class SarsaReference : public ::testing::TestWithParam<double> {};
+
+TEST_P(SarsaReference, MatchesADenseReferenceImplementation) {
+  const SarsaParams p{.epsilon = 0.2, .lambda = GetParam(), .min_trace = 0.0, .max_traces = 1 << 20};
   auto l = Make("sarsa", p, testing::KeepawaySizedVars());
   const TileCoder& c = l->coder();
   const std::size_t nf = static_cast<std::size_t>(c.num_features()), m = static_cast<std::size_t>(c.active_per_action());
@@ -265,6 +271,9 @@ TEST(Sarsa, MatchesADenseReferenceImplementation) {
   EXPECT_GT(max_w, 1e-3);
   EXPECT_LT(max_diff, 1e-12);
 }
+
+// lambda 0 takes the trace-free path, 0.8 the sparse traces
+INSTANTIATE_TEST_SUITE_P(Rl, SarsaReference, ::testing::Values(0.0, 0.8));
 
 }  // namespace
 }  // namespace ka::rl

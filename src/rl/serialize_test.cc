@@ -211,6 +211,21 @@ TEST(Checkpoint, EverySingleByteCorruptionIsRefused) {
   EXPECT_FALSE(DecodeCheckpoint(file + "x", "ck.bin").ok());
 }
 
+TEST(Policy, HashedLearnerRoundTrips) {
+  auto l = Make("sarsa", SarsaParams{.lambda = 0.5, .table_size = 1 << 12});
+  Rng rng(4);
+  std::vector<double> s(15);
+  testing::RandomState(rng, s);
+  l->StartEpisode(s, rng);
+  testing::RandomState(rng, s);
+  l->Step(0.3, s, rng);
+  l->EndEpisode(1.0);
+  auto back = DecodePolicy(EncodePolicy(*l), "h.bin");
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_EQ((*back)->coder().num_features(), 1 << 12);
+  EXPECT_TRUE(SameBits((*back)->weights(), l->weights()));
+}
+
 TEST(Checkpoint, RefusesOtherKindsOfFilesByName) {
   auto l = Make("sarsa", SarsaParams{});
   const std::string policy = EncodePolicy(*l);

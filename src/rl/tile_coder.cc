@@ -38,6 +38,8 @@ Status TileCoderConfig::Validate() const {
   if (num_actions < 1 || num_actions > 64)
     return Status::Error("tile coder: num_actions " + std::to_string(num_actions) + " not in [1, 64]");
   if (table_size < 0) return Status::Error("tile coder: table_size must be >= 0");
+  if (vars.size() * static_cast<std::size_t>(num_tilings) > (std::size_t{1} << 16))
+    return Status::Error("tile coder: more than 65536 active features per action");
   std::int64_t total = 0;
   for (std::size_t v = 0; v < vars.size(); ++v) {
     const TileVariable& tv = vars[v];

@@ -38,6 +38,11 @@ TEST(TileCoder, RefusesBadConfigurations) {
   EXPECT_FALSE(TileCoder::Create({.vars = {{.width = 1.0, .lo = 0, .hi = 1}}, .num_tilings = 0}).ok());
   EXPECT_FALSE(TileCoder::Create({.vars = {{.width = 1.0, .lo = 0, .hi = 1}}, .num_actions = 0}).ok());
   EXPECT_FALSE(TileCoder::Create({.vars = {{.width = 1e-9, .lo = 0, .hi = 1e9}}}).ok());
+  EXPECT_FALSE(TileCoder::Create({.vars = std::vector<TileVariable>(3000, {.width = 1, .lo = 0, .hi = 1})}).ok());
+  // every refusal is one line
+  const Status s = TileCoderConfig{.vars = {{.width = -1.0, .lo = 0, .hi = 1}}}.Validate();
+  EXPECT_NE(s.message().find("variable 0"), std::string::npos);
+  EXPECT_EQ(s.message().find('\n'), std::string::npos);
 }
 
 TEST(TileCoder, ExactlyOneTilePerTilingOfEveryVariable) {

@@ -39,9 +39,11 @@ void RandomEpisodes(SmdpLearner& l, std::uint64_t seed, int episodes, OnStep&& o
   }
 }
 
-TEST(TrueOnlineSarsa, MatchesADenseReferenceImplementation) {
+class TrueOnlineReference : public ::testing::TestWithParam<double> {};
+
+TEST_P(TrueOnlineReference, MatchesADenseReferenceImplementation) {
   // dense vectors, the update as printed in Sutton & Barto 12.8, gamma < 1
-  const SarsaParams p{.epsilon = 0.2, .lambda = 0.8, .gamma = 0.9, .min_trace = 0.0, .max_traces = 1 << 20};
+  const SarsaParams p{.epsilon = 0.2, .lambda = GetParam(), .gamma = 0.9, .min_trace = 0.0, .max_traces = 1 << 20};
   auto l = Make("true-online-sarsa", p);
   const TileCoder& c = l->coder();
   const std::size_t nf = static_cast<std::size_t>(c.num_features()), m = static_cast<std::size_t>(c.active_per_action());
@@ -87,6 +89,9 @@ TEST(TrueOnlineSarsa, MatchesADenseReferenceImplementation) {
   EXPECT_GT(max_w, 1e-3);
   EXPECT_LT(max_diff, 1e-10);
 }
+
+// lambda 0 takes the trace-free path, 0.8 the dutch traces
+INSTANTIATE_TEST_SUITE_P(Rl, TrueOnlineReference, ::testing::Values(0.0, 0.8));
 
 TEST(TrueOnlineSarsa, WithLambdaZeroItIsSarsaZero) {
   const SarsaParams p{.epsilon = 0.1, .lambda = 0.0};
