@@ -158,7 +158,7 @@ Status Connection::ReadAvailable() {
     }
     if (errno == EINTR) continue;
     if (errno == EAGAIN || errno == EWOULDBLOCK) return Status::Ok();
-    if (errno == ECONNRESET) return Status::Error("the server reset the connection on " + peer_);
+    if (errno == ECONNRESET) return Status::Error("the server closed the connection on " + peer_ + " (reset)");
     return Status::Error("cannot read from " + peer_ + ": " + std::strerror(errno));
   }
 }

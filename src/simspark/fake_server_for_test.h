@@ -73,6 +73,17 @@ class FakeServer {
           received_.append(buf, static_cast<std::size_t>(n));
         }
       }
+      // a graceful close: FIN after the data, then read what is still
+      // coming so that the kernel does not answer it with a reset
+      ::shutdown(c, SHUT_WR);
+      const auto drain_end = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+      while (std::chrono::steady_clock::now() < drain_end) {
+        pollfd q{c, POLLIN, 0};
+        if (::poll(&q, 1, 20) <= 0) continue;
+        const ssize_t n = ::recv(c, buf, sizeof buf, 0);
+        if (n <= 0) break;
+        received_.append(buf, static_cast<std::size_t>(n));
+      }
       ::close(c);
       done_ = true;
     });

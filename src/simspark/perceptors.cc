@@ -237,6 +237,7 @@ void SeeMsg::Clear() {
 
 void AgentMessage::Clear() {
   now_s.reset();
+  now_raw = {};
   game_state.reset();
   gyro_dps.reset();
   acc_mps2.reset();
@@ -267,8 +268,10 @@ Status DecodeAgentMessage(std::string_view text, SexpDoc* doc, AgentMessage* out
       out->joints_present |= 1u << j;
     } else if (name == "time") {
       double t = 0;
-      if (!ReadNumbers(p.find("now"), &t, 1)) return Bad("time", "no (now T)");
+      const SexpView now = p.find("now");
+      if (!ReadNumbers(now, &t, 1)) return Bad("time", "no (now T)");
       out->now_s = t;
+      out->now_raw = now.at(1).atom();
     } else if (name == "GS") {
       GameStateMsg gs;
       KA_RETURN_IF_ERROR(DecodeGameState(p, &gs));

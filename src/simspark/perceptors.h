@@ -99,6 +99,7 @@ struct HearMsg {
 // keeps its storage: decoding then does not allocate.
 struct AgentMessage {
   std::optional<double> now_s;         // (time (now T)): simulation time
+  std::string_view now_raw;            // T as sent (a view into the message)
   std::optional<GameStateMsg> game_state;
   std::optional<Vec3> gyro_dps;        // (GYR (n torso) (rt x y z)), torso frame, deg/s
   std::optional<Vec3> acc_mps2;        // (ACC (n torso) (a x y z)), torso frame

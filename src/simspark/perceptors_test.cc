@@ -34,6 +34,7 @@ TEST(Perceptors, ManualExampleEveryPredicate) {
   ASSERT_TRUE(DecodeAgentMessage(kManualExample, &doc, &m).ok());
   ASSERT_TRUE(m.now_s);
   EXPECT_DOUBLE_EQ(*m.now_s, 93.6);
+  EXPECT_EQ(m.now_raw, "93.60");
   // game state, 0.6.5 form
   ASSERT_TRUE(m.game_state);
   EXPECT_EQ(m.game_state->play_mode, ServerPlayMode::kBeforeKickOff);

@@ -1,0 +1,211 @@
+// `keepaway3d simspark replay|agent|track`: the real RoboCup 3D server.
+#include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/commands.h"
+#include "core/io.h"
+#include "core/params.h"
+#include "exp/simspark_live.h"
+#include "exp/simspark_replay.h"
+#include "exp/track_output.h"
+
+namespace ka::apps {
+
+namespace {
+
+// The simspark-side parameters (keys simspark.* and head.*), next to the
+// experiment configuration.
+struct SimsparkParams {
+  simspark::PerceptOptions percept;
+  exp::HeadControlParams head;
+};
+
+// Splits --set into our keys and the configuration's, then loads both.
+Result<std::pair<LoadedConfig, SimsparkParams>> LoadAll(const CommonOptions& o) {
+  SimsparkParams sp;
+  ParamRegistry reg;
+  simspark::Describe(sp.percept, reg);
+  exp::Describe(sp.head, reg);
+  CommonOptions rest = o;
+  rest.sets.clear();
+  std::vector<std::string> ours;
+  for (const std::string& s : o.sets) {
+    const std::string key = s.substr(0, s.find('='));
+    if (reg.Find(key) != nullptr) {
+      KA_RETURN_IF_ERROR(reg.SetAssignment(s));
+      ours.push_back(s);
+    } else {
+      rest.sets.push_back(s);
+    }
+  }
+  auto lc = LoadConfig(rest);
+  if (!lc.ok()) return lc.status();
+  for (auto& s : ours) lc->overrides.push_back(s);
+  KA_RETURN_IF_ERROR(sp.percept.Validate());
+  KA_RETURN_IF_ERROR(sp.head.Validate());
+  return std::make_pair(std::move(lc).value(), sp);
+}
+
+void AddServerOptions(CLI::App* cmd, exp::SimsparkServerOptions* s) {
+  cmd->add_option("--host", s->host, "server host")->capture_default_str();
+  cmd->add_option("--port", s->agent_port, "agent port")->capture_default_str()->check(CLI::Range(1, 65535));
+  cmd->add_option("--monitor-port", s->monitor_port, "monitor port (0: none)")->capture_default_str()->check(CLI::Range(0, 65535));
+  cmd->add_option("--team", s->team, "team name")->capture_default_str();
+  cmd->add_flag("--sync", s->sync, "SimSpark's agent sync mode: every reply ends with (syn)");
+  cmd->add_option("--record", s->record_dir, "write transcripts (the fixtures' format) into DIR");
+  cmd->add_option("--timeout", s->timeout_s, "seconds of server silence that end the session with an error")
+      ->capture_default_str()->check(CLI::Range(0.01, 3600.0));
+}
+
+Status AugmentSummary(const std::string& path, const nlohmann::json& extra) {
+  auto text = ReadFile(path);
+  if (!text.ok()) return text.status();
+  nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+  if (j.is_discarded()) return Status::Error("cannot read back " + path);
+  for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
+  return WriteFileAtomic(path, j.dump(2) + "\n");
+}
+
+void RegisterReplay(CLI::App* parent, Context& ctx) {
+  auto* cmd = parent->add_subcommand("replay", "decode a recorded agent session and run every tracker on it");
+  static CommonOptions opts;
+  static std::string transcript, monitor;
+  static exp::EvaluationOptions eval;
+  AddCommonOptions(cmd, &opts);
+  cmd->add_option("TRANSCRIPT", transcript, "server -> agent messages, one per line")->required();
+  cmd->add_option("--monitor", monitor, "the monitor stream of the same session, one message per line");
+  cmd->add_option("--truth-offset", eval.truth_time_offset_s, "s added to the agent's game time to find the monitor frame")
+      ->capture_default_str();
+  cmd->callback([&ctx] {
+    auto all = LoadAll(opts);
+    if (!all.ok()) {
+      ctx.exit_code = BadInput(all.status());
+      return;
+    }
+    // read and check every input before writing anything
+    exp::SimsparkReplayInput in;
+    in.transcript_name = std::filesystem::path(transcript).filename().string();
+    auto text = ReadFile(transcript);
+    if (!text.ok()) {
+      ctx.exit_code = BadInput(text.status());
+      return;
+    }
+    in.transcript_text = std::move(text).value();
+    if (!monitor.empty()) {
+      auto m = ReadFile(monitor);
+      if (!m.ok()) {
+        ctx.exit_code = BadInput(m.status());
+        return;
+      }
+      in.monitor_name = std::filesystem::path(monitor).filename().string();
+      in.monitor_text = std::move(m).value();
+    }
+    auto r = exp::RunSimsparkReplay(all->first.config, all->second.percept, in, eval);
+    if (!r.ok()) {
+      ctx.exit_code = BadInput(r.status());
+      return;
+    }
+    const Status w = exp::WriteSimsparkReplay(*r, in, all->first.overrides, opts.out);
+    if (!w.ok()) {
+      ctx.exit_code = BadInput(w);
+      return;
+    }
+    std::printf("%s", exp::FormatSimsparkReplay(*r).c_str());
+    std::printf("outputs in %s\n", opts.out.c_str());
+  });
+}
+
+void RegisterAgent(CLI::App* parent, Context& ctx) {
+  auto* cmd = parent->add_subcommand("agent", "a live Nao on rcssserver3d: head on the ball, every tracker running");
+  static CommonOptions opts;
+  static exp::SimsparkAgentOptions ao;
+  static std::vector<double> beam = {-3, 0, 0};
+  AddCommonOptions(cmd, &opts);
+  AddServerOptions(cmd, &ao.server);
+  cmd->add_option("--unum", ao.unum, "uniform number (0: the server chooses)")->capture_default_str()->check(CLI::Range(0, 11));
+  cmd->add_option("--beam", beam, "x y rot: beam pose in the own team's frame (m, m, deg)")
+      ->expected(3)->delimiter(',')->capture_default_str();
+  cmd->add_option("--seconds", ao.seconds, "simulated seconds to run")->capture_default_str()->check(CLI::Range(0.02, 1e6));
+  cmd->callback([&ctx] {
+    auto all = LoadAll(opts);
+    if (!all.ok()) {
+      ctx.exit_code = BadInput(all.status());
+      return;
+    }
+    ao.beam_x_m = beam[0];
+    ao.beam_y_m = beam[1];
+    ao.beam_rot_deg = beam[2];
+    auto r = exp::RunSimsparkAgent(all->first.config, all->second.percept, all->second.head, ao);
+    if (!r.ok()) {
+      ctx.exit_code = BadInput(r.status());
+      return;
+    }
+    Status w = EnsureDirectory(opts.out);
+    if (w.ok()) w = WriteFileAtomic(opts.out + "/summary.json", exp::SimsparkAgentSummary(*r, ao, all->first.overrides).dump(2) + "\n");
+    if (!w.ok()) {
+      ctx.exit_code = BadInput(w);
+      return;
+    }
+    const auto& c = r->agents[0]->counts();
+    std::printf("%.2f s simulated in %.2f s: %lld messages, %lld See, %lld ball percepts, %lld hear\n", r->sim_seconds,
+                r->wall_seconds, c.messages, c.see_messages, c.ball_percepts, c.hear_messages);
+    if (r->tracking) std::printf("%s", exp::FormatTrackTable(*r->tracking).c_str());
+    std::printf("outputs in %s\n", opts.out.c_str());
+  });
+}
+
+void RegisterLiveTrack(CLI::App* parent, Context& ctx) {
+  auto* cmd = parent->add_subcommand("track", "Table I on the real server: standing Naos, balls rolled by the trainer");
+  static CommonOptions opts;
+  static exp::SimsparkTrackOptions to;
+  static double seconds = 0;
+  AddCommonOptions(cmd, &opts);
+  AddServerOptions(cmd, &to.server);
+  cmd->add_option("--agents", to.agents, "standing agents")->capture_default_str()->check(CLI::Range(1, 11));
+  cmd->add_option("--seed", to.seed, "seed of the ball positions, directions and speeds")->capture_default_str();
+  cmd->add_option("--seconds", seconds, "game seconds to run (default: standing.duration_s)")->check(CLI::Range(0.1, 1e6));
+  cmd->callback([&ctx] {
+    auto all = LoadAll(opts);
+    if (!all.ok()) {
+      ctx.exit_code = BadInput(all.status());
+      return;
+    }
+    exp::Config config = all->first.config;
+    if (seconds > 0) config.standing.duration_s = seconds;
+    auto r = exp::RunSimsparkTrack(config, all->second.percept, all->second.head, to);
+    if (!r.ok()) {
+      ctx.exit_code = BadInput(r.status());
+      return;
+    }
+    Status w = exp::WriteTrackOutputs(*r->tracking, all->first.overrides, opts.out, "");
+    nlohmann::json extra;
+    extra["command"] = "simspark track";
+    extra["server"] = {{"host", to.server.host}, {"agent_port", to.server.agent_port},
+                       {"monitor_port", to.server.monitor_port}, {"sync", to.server.sync}};
+    extra["agents"] = to.agents;
+    extra["balls_rolled"] = r->balls_rolled;
+    extra["monitor_messages"] = r->monitor_messages;
+    extra["frame"] = "global, estimates placed with the robots' true poses from the monitor";
+    if (w.ok()) w = AugmentSummary(opts.out + "/summary.json", extra);
+    if (!w.ok()) {
+      ctx.exit_code = BadInput(w);
+      return;
+    }
+    std::printf("%s", exp::FormatTrackTable(*r->tracking).c_str());
+    std::printf("outputs in %s\n", opts.out.c_str());
+  });
+}
+
+}  // namespace
+
+void RegisterSimspark(CLI::App& app, Context& ctx) {
+  auto* cmd = app.add_subcommand("simspark", "the real RoboCup 3D server (rcssserver3d): replay, agent, track");
+  cmd->require_subcommand(1);
+  RegisterReplay(cmd, ctx);
+  RegisterAgent(cmd, ctx);
+  RegisterLiveTrack(cmd, ctx);
+}
+
+}  // namespace ka::apps

@@ -1,0 +1,360 @@
+#include "exp/simspark_live.h"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <cmath>
+
+#include "core/io.h"
+#include "core/rng.h"
+#include "exp/track_output.h"
+#include "simspark/connection.h"
+#include "simspark/effectors.h"
+#include "simspark/transcript.h"
+
+namespace ka::exp {
+
+namespace {
+
+using simspark::Connection;
+using simspark::TranscriptWriter;
+
+double WallNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// One agent connection: socket, transcripts, the agent, its start-up stage.
+struct AgentLink {
+  Connection conn;
+  TranscriptWriter recv, sent;
+  std::unique_ptr<SimsparkAgent> agent;
+  int unum = 1;
+  Vec3 beam;             // x, y (own team frame), rot (deg)
+  int stage = 0;         // 0: scene sent, 1: init sent, 2: beam sent, 3: running
+  double first_now = -1;
+  long long replies = 0;
+};
+
+// A live session: agents and an optional monitor, one polling loop.
+class LiveSession {
+ public:
+  LiveSession(const Config& c, const simspark::PerceptOptions& p, const HeadControlParams& h,
+              const SimsparkServerOptions& s)
+      : config_(c), percept_(p), head_(h), server_(s) {}
+
+  Status OpenMonitor() {
+    if (server_.monitor_port == 0) return Status::Ok();
+    auto c = Connection::Open(server_.host, server_.monitor_port, server_.timeout_s, "monitor port");
+    if (!c.ok()) return c.status();
+    monitor_ = std::move(c).value();
+    if (!server_.record_dir.empty()) {
+      auto r = TranscriptWriter::Create(server_.record_dir + "/monitor.txt", false);
+      if (!r.ok()) return r.status();
+      monitor_recv_ = std::move(r).value();
+      auto s = TranscriptWriter::Create(server_.record_dir + "/monitor_sent.txt", true);
+      if (!s.ok()) return s.status();
+      monitor_sent_ = std::move(s).value();
+    }
+    return Status::Ok();
+  }
+
+  Status AddAgent(int unum, Vec3 beam) {
+    auto link = std::make_unique<AgentLink>();
+    link->unum = unum;
+    link->beam = beam;
+    auto a = SimsparkAgent::Make(config_, percept_, head_);
+    if (!a.ok()) return a.status();
+    link->agent = std::move(a).value();
+    link->agent->set_team(server_.team);
+    auto c = Connection::Open(server_.host, server_.agent_port, server_.timeout_s, "agent port");
+    if (!c.ok()) return c.status();
+    link->conn = std::move(c).value();
+    if (!server_.record_dir.empty()) {
+      const std::string base = server_.record_dir + "/agent" + std::to_string(agents_.size() + 1);
+      auto r = TranscriptWriter::Create(base + ".txt", false);
+      if (!r.ok()) return r.status();
+      link->recv = std::move(r).value();
+      auto s = TranscriptWriter::Create(base + "_sent.txt", true);
+      if (!s.ok()) return s.status();
+      link->sent = std::move(s).value();
+    }
+    // create the robot
+    auto scene = simspark::SceneMessage(0);
+    KA_RETURN_IF_ERROR(SendAgent(*link, *scene));
+    agents_.push_back(std::move(link));
+    return Status::Ok();
+  }
+
+  Status SendMonitor(const std::string& msg) {
+    if (!monitor_.is_open()) return Status::Error("trainer commands need the monitor port");
+    if (monitor_sent_.is_open()) KA_RETURN_IF_ERROR(monitor_sent_.Write(msg));
+    return monitor_.Send(msg);
+  }
+
+  // Waits for and handles what the server sends next; an error when
+  // nothing came within the timeout.
+  Status Pump() {
+    std::vector<Connection*> conns;
+    for (auto& a : agents_) conns.push_back(&a->conn);
+    if (monitor_.is_open()) conns.push_back(&monitor_);
+    std::unique_ptr<bool[]> readable(new bool[conns.size()]());
+    auto n = simspark::WaitReadable(conns.data(), static_cast<int>(conns.size()), server_.timeout_s, readable.get());
+    if (!n.ok()) return n.status();
+    if (*n == 0) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%g", server_.timeout_s);
+      return Status::Error(std::string("timed out: the server sent nothing for ") + buf + " s");
+    }
+    for (std::size_t i = 0; i < conns.size(); ++i) {
+      if (!readable[i]) continue;
+      KA_RETURN_IF_ERROR(conns[i]->ReadAvailable());
+      if (i < agents_.size()) {
+        KA_RETURN_IF_ERROR(DrainAgent(*agents_[i]));
+      } else {
+        KA_RETURN_IF_ERROR(DrainMonitor());
+      }
+    }
+    return Status::Ok();
+  }
+
+  // After the end: reads the monitor until its clock reaches `game_time_s`
+  // (its stream lags the agents' a little) or `max_wall_s` passes.
+  void CatchUpMonitor(double game_time_s, double max_wall_s) {
+    if (!monitor_.is_open()) return;
+    const double end = WallNow() + max_wall_s;
+    while (scene_.time_s() < game_time_s && WallNow() < end) {
+      Connection* c = &monitor_;
+      bool readable = false;
+      auto n = simspark::WaitReadable(&c, 1, std::max(0.0, end - WallNow()), &readable);
+      if (!n.ok() || *n == 0 || !monitor_.ReadAvailable().ok() || !DrainMonitor().ok()) return;
+    }
+  }
+
+  // Messages after this holds are left unhandled: the session is over.
+  void set_done(std::function<bool()> done) { done_ = std::move(done); }
+
+  std::vector<std::unique_ptr<AgentLink>>& agents() { return agents_; }
+  const simspark::MonitorScene& scene() const { return scene_; }
+  TruthTimeline& truth() { return truth_; }
+  long long monitor_messages() const { return monitor_messages_; }
+  bool has_monitor() const { return monitor_.is_open(); }
+
+ private:
+  Status SendAgent(AgentLink& a, const std::string& msg) {
+    if (a.sent.is_open()) KA_RETURN_IF_ERROR(a.sent.Write(msg));
+    return a.conn.Send(msg);
+  }
+
+  Status DrainAgent(AgentLink& a) {
+    for (;;) {
+      if (done_ && done_()) return Status::Ok();
+      std::string_view msg;
+      auto got = a.conn.NextBuffered(&msg);
+      if (!got.ok()) return got.status();
+      if (!*got) return Status::Ok();
+      // record first, then use
+      if (a.recv.is_open()) KA_RETURN_IF_ERROR(a.recv.Write(msg));
+      const Status s = a.agent->OnMessage(msg);
+      if (!s.ok()) return Status::Error("malformed message from the server on " + a.conn.peer() + ": " + s.message());
+      if (a.first_now < 0) a.first_now = a.agent->last().now_s.value_or(0);
+      // start-up: init on the first message, beam on the next, then replies
+      std::string reply;
+      if (a.stage == 0) {
+        auto init = simspark::InitMessage(a.unum, server_.team);
+        if (!init.ok()) return init.status();
+        reply = *init;
+        a.stage = 1;
+      } else {
+        if (a.stage == 1) {
+          reply = simspark::BeamMessage(a.beam.x, a.beam.y, a.beam.z);
+          a.stage = 2;
+        } else {
+          a.stage = 3;
+        }
+        reply += a.agent->Reply(false);
+      }
+      if (server_.sync) reply += simspark::SyncMessage();
+      KA_RETURN_IF_ERROR(SendAgent(a, reply));
+      ++a.replies;
+    }
+  }
+
+  Status DrainMonitor() {
+    for (;;) {
+      std::string_view msg;
+      auto got = monitor_.NextBuffered(&msg);
+      if (!got.ok()) return got.status();
+      if (!*got) return Status::Ok();
+      if (monitor_recv_.is_open()) KA_RETURN_IF_ERROR(monitor_recv_.Write(msg));
+      ++monitor_messages_;
+      const Status s = scene_.Apply(msg);
+      if (!s.ok()) return Status::Error("malformed message from the server on " + monitor_.peer() + ": " + s.message());
+      truth_.Add(scene_);
+    }
+  }
+
+  Config config_;
+  simspark::PerceptOptions percept_;
+  HeadControlParams head_;
+  SimsparkServerOptions server_;
+  std::vector<std::unique_ptr<AgentLink>> agents_;
+  Connection monitor_;
+  TranscriptWriter monitor_recv_, monitor_sent_;
+  simspark::MonitorScene scene_;
+  TruthTimeline truth_;
+  long long monitor_messages_ = 0;
+  std::function<bool()> done_;
+};
+
+Status PrepareRecordDir(const SimsparkServerOptions& s) {
+  return s.record_dir.empty() ? Status::Ok() : EnsureDirectory(s.record_dir);
+}
+
+// The agents' errors against the monitor's truth, one run per agent.
+std::optional<TrackResult> Score(const std::vector<std::unique_ptr<AgentLink>>& agents, const TruthTimeline& truth,
+                                 const std::string& scenario, std::uint64_t seed) {
+  if (truth.samples().empty() || agents.empty()) return std::nullopt;
+  TrackResult tr;
+  tr.options.scenario = scenario;
+  tr.options.seed = seed;
+  tr.options.runs = static_cast<int>(agents.size());
+  tr.trackers = agents[0]->agent->tracker_names();
+  EvaluationOptions eo;
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    eo.keep_series = i == 0;
+    tr.runs.push_back(Evaluate(*agents[i]->agent, truth, eo));
+  }
+  Summarize(tr);
+  return tr;
+}
+
+}  // namespace
+
+Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const simspark::PerceptOptions& percept,
+                                            const HeadControlParams& head, const SimsparkAgentOptions& opt) {
+  if (!(opt.seconds > 0)) return Status::Error("--seconds must be positive");
+  KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
+  const double wall0 = WallNow();
+  LiveSession s(config, percept, head, opt.server);
+  KA_RETURN_IF_ERROR(s.OpenMonitor());
+  KA_RETURN_IF_ERROR(s.AddAgent(opt.unum, {opt.beam_x_m, opt.beam_y_m, opt.beam_rot_deg}));
+  // run until the simulated time is over (bounded by a wall-clock limit)
+  const double wall_limit = 3 * opt.seconds + 60;
+  AgentLink& a = *s.agents()[0];
+  s.set_done([&a, &opt] { return a.first_now >= 0 && a.agent->last().now_s.value_or(0) - a.first_now >= opt.seconds; });
+  for (;;) {
+    KA_RETURN_IF_ERROR(s.Pump());
+    const double now = a.agent->last().now_s.value_or(0);
+    if (a.first_now >= 0 && now - a.first_now >= opt.seconds) break;
+    if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the simulation in time");
+  }
+  if (const auto& gs = a.agent->last().game_state) s.CatchUpMonitor(gs->game_time_s, 1.0);
+  SimsparkLiveResult r;
+  r.sim_seconds = a.agent->last().now_s.value_or(0) - a.first_now;
+  r.wall_seconds = WallNow() - wall0;
+  r.monitor_messages = s.monitor_messages();
+  r.tracking = Score(s.agents(), s.truth(), "simspark-agent", 0);
+  if (r.tracking) r.tracking->wall_seconds = r.wall_seconds;
+  r.truth = s.truth();
+  for (auto& l : s.agents()) r.agents.push_back(std::move(l->agent));
+  return r;
+}
+
+Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const simspark::PerceptOptions& percept,
+                                            const HeadControlParams& head, const SimsparkTrackOptions& opt) {
+  if (opt.agents < 1 || opt.agents > 11) return Status::Error("--agents must be 1..11");
+  if (opt.server.monitor_port == 0) return Status::Error("simspark track needs the monitor port for the trainer and the truth");
+  KA_RETURN_IF_ERROR(config.standing.Validate());
+  KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
+  const StandingScenarioParams& st = config.standing;
+  const double wall0 = WallNow();
+  LiveSession s(config, percept, head, opt.server);
+  KA_RETURN_IF_ERROR(s.OpenMonitor());
+  for (int i = 0; i < opt.agents; ++i)
+    KA_RETURN_IF_ERROR(s.AddAgent(i + 1, {st.robot_x_m, st.robot_y_m + opt.spacing_m * i, 0}));
+
+  // the balls: seeded positions, directions and speeds like passes
+  Rng rng = Rng(opt.seed).Split(0x5153);
+  bool kicked_off = false;
+  double settle_until = -1, next_ball = 0;
+  long long rolled = 0;
+  const double wall_limit = 3 * st.duration_s + 60;
+  SimsparkAgent& first = *s.agents()[0]->agent;
+  s.set_done([&first, &st] {
+    const auto& gs = first.last().game_state;
+    return gs && gs->game_time_s >= st.duration_s;
+  });
+  for (;;) {
+    KA_RETURN_IF_ERROR(s.Pump());
+    // every agent running (beamed and replying)
+    bool all_running = true;
+    for (auto& a : s.agents()) all_running = all_running && a->stage == 3;
+    const double now = s.agents()[0]->agent->last().now_s.value_or(0);
+    if (all_running && settle_until < 0) settle_until = now + opt.settle_s;
+    // kick-off, so that the game clock runs, then play on
+    if (!kicked_off && settle_until >= 0 && now >= settle_until) {
+      KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerKickOff(simspark::Side::kLeft)));
+      KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)));
+      kicked_off = true;
+    }
+    const auto& gs = s.agents()[0]->agent->last().game_state;
+    const double game_t = gs ? gs->game_time_s : 0;
+    // a new ball every interval, relative to the first robot's true pose
+    if (kicked_off && game_t > 0 && game_t >= next_ball) {
+      Pose2 base{{st.robot_x_m, st.robot_y_m}, 0};
+      if (auto r = s.scene().Robot(simspark::Side::kLeft, 1)) base = r->pose;
+      const double d = rng.Uniform(st.min_distance_m, st.max_distance_m), ang = rng.Uniform(-kPi / 2, kPi / 2);
+      const Vec2 p = ToGlobal(base, FromPolar(d, ang));
+      const Vec2 v = FromPolar(rng.Uniform(st.min_speed_mps, st.max_speed_mps), rng.Uniform(-kPi, kPi));
+      KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerBall({p.x, p.y, 0.042}, {v.x, v.y, 0})));
+      ++rolled;
+      next_ball = game_t + st.interval_s;
+    }
+    if (game_t >= st.duration_s) break;
+    if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the game clock in time");
+  }
+  s.CatchUpMonitor(st.duration_s, 1.0);
+  SimsparkLiveResult r;
+  AgentLink& a0 = *s.agents()[0];
+  r.sim_seconds = a0.agent->last().now_s.value_or(0) - a0.first_now;
+  r.wall_seconds = WallNow() - wall0;
+  r.monitor_messages = s.monitor_messages();
+  r.balls_rolled = rolled;
+  r.tracking = Score(s.agents(), s.truth(), "simspark-standing", opt.seed);
+  if (!r.tracking) return Status::Error("the monitor gave no ground truth while the game clock ran");
+  r.tracking->wall_seconds = r.wall_seconds;
+  r.truth = s.truth();
+  for (auto& l : s.agents()) r.agents.push_back(std::move(l->agent));
+  return r;
+}
+
+nlohmann::json SimsparkAgentSummary(const SimsparkLiveResult& r, const SimsparkAgentOptions& opt,
+                                    const std::vector<std::string>& overrides) {
+  nlohmann::json j = RunMetadata("simspark agent", 0, overrides);
+  j.erase("seed");
+  j["server"] = {{"host", opt.server.host}, {"agent_port", opt.server.agent_port},
+                 {"monitor_port", opt.server.monitor_port}, {"sync", opt.server.sync}};
+  j["team"] = opt.server.team;
+  j["sim_seconds"] = r.sim_seconds;
+  j["wall_seconds"] = r.wall_seconds;
+  if (!r.agents.empty()) {
+    const SessionCounts& c = r.agents[0]->counts();
+    j["unum"] = r.agents[0]->unum();
+    j["messages"] = c.messages;
+    j["see_messages"] = c.see_messages;
+    j["ball_percepts"] = c.ball_percepts;
+    j["hear_messages"] = c.hear_messages;
+    j["parse_errors"] = c.parse_errors;
+  }
+  j["monitor_messages"] = r.monitor_messages;
+  if (r.tracking) {
+    j["scored_cycles"] = r.tracking->runs.empty() ? 0 : r.tracking->runs[0].cycles;
+    for (const TrackerSummary& s : r.tracking->summary)
+      j["trackers"][s.name] = {{"mae_x_m", s.mae_x_m},           {"mae_y_m", s.mae_y_m},
+                               {"rmse_m", s.rmse_m},             {"inview_mae_x_m", s.inview_mae_x_m},
+                               {"inview_mae_y_m", s.inview_mae_y_m}};
+  }
+  return j;
+}
+
+}  // namespace ka::exp

@@ -1,0 +1,153 @@
+// The agent side of a SimSpark session, shared by replay and the live
+// commands: decode each server message into the simulator's percept types,
+// run every tracker on the ball percepts, keep the head on the ball, and
+// keep a per-cycle record; plus the monitor's ground truth over time and the
+// evaluation of the trackers against it in the `track` form.
+//
+// Frames: the trackers live in the torso (walking) frame of a standing robot
+// (odometry zero). For scoring, estimates are taken to the field frame with
+// the robot's TRUE pose from the monitor — not a self-localisation — so the
+// errors are the trackers' own.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/params.h"
+#include "core/status.h"
+#include "exp/config.h"
+#include "exp/track_experiment.h"
+#include "simspark/monitor.h"
+#include "simspark/perceptors.h"
+#include "simspark/sim_percepts.h"
+#include "track/tracker.h"
+
+namespace ka::exp {
+
+// Neck control of the live agent: P control of the neck yaw (and pitch)
+// towards the ball's direction at the last camera frame, a sweep when the
+// ball is lost (the measured setup, simspark-measured.md "Ball tracking on
+// the real server").
+struct HeadControlParams {
+  double yaw_gain_per_s = 4.0;        // 1/s, neck yaw speed per radian of yaw error; ours: settles in ~3 frames without overshoot at 60 ms vision
+  double pitch_gain_per_s = 3.0;      // 1/s, neck pitch speed per radian of pitch error; ours
+  double max_speed_rps = 3.0;         // rad/s, commanded neck speed limit; ours, half of SimSpark's 6.1395 clamp (simspark-facts.md §5)
+  double target_vertical_deg = -25.0; // deg, where the ball is held vertically in the image; ours: keeps the ground near the robot in view
+  double lost_after_s = 0.5;          // s, ball unseen this long starts the search sweep; ours: ~8 camera frames
+  double sweep_yaw_deg = 110.0;       // deg, sweep amplitude (the joint allows 120, simspark-facts.md §5)
+  double sweep_speed_rps = 1.5;       // rad/s, sweep speed; ours: one sweep in ~2.5 s, sharp images at 60 ms frames
+  double sweep_pitch_deg = -30.0;     // deg, neck pitch while sweeping; ours: looks at 1-5 m
+  Status Validate() const;
+};
+void Describe(HeadControlParams& p, ParamRegistry& r);  // keys "head.<field>"
+
+// One agent cycle, as the trackers saw it.
+struct CycleRecord {
+  double now_s = 0;        // simulation time, (time (now ...))
+  double game_time_s = 0;  // game clock, GS t
+  bool seen = false;       // a ball percept this cycle
+  bool in_view = false;    // the latest camera frame (at most one frame period old) saw the ball
+  bool scoring = false;    // from the first sighting on
+  Vec2 meas_m;             // the measurement, torso frame (when seen)
+  std::vector<Vec2> est_m; // per tracker, torso frame (0,0 while invalid)
+};
+
+// Counts of what the server sent.
+struct SessionCounts {
+  long long messages = 0, see_messages = 0, ball_percepts = 0, hear_messages = 0, parse_errors = 0;
+  long long unknown_predicates = 0;
+};
+
+class SimsparkAgent {
+ public:
+  // Every tracker of track::TrackerNames() with the configuration's parameters.
+  static Result<std::unique_ptr<SimsparkAgent>> Make(const Config& config, const simspark::PerceptOptions& percept,
+                                                     const HeadControlParams& head);
+
+  // Takes one server message. A message that does not decode is counted
+  // and returns its error; the agent's state is unchanged by it.
+  Status OnMessage(std::string_view message);
+
+  // The effector reply to the last message: neck joint speeds (and (syn)).
+  std::string Reply(bool sync) const;
+
+  const std::vector<std::string>& tracker_names() const { return names_; }
+  const SessionCounts& counts() const { return counts_; }
+  const std::vector<CycleRecord>& cycles() const { return cycles_; }
+  const simspark::AgentMessage& last() const { return msg_; }
+  const sim::Percepts& percepts() const { return percepts_; }
+  // From the first GS that names them.
+  simspark::Side side() const { return side_; }
+  int unum() const { return unum_; }
+  std::vector<long long> divergence_resets() const;
+  std::vector<long long> jump_resets() const;
+  std::vector<long long> rejected() const;
+  // Own team name, for the teammate flags of players and hear (optional).
+  void set_team(std::string team) { team_ = std::move(team); }
+  // Ball percepts as sent, for percepts.csv: now, distance, horizontal, vertical.
+  const std::vector<std::array<std::string, 4>>& ball_rows() const { return ball_rows_; }
+
+ private:
+  SimsparkAgent() = default;
+
+  Config config_;
+  simspark::PerceptOptions percept_opt_;
+  HeadControlParams head_;
+  std::vector<std::string> names_;
+  std::vector<std::unique_ptr<track::BallTracker>> trackers_;
+  simspark::SexpDoc doc_;
+  simspark::AgentMessage msg_, scratch_;
+  sim::Percepts percepts_;
+  SessionCounts counts_;
+  std::vector<CycleRecord> cycles_;
+  std::vector<std::array<std::string, 4>> ball_rows_;
+  std::string team_;
+  simspark::Side side_ = simspark::Side::kNone;
+  int unum_ = 0;
+  std::optional<double> last_now_;
+  double last_frame_s_ = -1e9, last_seen_s_ = -1e9;
+  bool in_view_ = false, scoring_ = false;
+  // the ball direction in the torso frame at the last sighting (for the neck)
+  double seen_yaw_rad_ = 0, seen_pitch_rad_ = 0;
+};
+
+// The monitor's ground truth over game time.
+class TruthTimeline {
+ public:
+  struct Sample {
+    double time_s = 0;  // game clock
+    Vec3 ball;
+    std::vector<simspark::RobotTruth> robots;
+  };
+  // Records the scene's state after a monitor message (the game clock must
+  // run: samples at time 0, before kick-off, cannot be placed in time and
+  // are skipped; a repeated time replaces the earlier sample).
+  void Add(const simspark::MonitorScene& scene);
+  const std::vector<Sample>& samples() const { return samples_; }
+  // The ball at `t`, linearly interpolated between neighbouring samples at
+  // most `max_gap_s` apart; nullopt outside.
+  std::optional<Vec3> BallAt(double t, double max_gap_s = 0.1) const;
+  // The robot's pose in the sample nearest to `t` (within max_gap_s).
+  std::optional<Pose2> RobotAt(simspark::Side side, int unum, double t, double max_gap_s = 0.1) const;
+
+ private:
+  std::vector<Sample> samples_;
+};
+
+struct EvaluationOptions {
+  // s, added to an agent's game time to find the monitor sample describing
+  // the same instant; measured on the fixtures (docs/simspark.md)
+  double truth_time_offset_s = 0.0;
+  bool keep_series = true;
+};
+
+// Scores every tracker of `agent` against the truth: one RunOutcome in the
+// form of `track` (global errors with the true robot pose; in-view errors).
+RunOutcome Evaluate(const SimsparkAgent& agent, const TruthTimeline& truth, const EvaluationOptions& opt);
+
+}  // namespace ka::exp
