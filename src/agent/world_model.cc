@@ -62,9 +62,11 @@ void WorldModel::Update(const sim::Percepts& p) {
   heard_.reset();
 
   // self: odometry, then landmarks seen with the camera pose the agent believes
-  localizer_.Predict(p.odometry);
   camera_ = sim::ComputeCameraPose(config_.camera, p.torso, p.neck_yaw_rad, p.neck_pitch_rad);
-  if (p.has_vision) localizer_.Correct(p.vision, camera_);
+  if (config_.localize) {
+    localizer_.Predict(p.odometry);
+    if (p.has_vision) localizer_.Correct(p.vision, camera_);
+  }
   self_frame_ = Frame2(localizer_.pose());
 
   // trackers move with the torso frame every cycle

@@ -57,6 +57,7 @@ class WorldModel {
     track::CommParams comm;        // the paper's fallback: a heard ball replaces the percept after 3000 ms unseen
     double rolling_decay_per_s = 1.0616;  // 1/s, to roll a heard ball forward to now (simspark-measured.md)
     double field_length_m = 21, field_width_m = 14;
+    bool localize = true;          // false: the pose stays at the beam (a standing robot that knows where it was beamed)
   };
 
   // `trackers` all see the same measurements; `control` indexes the one the

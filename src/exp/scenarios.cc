@@ -35,6 +35,7 @@ void Describe(StandingScenarioParams& p, ParamRegistry& r) {
   r.Add("interval_s", &p.interval_s, "s", "a new ball every", "simspark-measured.md: 3 s", {0.1, 1e3});
   r.Add("min_distance_m", &p.min_distance_m, "m", "ball placed at least this far from the robot", "simspark-measured.md: 1-5 m", {0.2, 50});
   r.Add("max_distance_m", &p.max_distance_m, "m", "at most this far", "simspark-measured.md", {0.2, 50});
+  r.Add("max_bearing_rad", &p.max_bearing_rad, "rad", "ball placed within this bearing of the robot's facing", "ours", {0, 3.1416});
   r.Add("min_speed_mps", &p.min_speed_mps, "m/s", "rolled at least this fast", "simspark-measured.md: 0.5-3 m/s", {0, 20});
   r.Add("max_speed_mps", &p.max_speed_mps, "m/s", "at most this fast", "simspark-measured.md", {0, 20});
 }

@@ -27,6 +27,7 @@ struct StandingScenarioParams {
   double interval_s = 3.0;            // s, a new ball every 3 s (simspark-measured.md)
   double min_distance_m = 1.0;        // m, ball put 1-5 m away (simspark-measured.md)
   double max_distance_m = 5.0;        // m
+  double max_bearing_rad = 1.0472;    // rad, placed within +-60 deg of the robot's facing, ours (the measurement does not say; 92 % of its cycles had the ball in view)
   double min_speed_mps = 0.5;         // m/s, rolled at 0.5-3 m/s (simspark-measured.md)
   double max_speed_mps = 3.0;         // m/s
   Status Validate() const;

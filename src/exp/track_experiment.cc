@@ -117,7 +117,10 @@ Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::str
 
   auto trackers = MakeTrackers(c, names);
   if (!trackers.ok()) return trackers.status();
-  agent::WorldModel wm(MakeWorldModelConfig(c), std::move(trackers).value(), control);
+  // the standing robot knows its beam pose, as in the real-server measurement
+  agent::WorldModel::Config wmc = MakeWorldModelConfig(c);
+  wmc.localize = soccer;
+  agent::WorldModel wm(wmc, std::move(trackers).value(), control);
   wm.Reset(start, 0);
   agent::SoccerAgent soccer_agent(c.skill, {hx, 0}, c.soccer.kick_distance_m);
 
@@ -127,7 +130,7 @@ Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::str
   out->series.est_y.assign(static_cast<std::size_t>(nt), {});
   CsvBuilder log;
   sim::Percepts per;
-  bool in_view = false, scoring = false;
+  bool in_view = false, scoring = false, placed = false;
   std::int64_t last_frame_cycle = 0;
   const double dt = c.sim.timing.cycle_s;
   const double end_s = soccer ? c.soccer.max_time_s : c.standing.duration_s;
@@ -136,11 +139,15 @@ Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::str
     // the standing setup: the trainer puts the ball 1-5 m away and rolls it, every few seconds
     if (!soccer && sim.truth().time_s >= next_ball_s - 1e-9) {
       const auto& s = c.standing;
-      const double d = scen.Uniform(s.min_distance_m, s.max_distance_m), a = scen.Uniform(-kPi / 2, kPi / 2);
+      const double d = scen.Uniform(s.min_distance_m, s.max_distance_m),
+                   a = scen.Uniform(-s.max_bearing_rad, s.max_bearing_rad);
       const Vec2 p = ToGlobal(start, FromPolar(d, a));
       const Vec2 v = FromPolar(scen.Uniform(s.min_speed_mps, s.max_speed_mps), scen.Uniform(-kPi, kPi));
       sim.PlaceBall({p.x, p.y, z0}, {v.x, v.y, 0});
       next_ball_s += s.interval_s;
+      // the new ball is in view only once a camera frame has seen it
+      in_view = false;
+      placed = true;
     }
     sim.Sense(0, &per);
     wm.Update(per);
@@ -148,9 +155,10 @@ Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::str
     if (per.has_vision) {
       ++out->frames;
       in_view = per.vision.ball.has_value();
+      placed = false;
       last_frame_cycle = per.cycle;
       if (in_view) ++out->frames_with_ball;
-    } else if (per.cycle - last_frame_cycle > c.sim.vision.interval_cycles) {
+    } else if (placed || per.cycle - last_frame_cycle > c.sim.vision.interval_cycles) {
       in_view = false;
     }
     if (wm.heard()) ++out->heard_used;

@@ -31,7 +31,8 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("sway_roll_rad", &p.sway_roll_rad, "rad", "torso roll amplitude at full walk speed", "ours (~2 deg)", {0, 0.5});
   r.Add("sway_pitch_rad", &p.sway_pitch_rad, "rad", "torso pitch amplitude at full walk speed", "ours (~1.1 deg)", {0, 0.5});
   r.Add("sway_yaw_rad", &p.sway_yaw_rad, "rad", "torso yaw amplitude at full walk speed", "ours (~2 deg)", {0, 0.5});
-  r.Add("imu_error_standing_rad", &p.imu_error_standing_rad, "rad", "sd of the slow torso-orientation estimate error", "ours (~0.2 deg)", {0, 0.5});
+  r.Add("imu_error_standing_rad", &p.imu_error_standing_rad, "rad", "sd of the slow torso-orientation estimate error standing", "ours (~0.03 deg): SimSpark GYR/ACC are noise-free", {0, 0.5});
+  r.Add("imu_drift_walking_rad", &p.imu_drift_walking_rad, "rad", "sd of the slow IMU error added at full walk speed", "ours (~0.2 deg)", {0, 0.5});
   r.Add("imu_error_tau_s", &p.imu_error_tau_s, "s", "correlation time of the slow IMU error", "ours", {0.01, 100});
   r.Add("imu_error_walking_rad", &p.imu_error_walking_rad, "rad", "amplitude at full walk speed of the IMU error that follows the gait", "ours (~1.5 deg): step accelerations corrupt the gravity reference", {0, 0.5});
   r.Add("imu_error_noise_rad", &p.imu_error_noise_rad, "rad", "sd at full walk speed of a fast IMU error", "ours (~0.2 deg)", {0, 0.5});
@@ -123,9 +124,10 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double d
   s.sway.pitch_rad = p.sway_pitch_rad * effort * s2p;
   s.sway.yaw_rad = p.sway_yaw_rad * effort * shifted(0.479425538604203, 0.8775825618903728);  // phase + 0.5
   // the IMU estimate's error: slow drift, a part that follows the gait, and fast noise
-  s.imu_drift.roll_rad = OuStep(s.imu_drift.roll_rad, p.imu_error_standing_rad, p.imu_error_tau_s, dt_s, rng);
-  s.imu_drift.pitch_rad = OuStep(s.imu_drift.pitch_rad, p.imu_error_standing_rad, p.imu_error_tau_s, dt_s, rng);
-  s.imu_drift.yaw_rad = OuStep(s.imu_drift.yaw_rad, p.imu_error_standing_rad, p.imu_error_tau_s, dt_s, rng);
+  const double drift_sd = p.imu_error_standing_rad + p.imu_drift_walking_rad * effort;
+  s.imu_drift.roll_rad = OuStep(s.imu_drift.roll_rad, drift_sd, p.imu_error_tau_s, dt_s, rng);
+  s.imu_drift.pitch_rad = OuStep(s.imu_drift.pitch_rad, drift_sd, p.imu_error_tau_s, dt_s, rng);
+  s.imu_drift.yaw_rad = OuStep(s.imu_drift.yaw_rad, drift_sd, p.imu_error_tau_s, dt_s, rng);
   const double gait = p.imu_error_walking_rad * effort, fast = p.imu_error_noise_rad * effort;
   const double fr = fast > 0 ? fast * rng.Normal() : 0, fp = fast > 0 ? fast * rng.Normal() : 0,
                fy = fast > 0 ? fast * rng.Normal() : 0;

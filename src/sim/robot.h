@@ -36,7 +36,8 @@ struct RobotParams {
   double sway_pitch_rad = 0.020;      // rad, ~1.1 deg pitch oscillation amplitude at full speed, ours
   double sway_yaw_rad = 0.035;        // rad, ~2 deg yaw oscillation at full speed, ours
   // IMU estimate of the torso orientation (gyro integration + accelerometer)
-  double imu_error_standing_rad = 0.0035;  // rad, ~0.2 deg sd of the slow (drift) error, ours
+  double imu_error_standing_rad = 0.0005;  // rad, ~0.03 deg sd of the slow error standing: SimSpark's GYR and ACC are noise-free, so a still torso's tilt is known well, ours
+  double imu_drift_walking_rad = 0.0035;   // rad, ~0.2 deg sd of the slow error added at full walk speed, ours
   double imu_error_tau_s = 2.0;            // s, correlation time of the slow error (gyro drift corrected by gravity), ours
   double imu_error_walking_rad = 0.026;    // rad, ~1.5 deg amplitude at full walk speed of the error that follows the gait: the accelerometer's gravity reference is corrupted by the step accelerations, ours
   double imu_error_noise_rad = 0.004;      // rad, ~0.2 deg sd of a fast (0.1 s) error while walking at full speed, ours

@@ -41,6 +41,7 @@ Status RollingKfParams::Validate() const {
   KA_RETURN_IF_ERROR(CheckPositive("rolling.init_vel_sigma_mps", init_vel_sigma_mps));
   KA_RETURN_IF_ERROR(CheckPositive("rolling.gate_chi2", gate_chi2));
   KA_RETURN_IF_ERROR(CheckRange("rolling.kick_sigma_mps", kick_sigma_mps, 0, 100));
+  KA_RETURN_IF_ERROR(CheckRange("rolling.jump_distance_m", jump_distance_m, 0, 100));
   if (jump_confirm < 1 || jump_confirm > 100)
     return Status::Error("rolling.jump_confirm must be in [1, 100], got " + std::to_string(jump_confirm));
   KA_RETURN_IF_ERROR(CheckPositive("rolling.comm_sigma_floor_m", comm_sigma_floor_m));
@@ -102,6 +103,8 @@ void Describe(RollingKfParams& p, ParamRegistry& r) {
   r.Add("kick_sigma_mps", &p.kick_sigma_mps, "m/s",
         "velocity change a gated camera measurement may explain (kick model); 0 = off",
         "ours: 2011 kicks and keepaway passes roll at <= 3 m/s", {0, 100});
+  r.Add("jump_distance_m", &p.jump_distance_m, "m", "a gated camera ball this far from the prediction re-initialises at once",
+        "ours: SimSpark sends no false percepts; simspark-measured.md filter reset at 0.25 m", {0, 100});
   r.Add("jump_confirm", &p.jump_confirm, "measurements", "consecutive rejected measurements that re-initialise",
         "ours: one outlier is tolerated, two mean a kick", {1, 100});
   r.Add("comm_sigma_floor_m", &p.comm_sigma_floor_m, "m", "lower bound of the sd of a teammate's ball",

@@ -33,6 +33,7 @@ struct RollingKfParams {
   double init_vel_sigma_mps = 1.0;    // m/s, velocity sd at the first sighting (velocity assumed 0); ours: keepaway passes are 1-3 m/s
   double gate_chi2 = 13.82;           // 1, Mahalanobis gate on the squared innovation; chi^2(2) at 99.9 %
   double kick_sigma_mps = 3.0;        // m/s, velocity change a gated camera measurement may explain (kick model); ours: 2011 kicks and passes roll at <= 3 m/s; 0 = off
+  double jump_distance_m = 0.3;       // m, a gated camera ball this far from the prediction re-initialises at once; SimSpark sends no false ball percepts; the real-server filter of simspark-measured.md reset at 0.25 m; 0 = off
   int jump_confirm = 2;               // measurements, consecutive rejected ones that re-initialise (a jump); ours: one outlier is tolerated
   double comm_sigma_floor_m = 0.15;   // m, lower bound of the sd of a teammate's ball; ours: two self-localisations + codec + delay
   double comm_vel_sigma_mps = 0.3;    // m/s, sd of a teammate's ball velocity; ours: a filtered velocity one message old

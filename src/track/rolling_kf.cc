@@ -209,6 +209,17 @@ void RollingKf::Update(const BallMeasurement& z) {
   Mat2 s_inv;
   if (!InverseSpd(p.topLeftCorner<2, 2>() + ToMat(r), &s_inv)) return DivergenceReset();
   const double d2 = innov.dot(s_inv * innov);
+  // a camera ball far from the prediction is a new ball (a kick we could not
+  // follow, the trainer): SimSpark sends no false percepts, so start over now
+  if (!(d2 <= params_.gate_chi2) && !z.from_teammate && params_.jump_distance_m > 0 &&
+      innov.norm() > params_.jump_distance_m) {
+    ++stats_.rejected;
+    Reinitialise(z, r);
+    ++stats_.jump_resets;
+    ++stats_.updates;
+    if (Diverged()) DivergenceReset();
+    return;
+  }
   if (!(d2 <= params_.gate_chi2) && !z.from_teammate && params_.kick_sigma_mps > 0) {
     // the kick model: an unknown velocity change since the last update
     const double q = params_.kick_sigma_mps * params_.kick_sigma_mps, tau = since_update_s_;

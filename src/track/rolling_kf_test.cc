@@ -102,8 +102,8 @@ TEST(RollingKf, FollowsADecayingRollingBallBetterThanThePapersFilter) {
 }
 
 // a filter converged on a ball resting at (2, 0), 60 ms after its last update
-RollingKf RestingAt2() {
-  RollingKf t;
+RollingKf RestingAt2(const RollingKfParams& p = {}) {
+  RollingKf t(p);
   for (int i = 0; i < 61; ++i) {
     if (i % 3 == 0 && i > 0) t.Update(MakeBallMeasurement({2, 0}, 0.004, 0.006));
     t.Predict({}, 0.02);
@@ -125,8 +125,20 @@ TEST(RollingKf, KickIsFollowedAtTheFirstGatedMeasurement) {
   EXPECT_NEAR(t.Estimate().vel_mps.y, 0, 0.01);
 }
 
-TEST(RollingKf, WildOutlierIsRejectedAndTwoConfirmAJump) {
+TEST(RollingKf, FarCameraBallStartsOverAtOnce) {
   RollingKf t = RestingAt2();
+  // 1.4 m away: no kick could explain it, and SimSpark has no false percepts
+  t.Update(MakeBallMeasurement({3, 1}, 0.004, 0.006));
+  EXPECT_EQ(t.stats().jump_resets, 1);
+  EXPECT_EQ(t.stats().kick_updates, 0);
+  EXPECT_EQ(t.Estimate().pos_m, (Vec2{3, 1}));
+}
+
+TEST(RollingKf, WildOutlierIsRejectedAndTwoConfirmAJump) {
+  // with the immediate restart off, an outlier needs a second one to confirm it
+  RollingKfParams p;
+  p.jump_distance_m = 0;
+  RollingKf t = RestingAt2(p);
   const BallEstimate before = t.Estimate();
   // 1.4 m away in 60 ms is no kick: rejected, nothing changes
   t.Update(MakeBallMeasurement({3, 1}, 0.004, 0.006));
