@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <string>
 
 #include "apps/commands.h"
 #include "core/version.h"
@@ -37,6 +38,16 @@ int main(int argc, char** argv) {
   ka::apps::RegisterBaselines(app, ctx);
   ka::apps::RegisterLearn(app, ctx);
   ka::apps::RegisterReproduce(app, ctx);
+  // a first word that is no command gets a clear line of its own
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) return ka::apps::BadInput("unknown command '" + std::string(argv[1]) + "' (commands: " + names + ")");
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

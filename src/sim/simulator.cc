@@ -20,6 +20,7 @@ Status SimParams::Validate() const {
   KA_RETURN_IF_ERROR(robot.Validate());
   KA_RETURN_IF_ERROR(ka::sim::Validate(ball));
   KA_RETURN_IF_ERROR(ka::sim::Validate(vision));
+  KA_RETURN_IF_ERROR(ka::sim::Validate(hear));
   return Status::Ok();
 }
 
@@ -150,20 +151,14 @@ void Simulator::DeliverSay(int speaker, const std::string& text) {
   const RobotTruth& sp = world_.robots[speaker];
   for (int j = 0; j < num_robots(); ++j) {
     const RobotTruth& l = world_.robots[j];
+    const bool self = j == speaker, teammate = sp.team == l.team;
+    if (!Hears(params_.hear, hear_capacity_[j], self, teammate, sp.state.pose.p, l.state.pose.p, text.size())) continue;
     HeardMessage m;
     m.time_s = world_.time_s;
     m.text = text;
-    if (j == speaker) {
-      m.self = true;
-      m.teammate = true;
-      inbox_[j].push_back(std::move(m));
-      continue;
-    }
-    const Vec2 d = sp.state.pose.p - l.state.pose.p;
-    if (Norm(d) > params_.hear.range_m) continue;
-    m.teammate = sp.team == l.team;
-    if (!hear_capacity_[j].TryAccept(m.teammate)) continue;
-    m.direction_rad = Heading(d);
+    m.self = self;
+    m.teammate = teammate;
+    if (!self) m.direction_rad = HearDirectionRad(sp.state.pose.p, l.state.pose.p, l.team == Team::kRight);
     inbox_[j].push_back(std::move(m));
   }
 }

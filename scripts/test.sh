@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Sets everything up, builds in Release and under AddressSanitizer +
+# UndefinedBehaviorSanitizer, and runs every test in both; then fuzzes the
+# SimSpark parser for a bounded time.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+bash scripts/setup.sh
+bash scripts/build.sh release
+ctest --test-dir build --output-on-failure -j "$(nproc)"
+bash scripts/build.sh asan
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j "$(nproc)"
+if [ -x fuzz/run.sh ] || [ -f fuzz/run.sh ]; then
+  bash fuzz/run.sh "${KA_FUZZ_SECONDS:-30}"
+fi

@@ -1,0 +1,95 @@
+#include "agent/world_model.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+#include "track/ball_codec.h"
+#include "track/factory.h"
+
+namespace ka::agent {
+namespace {
+
+std::vector<std::unique_ptr<track::BallTracker>> Trackers() {
+  std::vector<std::unique_ptr<track::BallTracker>> v;
+  for (const auto& n : track::TrackerNames()) v.push_back(std::move(track::MakeTracker(n, {})).value());
+  return v;
+}
+
+WorldModel::Config Cfg() {
+  WorldModel::Config c;
+  c.field = MakeFieldKnowledge(21, 14, 2.1, 0.8);
+  return c;
+}
+
+// Percepts of a standing robot seeing the ball at `local` (exact polar).
+sim::Percepts SeeBall(Vec2 local, std::int64_t cycle) {
+  sim::Percepts p;
+  p.cycle = cycle;
+  p.time_s = 0.02 * static_cast<double>(cycle);
+  p.neck_pitch_rad = -0.3;
+  p.has_vision = true;
+  const sim::CameraPose cam = sim::ComputeCameraPose({}, {}, 0, -0.3);
+  const Spherical s = sim::WalkToCamera(cam, {local.x, local.y, 0.042});
+  p.vision.ball = sim::Polar{s.distance, s.horizontal, s.vertical};
+  return p;
+}
+
+TEST(WorldModel, MeasurementLandsWhereTheBallIs) {
+  WorldModel wm(Cfg(), Trackers(), 2);
+  wm.Reset({{1, 1}, kPi / 2}, 0);
+  wm.Update(SeeBall({2.0, -0.5}, 0));
+  ASSERT_TRUE(wm.measurement());
+  EXPECT_NEAR(wm.measurement()->pos_m.x, 2.0, 1e-9);
+  EXPECT_NEAR(wm.measurement()->pos_m.y, -0.5, 1e-9);
+  // in the field: facing +y from (1, 1)
+  EXPECT_NEAR(wm.ball().x, 1.5, 1e-9);
+  EXPECT_NEAR(wm.ball().y, 3.0, 1e-9);
+  for (int k = 0; k < wm.num_trackers(); ++k) EXPECT_TRUE(wm.tracker(k).Estimate().valid);
+}
+
+TEST(WorldModel, HeardBallIsUsedOnlyAfterTheFallbackTimeout) {
+  WorldModel wm(Cfg(), Trackers(), 0);
+  wm.Reset({{0, 0}, 0}, 0);
+  wm.Update(SeeBall({1.0, 0}, 0));
+  track::CommBall b;
+  b.valid = true;
+  b.pos_m = {4, 2};
+  auto text = track::EncodeBall(b);
+  ASSERT_TRUE(text.ok());
+  int used_at = -1;
+  for (int c = 1; c < 200; ++c) {
+    b.cycle = c;
+    sim::Percepts p;
+    p.cycle = c;
+    p.time_s = 0.02 * c;
+    p.heard.push_back({p.time_s, false, true, 0, *track::EncodeBall(b)});
+    wm.Update(p);
+    if (wm.heard() && used_at < 0) used_at = c;
+  }
+  // 3 s = 150 cycles unseen (the paper)
+  EXPECT_EQ(used_at, 151);
+  EXPECT_NEAR(wm.ball().x, 4, 0.01);
+  EXPECT_NEAR(wm.ball().y, 2, 0.01);
+}
+
+TEST(WorldModel, SaysItsBallOnlyWhenSeenRecently) {
+  WorldModel wm(Cfg(), Trackers(), 0);
+  wm.Reset({{0, 0}, 0}, 0);
+  EXPECT_FALSE(wm.SayMessage());
+  wm.Update(SeeBall({1.0, 0.2}, 0));
+  auto msg = wm.SayMessage();
+  ASSERT_TRUE(msg);
+  auto back = track::DecodeBall(*msg);
+  ASSERT_TRUE(back.ok());
+  EXPECT_NEAR(back->pos_m.x, 1.0, 1e-3);
+  for (int c = 1; c < 60; ++c) {
+    sim::Percepts p;
+    p.cycle = c;
+    p.time_s = 0.02 * c;
+    wm.Update(p);
+  }
+  EXPECT_FALSE(wm.SayMessage());
+}
+
+}  // namespace
+}  // namespace ka::agent

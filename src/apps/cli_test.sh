@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Command-line contract: bad input gets one line on stderr and exit status 2,
+# nothing half-written; good input writes the contract's files.
+# usage: cli_test.sh KEEPAWAY3D_BINARY
+set -u
+bin="$1"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+expect_bad() {
+  local name="$1"; shift
+  "$bin" "$@" >"$tmp/out" 2>"$tmp/err"
+  local rc=$?
+  local lines
+  lines=$(wc -l <"$tmp/err")
+  if [ "$rc" -eq 2 ] && [ "$lines" -eq 1 ]; then
+    pass=$((pass + 1))
+  else
+    fail=$((fail + 1))
+    echo "FAIL $name: exit $rc, $lines stderr lines: $(head -c 300 "$tmp/err")"
+  fi
+}
+expect_bad "unknown command" frobnicate
+expect_bad "unknown option" track --frobnicate
+expect_bad "bad number" track --runs abc
+expect_bad "zero runs" track --runs 0
+expect_bad "unknown scenario" track --scenario moon
+expect_bad "unknown parameter" track --runs 1 --set vision.nonsense=1
+expect_bad "bad parameter value" track --runs 1 --set vision.sigma_horizontal_deg=-1
+expect_bad "not a number" track --runs 1 --set ekf.p0=lots
+expect_bad "missing log" track --replay "$tmp/none.csv" --out "$tmp/r"
+printf 'not,a,log\n1,2,3\n' >"$tmp/bad.csv"
+expect_bad "malformed log" track --replay "$tmp/bad.csv" --out "$tmp/r2"
+printf '[vision\nsigma=1\n' >"$tmp/bad.toml"
+expect_bad "malformed config" track --runs 1 --config "$tmp/bad.toml" --out "$tmp/r3"
+for d in r r2 r3; do
+  if [ -e "$tmp/$d/summary.json" ]; then fail=$((fail + 1)); echo "FAIL: $d/summary.json written for bad input"; fi
+done
+# good input: the files of the contract, a log, and its replay
+if "$bin" track --runs 1 --seed 3 --out "$tmp/ok" --log "$tmp/ok/log.csv" >/dev/null 2>&1 &&
+   [ -s "$tmp/ok/summary.json" ] && [ -s "$tmp/ok/errors.csv" ] && [ -s "$tmp/ok/log.csv" ]; then
+  pass=$((pass + 1))
+else
+  fail=$((fail + 1)); echo "FAIL: track did not write its outputs"
+fi
+if "$bin" track --replay "$tmp/ok/log.csv" --out "$tmp/rep" >/dev/null 2>&1 && [ -s "$tmp/rep/summary.json" ]; then
+  pass=$((pass + 1))
+else
+  fail=$((fail + 1)); echo "FAIL: replay of a good log"
+fi
+printf '[vision]\nsigma_horizontal_deg = 0.2\n' >"$tmp/good.toml"
+if "$bin" params --config "$tmp/good.toml" | grep -q '^vision.sigma_horizontal_deg *0.2 '; then
+  pass=$((pass + 1))
+else
+  fail=$((fail + 1)); echo "FAIL: params did not apply the TOML file"
+fi
+echo "cli: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,151 @@
+#include "exp/track_experiment.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/io.h"
+#include "exp/track_output.h"
+
+namespace ka::exp {
+namespace {
+
+TrackOptions Small(int threads) {
+  TrackOptions o;
+  o.runs = 3;
+  o.seed = 7;
+  o.threads = threads;
+  return o;
+}
+
+nlohmann::json Stable(const TrackResult& r) {
+  nlohmann::json j = TrackSummaryJson(r, {});
+  j.erase("wall_seconds");
+  j.erase("speed_x_realtime");
+  return j;
+}
+
+TEST(TrackExperiment, SameResultAtAnyThreadCount) {
+  Config c;
+  auto a = RunTrackExperiment(c, Small(1));
+  auto b = RunTrackExperiment(c, Small(2));
+  auto again = RunTrackExperiment(c, Small(2));
+  ASSERT_TRUE(a.ok() && b.ok() && again.ok());
+  EXPECT_EQ(Stable(*a).dump(), Stable(*b).dump());
+  EXPECT_EQ(Stable(*b).dump(), Stable(*again).dump());
+}
+
+TEST(TrackExperiment, ReplayOfTheLogGivesTheSameErrors) {
+  Config c;
+  TrackOptions o = Small(2);
+  o.keep_log = true;
+  auto live = RunTrackExperiment(c, o);
+  ASSERT_TRUE(live.ok());
+  std::string log = TrackLogHeader(live->trackers);
+  for (const auto& run : live->runs) log += run.log_csv;
+  auto replay = ReplayTrackLog(c, log, "log.csv");
+  ASSERT_TRUE(replay.ok()) << replay.status().message();
+  ASSERT_EQ(replay->summary.size(), live->summary.size());
+  for (std::size_t k = 0; k < live->summary.size(); ++k) {
+    const auto &l = live->summary[k], &r = replay->summary[k];
+    EXPECT_EQ(l.name, r.name);
+    EXPECT_EQ(l.mae_x_m, r.mae_x_m) << l.name;
+    EXPECT_EQ(l.mae_y_m, r.mae_y_m) << l.name;
+    EXPECT_EQ(l.rmse_m, r.rmse_m) << l.name;
+    EXPECT_EQ(l.inview_mae_x_m, r.inview_mae_x_m) << l.name;
+    EXPECT_EQ(l.inview_mae_y_m, r.inview_mae_y_m) << l.name;
+  }
+}
+
+TEST(TrackExperiment, MalformedLogsAreRefusedWithAReason) {
+  Config c;
+  EXPECT_FALSE(ReplayTrackLog(c, "", "x").ok());
+  EXPECT_FALSE(ReplayTrackLog(c, "a,b,c\n1,2,3\n", "x").ok());
+  TrackOptions o = Small(1);
+  o.runs = 1;
+  o.keep_log = true;
+  auto live = RunTrackExperiment(c, o);
+  ASSERT_TRUE(live.ok());
+  std::string log = TrackLogHeader(live->trackers) + live->runs[0].log_csv;
+  // a damaged number in the middle
+  const auto pos = log.find('\n', log.size() / 2) + 1;
+  std::string bad = log.substr(0, pos) + "0,zz" + log.substr(log.find(',', pos + 2));
+  auto r = ReplayTrackLog(c, bad, "bad.csv");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("bad.csv: row"), std::string::npos) << r.status().message();
+  // a truncated last row
+  auto t = ReplayTrackLog(c, log.substr(0, log.size() - 40), "cut.csv");
+  EXPECT_FALSE(t.ok());
+}
+
+TEST(TrackExperiment, BadOptionsAreRefused) {
+  Config c;
+  TrackOptions o;
+  o.runs = 0;
+  EXPECT_FALSE(RunTrackExperiment(c, o).ok());
+  o.runs = 1;
+  o.scenario = "volleyball";
+  EXPECT_FALSE(RunTrackExperiment(c, o).ok());
+  o.scenario = "soccer";
+  o.control_tracker = "psychic";
+  EXPECT_FALSE(RunTrackExperiment(c, o).ok());
+}
+
+TEST(TrackExperiment, TheEkfBeatsNaiveOnAWalkingRobot) {
+  // the paper's effect on a small sample: odometry between camera frames
+  Config c;
+  TrackOptions o = Small(2);
+  o.runs = 4;
+  auto r = RunTrackExperiment(c, o);
+  ASSERT_TRUE(r.ok());
+  const auto& s = r->summary;
+  auto get = [&](const std::string& n) {
+    for (const auto& t : s)
+      if (t.name == n) return t;
+    ADD_FAILURE() << n;
+    return TrackerSummary{};
+  };
+  EXPECT_LT(get("ekf").mae_x_m, get("naive").mae_x_m);
+  EXPECT_LT(get("ekf").mae_y_m, get("naive").mae_y_m);
+  EXPECT_LT(get("rolling-kf").inview_mae_x_m, get("ekf").inview_mae_x_m);
+  // centimetres, not millimetres
+  EXPECT_GT(get("naive").mae_x_m, 0.01);
+}
+
+// A small golden run: the numbers every tracker gives on seed 7. Set
+// KA_REGENERATE_GOLDEN=1 to rewrite the file after an intended change.
+TEST(TrackExperiment, GoldenSmallRun) {
+  Config c;
+  TrackOptions o = Small(2);
+  o.runs = 2;
+  auto r = RunTrackExperiment(c, o);
+  ASSERT_TRUE(r.ok());
+  nlohmann::json got;
+  for (const auto& s : r->summary)
+    got[s.name] = {s.mae_x_m, s.mae_y_m, s.rmse_m, s.inview_mae_x_m, s.inview_mae_y_m};
+  got["sim_seconds"] = r->sim_seconds;
+  const std::string path = std::string(KA_TESTDATA_DIR) + "/golden/track_small.json";
+  if (std::getenv("KA_REGENERATE_GOLDEN")) {
+    ASSERT_TRUE(WriteFileAtomic(path, got.dump(1) + "\n").ok());
+    GTEST_SKIP() << "regenerated " << path;
+  }
+  auto text = ReadFile(path);
+  ASSERT_TRUE(text.ok()) << text.status().message();
+  const nlohmann::json want = nlohmann::json::parse(*text);
+  for (auto it = want.begin(); it != want.end(); ++it) {
+    ASSERT_TRUE(got.contains(it.key())) << "missing " << it.key();
+    const auto& w = it.value();
+    const auto& g = got[it.key()];
+    if (w.is_number()) {
+      EXPECT_NEAR(g.get<double>(), w.get<double>(), 1e-9 * std::abs(w.get<double>())) << it.key();
+      continue;
+    }
+    for (std::size_t i = 0; i < w.size(); ++i)
+      EXPECT_NEAR(g[i].get<double>(), w[i].get<double>(), 1e-9 * std::abs(w[i].get<double>()))
+          << "first mismatch: " << it.key() << " column " << i;
+  }
+}
+
+}  // namespace
+}  // namespace ka::exp

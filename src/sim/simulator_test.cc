@@ -1,0 +1,208 @@
+#include "sim/simulator.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+namespace ka::sim {
+namespace {
+
+SimParams Quiet() {
+  SimParams p;
+  p.robot.motion_scale_sd = 0;
+  p.robot.motion_drift_sd_mps = 0;
+  p.robot.motion_turn_drift_sd_rps = 0;
+  p.robot.odometry_noise_sd = 0;
+  p.robot.kick_fall_probability = 0;
+  p.robot.kick_distance_sd = 0;
+  p.robot.kick_direction_sd_rad = 0;
+  p.vision.noise = false;
+  return p;
+}
+
+TEST(Simulator, VisionEveryThirdCycleAtTheRobotsPhase) {
+  Simulator sim(Quiet(), 1);
+  sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+  sim.PlaceBall({2, 0, 0.04027});
+  Percepts per;
+  std::vector<std::int64_t> frames;
+  for (int i = 0; i < 30; ++i) {
+    sim.Sense(0, &per);
+    if (per.has_vision) frames.push_back(per.cycle);
+    sim.Act(0, {});
+    sim.Step();
+  }
+  ASSERT_EQ(frames.size(), 10u);
+  for (std::size_t k = 1; k < frames.size(); ++k) EXPECT_EQ(frames[k] - frames[k - 1], 3);
+}
+
+TEST(Simulator, ActionActsWithSimSparksLatency) {
+  // a neck command sent with the percepts of cycle n shows in those of n+2
+  Simulator sim(Quiet(), 2);
+  sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+  Percepts per;
+  sim.Sense(0, &per);
+  Command c;
+  c.neck_yaw_speed_rps = 1.0;
+  sim.Act(0, c);
+  sim.Step();
+  sim.Sense(0, &per);  // n+1: not yet
+  EXPECT_EQ(per.neck_yaw_rad, 0);
+  sim.Act(0, c);
+  sim.Step();
+  sim.Sense(0, &per);  // n+2
+  EXPECT_NEAR(per.neck_yaw_rad, 0.02, 1e-12);
+}
+
+TEST(Simulator, BallAheadIsSeenWhereItIs) {
+  Simulator sim(Quiet(), 3);
+  sim.AddRobot(Team::kLeft, 1, {{-1, 0}, 0});
+  sim.PlaceBall({1, 0.5, 0.04027});
+  Percepts per;
+  for (int i = 0; i < 3 && !per.has_vision; ++i) {
+    sim.Sense(0, &per);
+    sim.Act(0, {});
+    if (!per.has_vision) sim.Step();
+  }
+  ASSERT_TRUE(per.vision.ball);
+  const CameraPose cam = ComputeCameraPose({}, {}, 0, 0);
+  const Vec3 w = CameraToWalk(cam, ToSpherical(*per.vision.ball));
+  EXPECT_NEAR(w.x, 2.0, 0.01);  // rounding to 0.01 m / 0.01 deg
+  EXPECT_NEAR(w.y, 0.5, 0.01);
+  EXPECT_FALSE(per.vision.landmarks.empty());
+}
+
+TEST(Simulator, AlignedKickSendsTheBallAhead) {
+  Simulator sim(Quiet(), 4);
+  sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+  const RobotParams& rp = sim.params().robot;
+  sim.PlaceBall({0.16, -rp.kick_foot_y_m, 0.04027});
+  Percepts per;
+  Command kick;
+  kick.kick = KickCommand{Foot::kRight, 0.0, 3.0};
+  sim.Sense(0, &per);
+  sim.Act(0, kick);
+  for (int i = 0; i < 400; ++i) {
+    sim.Step();
+    sim.Sense(0, &per);
+    sim.Act(0, {});
+  }
+  EXPECT_EQ(sim.truth().kicks, 1);
+  const Vec3 b = sim.truth().ball.pos;
+  EXPECT_NEAR(b.x, 0.16 + 3.0, 0.5);  // the kick's quality at the centre of the zone is ~1
+  EXPECT_NEAR(b.y, -rp.kick_foot_y_m, 0.05);
+}
+
+TEST(Simulator, KickWithTheBallOutOfTheZoneMisses) {
+  Simulator sim(Quiet(), 5);
+  sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+  sim.PlaceBall({0.5, 0, 0.04027});
+  Percepts per;
+  Command kick;
+  kick.kick = KickCommand{Foot::kRight, 0.0, 3.0};
+  sim.Sense(0, &per);
+  sim.Act(0, kick);
+  for (int i = 0; i < 100; ++i) {
+    sim.Step();
+    sim.Sense(0, &per);
+    sim.Act(0, {});
+  }
+  EXPECT_EQ(sim.truth().kicks, 0);
+  EXPECT_EQ(sim.truth().kick_misses, 1);
+  EXPECT_NEAR(sim.truth().ball.pos.x, 0.5, 1e-9);
+}
+
+TEST(Simulator, WalkingIntoTheBallPushesIt) {
+  Simulator sim(Quiet(), 6);
+  sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+  sim.PlaceBall({0.5, 0, 0.04027});
+  Percepts per;
+  Command walk;
+  walk.walk.vx_mps = 0.7;
+  for (int i = 0; i < 100; ++i) {
+    sim.Sense(0, &per);
+    sim.Act(0, walk);
+    sim.Step();
+  }
+  const double gap = sim.truth().ball.pos.x - sim.truth().robots[0].state.pose.p.x;
+  EXPECT_GE(gap, sim.params().robot.body_radius_m + sim.params().ball.radius_m - 1e-9);
+  EXPECT_GT(sim.truth().ball.pos.x, 0.6);
+}
+
+TEST(Simulator, SayIsHeardNextCycleByTeammatesInRange) {
+  Simulator sim(Quiet(), 7);
+  sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+  sim.AddRobot(Team::kLeft, 2, {{3, 0}, 0});
+  sim.AddRobot(Team::kRight, 1, {{-3, 0}, 0});
+  Percepts per;
+  Command say;
+  say.say = "hello";
+  for (int i = 0; i < 3; ++i) sim.Sense(i, &per), sim.Act(i, i == 0 ? say : Command{});
+  sim.Step();
+  for (int i = 0; i < 3; ++i) sim.Sense(i, &per), sim.Act(i, {});
+  sim.Step();  // the command acts in this step (latency); heard next cycle
+  sim.Sense(0, &per);
+  ASSERT_EQ(per.heard.size(), 1u);
+  EXPECT_TRUE(per.heard[0].self);
+  sim.Sense(1, &per);
+  ASSERT_EQ(per.heard.size(), 1u);
+  EXPECT_TRUE(per.heard[0].teammate);
+  EXPECT_EQ(per.heard[0].text, "hello");
+  sim.Sense(2, &per);
+  ASSERT_EQ(per.heard.size(), 1u);
+  EXPECT_FALSE(per.heard[0].teammate);
+}
+
+TEST(Simulator, InvalidSayIsDropped) {
+  Simulator sim(Quiet(), 8);
+  sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+  Percepts per;
+  Command say;
+  say.say = "has (parens)";
+  sim.Sense(0, &per);
+  sim.Act(0, say);
+  sim.Step();
+  sim.Sense(0, &per);
+  sim.Act(0, {});
+  sim.Step();
+  sim.Sense(0, &per);
+  EXPECT_TRUE(per.heard.empty());
+}
+
+TEST(Simulator, SameSeedSameWorld) {
+  auto run = [](std::uint64_t seed) {
+    Simulator sim(SimParams{}, seed);
+    sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+    sim.PlaceBall({1, 0, 0.04027}, {1, 0.5, 0});
+    Percepts per;
+    Command c;
+    c.walk = {0.5, 0.1, 0.4};
+    double acc = 0;
+    for (int i = 0; i < 300; ++i) {
+      sim.Sense(0, &per);
+      if (per.vision.ball) acc += per.vision.ball->distance_m;
+      sim.Act(0, c);
+      sim.Step();
+    }
+    const auto& t = sim.truth();
+    return std::vector<double>{t.robots[0].state.pose.p.x, t.robots[0].state.pose.p.y, t.ball.pos.x, acc};
+  };
+  EXPECT_EQ(run(11), run(11));
+  EXPECT_NE(run(11), run(12));
+}
+
+TEST(Simulator, ParamsValidateAndDescribeEveryField) {
+  SimParams p;
+  EXPECT_TRUE(p.Validate().ok());
+  ParamRegistry r;
+  Describe(p, r);
+  for (const auto& e : r.entries()) {
+    EXPECT_FALSE(e.unit.empty()) << e.key;
+    EXPECT_FALSE(e.source.empty()) << e.key;
+    EXPECT_FALSE(e.help.empty()) << e.key;
+  }
+  p.robot.kick_contact_s = 5;
+  EXPECT_FALSE(p.Validate().ok());
+}
+
+}  // namespace
+}  // namespace ka::sim
