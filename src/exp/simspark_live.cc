@@ -248,7 +248,7 @@ Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const simspark
     if (a.first_now >= 0 && now - a.first_now >= opt.seconds) break;
     if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the simulation in time");
   }
-  if (const auto& gs = a.agent->last().game_state) s.CatchUpMonitor(gs->game_time_s, 1.0);
+  if (const auto& gs = a.agent->last().game_state) s.CatchUpMonitor(gs->game_time_s, 2.0);
   SimsparkLiveResult r;
   r.sim_seconds = a.agent->last().now_s.value_or(0) - a.first_now;
   r.wall_seconds = WallNow() - wall0;
@@ -313,7 +313,7 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const simspark
     if (game_t >= st.duration_s) break;
     if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the game clock in time");
   }
-  s.CatchUpMonitor(st.duration_s, 1.0);
+  s.CatchUpMonitor(st.duration_s, 2.0);
   SimsparkLiveResult r;
   AgentLink& a0 = *s.agents()[0];
   r.sim_seconds = a0.agent->last().now_s.value_or(0) - a0.first_now;

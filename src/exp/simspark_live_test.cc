@@ -86,6 +86,8 @@ TEST(SimsparkLive, AgentRunsTheRecordedSession) {
   o.server.record_dir = TempDir("agent");
   auto r = RunSimsparkAgent(Config{}, {}, {}, o);
   ASSERT_TRUE(r.ok()) << r.status().message();
+  SCOPED_TRACE("monitor messages " + std::to_string(r->monitor_messages) + ", truth samples " +
+               std::to_string(r->truth.samples().size()));
   // it ran 8 simulated seconds of the recording
   EXPECT_NEAR(r->sim_seconds, 8.0, 0.03);
   const SessionCounts& c = r->agents[0]->counts();
