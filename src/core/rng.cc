@@ -54,16 +54,67 @@ std::uint64_t Rng::UniformInt(std::uint64_t n) {
   return x % n;
 }
 
+namespace {
+
+// Tables of the ziggurat method (Marsaglia and Tsang, "The Ziggurat Method
+// for Generating Random Variables", J. Stat. Software 5(8), 2000), with 128
+// layers, computed once from the method's two constants.
+struct Ziggurat {
+  std::uint32_t k[128];
+  double w[128];
+  double f[128];
+  Ziggurat() {
+    const double m1 = 2147483648.0;  // 2^31
+    const double vn = 9.91256303526217e-3;
+    double dn = 3.442619855899, tn = dn;
+    const double q = vn / std::exp(-0.5 * dn * dn);
+    k[0] = static_cast<std::uint32_t>((dn / q) * m1);
+    k[1] = 0;
+    w[0] = q / m1;
+    w[127] = dn / m1;
+    f[0] = 1.0;
+    f[127] = std::exp(-0.5 * dn * dn);
+    for (int i = 126; i >= 1; --i) {
+      dn = std::sqrt(-2.0 * std::log(vn / dn + std::exp(-0.5 * dn * dn)));
+      k[i + 1] = static_cast<std::uint32_t>((dn / tn) * m1);
+      tn = dn;
+      f[i] = std::exp(-0.5 * dn * dn);
+      w[i] = dn / m1;
+    }
+  }
+};
+
+const Ziggurat& Tables() {
+  static const Ziggurat z;
+  return z;
+}
+
+}  // namespace
+
 double Rng::Normal(double mean, double sd) {
-  // Marsaglia's polar method: no trigonometry; the second value of the pair
-  // is discarded so a draw depends only on the engine state
-  double u, v, q;
-  do {
-    u = 2.0 * Uniform() - 1.0;
-    v = 2.0 * Uniform() - 1.0;
-    q = u * u + v * v;
-  } while (q >= 1.0 || q == 0.0);
-  return mean + sd * u * std::sqrt(-2.0 * std::log(q) / q);
+  // the ziggurat: one 64-bit draw almost always suffices; the layer index
+  // and the signed 32-bit abscissa come from separate bits
+  const Ziggurat& z = Tables();
+  constexpr double kR = 3.442619855899;
+  while (true) {
+    const std::uint64_t u = NextU64();
+    const auto hz = static_cast<std::int32_t>(static_cast<std::uint32_t>(u >> 32));
+    const int iz = static_cast<int>(u & 127);
+    const std::uint32_t abs_hz = hz < 0 ? static_cast<std::uint32_t>(-static_cast<std::int64_t>(hz)) : static_cast<std::uint32_t>(hz);
+    const double x = static_cast<double>(hz) * z.w[iz];
+    if (abs_hz < z.k[iz]) return mean + sd * x;
+    if (iz == 0) {
+      // the tail beyond kR
+      double tx, ty;
+      do {
+        tx = -std::log(1.0 - Uniform()) / kR;
+        ty = -std::log(1.0 - Uniform());
+      } while (ty + ty < tx * tx);
+      return mean + sd * (hz > 0 ? kR + tx : -kR - tx);
+    }
+    // the wedge between layers
+    if (z.f[iz] + Uniform() * (z.f[iz - 1] - z.f[iz]) < std::exp(-0.5 * x * x)) return mean + sd * x;
+  }
 }
 
 }  // namespace ka

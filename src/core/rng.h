@@ -26,8 +26,8 @@ class Rng {
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
   // Uniform integer in [0, n); n > 0.
   std::uint64_t UniformInt(std::uint64_t n);
-  // Normal(mean, sd) by Marsaglia's polar method, no cached second value (so
-  // the engine state alone determines the next draw).
+  // Normal(mean, sd) by the ziggurat method (Marsaglia and Tsang 2000), no
+  // cached values: the engine state alone determines the next draw.
   double Normal(double mean = 0.0, double sd = 1.0);
   bool Bernoulli(double p) { return Uniform() < p; }
 

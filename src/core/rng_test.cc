@@ -67,3 +67,27 @@ TEST(Rng, StateRestoreContinuesSequence) {
 }
 }  // namespace
 }  // namespace ka
+
+namespace ka {
+namespace {
+TEST(Rng, NormalShapeMatchesTheGaussianIncludingTheTail) {
+  Rng r(21);
+  const int n = 400000;
+  int in1 = 0, in2 = 0, beyond3 = 0, beyond35 = 0;
+  double m4 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = r.Normal();
+    in1 += std::abs(x) < 1;
+    in2 += std::abs(x) < 2;
+    beyond3 += std::abs(x) > 3;
+    beyond35 += std::abs(x) > 3.5;  // past the ziggurat's base layer
+    m4 += x * x * x * x;
+  }
+  EXPECT_NEAR(in1 / double(n), 0.682689, 0.003);
+  EXPECT_NEAR(in2 / double(n), 0.954500, 0.002);
+  EXPECT_NEAR(beyond3 / double(n), 0.0026998, 0.0004);
+  EXPECT_NEAR(beyond35 / double(n), 0.000465, 0.00012);
+  EXPECT_NEAR(m4 / n, 3.0, 0.06);  // kurtosis of the normal
+}
+}  // namespace
+}  // namespace ka
