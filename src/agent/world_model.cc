@@ -44,6 +44,7 @@ WorldModel::WorldModel(const Config& config, std::vector<std::unique_ptr<track::
 }
 
 void WorldModel::Reset(const Pose2& start, double time_s) {
+  camera_ = sim::ComputeCameraPose(config_.camera, {}, 0, 0);
   localizer_.Reset(start, 0.05, 0.05);
   self_frame_ = Frame2(localizer_.pose());
   for (auto& t : trackers_) t->Reset();
@@ -62,7 +63,9 @@ void WorldModel::Update(const sim::Percepts& p) {
   heard_.reset();
 
   // self: odometry, then landmarks seen with the camera pose the agent believes
-  camera_ = sim::ComputeCameraPose(config_.camera, p.torso, p.neck_yaw_rad, p.neck_pitch_rad);
+  // the believed camera pose, needed to place what the camera saw (head control
+  // between frames uses the last one's height)
+  if (p.has_vision) camera_ = sim::ComputeCameraPose(config_.camera, p.torso, p.neck_yaw_rad, p.neck_pitch_rad);
   if (config_.localize) {
     localizer_.Predict(p.odometry);
     if (p.has_vision) localizer_.Correct(p.vision, camera_);

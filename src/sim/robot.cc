@@ -65,9 +65,9 @@ static double Approach(double v, double target, double max_step) {
   return v + std::clamp(target - v, -max_step, max_step);
 }
 
-// One step of an Ornstein-Uhlenbeck process with stationary sd `sd`.
-static double OuStep(double x, double sd, double tau, double dt, Rng& rng) {
-  const double a = std::exp(-dt / tau);
+// One step of an Ornstein-Uhlenbeck process with stationary sd `sd`, for a
+// step whose decay factor is a = exp(-dt / tau).
+static double OuStep(double x, double sd, double a, Rng& rng) {
   if (sd == 0) return a * x;
   return a * x + sd * std::sqrt(1 - a * a) * rng.Normal();
 }
@@ -96,9 +96,10 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double d
                                    0.0, 1.0);
 
   // true motion: the plan scaled by slip and shifted by slowly varying drift
-  s.drift.x = OuStep(s.drift.x, p.motion_drift_sd_mps * effort, p.motion_drift_tau_s, dt_s, rng);
-  s.drift.y = OuStep(s.drift.y, p.motion_drift_sd_mps * effort, p.motion_drift_tau_s, dt_s, rng);
-  s.turn_drift = OuStep(s.turn_drift, p.motion_turn_drift_sd_rps * effort, p.motion_drift_tau_s, dt_s, rng);
+  const double a_drift = std::exp(-dt_s / p.motion_drift_tau_s), a_imu = std::exp(-dt_s / p.imu_error_tau_s);
+  s.drift.x = OuStep(s.drift.x, p.motion_drift_sd_mps * effort, a_drift, rng);
+  s.drift.y = OuStep(s.drift.y, p.motion_drift_sd_mps * effort, a_drift, rng);
+  s.turn_drift = OuStep(s.turn_drift, p.motion_turn_drift_sd_rps * effort, a_drift, rng);
   const double scale = effort > 0 ? 1.0 + p.motion_scale_sd * rng.Normal() : 1.0;
   const Vec2 true_v = s.vel_body * scale + s.drift;
   const double true_w = s.omega * scale + s.turn_drift;
@@ -125,9 +126,9 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double d
   s.sway.yaw_rad = p.sway_yaw_rad * effort * shifted(0.479425538604203, 0.8775825618903728);  // phase + 0.5
   // the IMU estimate's error: slow drift, a part that follows the gait, and fast noise
   const double drift_sd = p.imu_error_standing_rad + p.imu_drift_walking_rad * effort;
-  s.imu_drift.roll_rad = OuStep(s.imu_drift.roll_rad, drift_sd, p.imu_error_tau_s, dt_s, rng);
-  s.imu_drift.pitch_rad = OuStep(s.imu_drift.pitch_rad, drift_sd, p.imu_error_tau_s, dt_s, rng);
-  s.imu_drift.yaw_rad = OuStep(s.imu_drift.yaw_rad, drift_sd, p.imu_error_tau_s, dt_s, rng);
+  s.imu_drift.roll_rad = OuStep(s.imu_drift.roll_rad, drift_sd, a_imu, rng);
+  s.imu_drift.pitch_rad = OuStep(s.imu_drift.pitch_rad, drift_sd, a_imu, rng);
+  s.imu_drift.yaw_rad = OuStep(s.imu_drift.yaw_rad, drift_sd, a_imu, rng);
   const double gait = p.imu_error_walking_rad * effort, fast = p.imu_error_noise_rad * effort;
   const double fr = fast > 0 ? fast * rng.Normal() : 0, fp = fast > 0 ? fast * rng.Normal() : 0,
                fy = fast > 0 ? fast * rng.Normal() : 0;
