@@ -3,7 +3,6 @@
 #include "apps/commands.h"
 
 namespace ka::apps {
-void RegisterBaselines(CLI::App&, Context&) {}
 void RegisterLearn(CLI::App&, Context&) {}
 void RegisterReproduce(CLI::App&, Context&) {}
 }  // namespace ka::apps

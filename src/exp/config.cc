@@ -25,6 +25,8 @@ void Describe(Config& c, ParamRegistry& r) {
   agent::Describe(c.skill, r);
   Describe(c.soccer, r);
   Describe(c.standing, r);
+  keepaway::Describe(c.keepaway, r);
+  Describe(c.learn, r);
 }
 
 // Flattens a TOML table into key=value assignments with dotted keys.

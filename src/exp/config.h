@@ -9,7 +9,9 @@
 #include "agent/skills.h"
 #include "agent/world_model.h"
 #include "core/params.h"
+#include "exp/learn_params.h"
 #include "exp/scenarios.h"
+#include "keepaway/task.h"
 #include "sim/simulator.h"
 #include "track/params.h"
 
@@ -23,6 +25,8 @@ struct Config {
   agent::SkillParams skill;
   SoccerScenarioParams soccer;
   StandingScenarioParams standing;
+  keepaway::KeepawayParams keepaway;
+  LearnParams learn;
   Status Validate() const;
 };
 
