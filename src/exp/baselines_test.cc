@@ -1,0 +1,101 @@
+#include "exp/baselines.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/io.h"
+
+namespace ka::exp {
+namespace {
+
+BaselinesOptions Small(int threads) {
+  BaselinesOptions o;
+  o.episodes = 3;
+  o.seed = 4;
+  o.threads = threads;
+  return o;
+}
+
+TEST(Baselines, ThreadCountDoesNotChangeTheResults) {
+  const Config c;
+  auto one = RunBaselines(c, Small(1));
+  auto two = RunBaselines(c, Small(2));
+  ASSERT_TRUE(one.ok() && two.ok());
+  ASSERT_EQ(one->cells.size(), 6u);
+  for (std::size_t i = 0; i < one->cells.size(); ++i) {
+    ASSERT_EQ(one->cells[i].episodes.size(), 3u);
+    for (std::size_t e = 0; e < 3; ++e) {
+      EXPECT_EQ(one->cells[i].episodes[e].duration_s, two->cells[i].episodes[e].duration_s);
+      EXPECT_EQ(one->cells[i].episodes[e].reason, two->cells[i].episodes[e].reason);
+    }
+  }
+  EXPECT_EQ(one->sim_seconds, two->sim_seconds);
+}
+
+TEST(Baselines, SummaryHoldsTheContractKeys) {
+  const Config c;
+  auto r = RunBaselines(c, Small(2));
+  ASSERT_TRUE(r.ok());
+  const auto j = BaselinesSummaryJson(*r, {"keepaway.keepers=3"});
+  EXPECT_EQ(j["episodes"], 3);
+  EXPECT_EQ(j["seed"], 4u);
+  EXPECT_GT(j["sim_seconds"].get<double>(), 0.0);
+  for (const char* b : {"random", "always-hold", "hand-coded"}) {
+    for (const char* t : {"naive", "ekf"}) {
+      EXPECT_EQ(j["table2"][b][t]["n"], 3);
+      EXPECT_GE(j["table2"][b][t]["ci95_s"].get<double>(), 0.0);
+      EXPECT_EQ(j["table2"][b][t]["mean_s"].get<double>(), r->Find(b, t)->duration.mean);
+    }
+    const double naive = r->Find(b, "naive")->duration.mean, ekf = r->Find(b, "ekf")->duration.mean;
+    EXPECT_DOUBLE_EQ(j["table2"][b]["improvement_pct"].get<double>(), 100 * (ekf - naive) / naive);
+  }
+  EXPECT_NE(FormatBaselinesTable(*r).find("always-hold"), std::string::npos);
+}
+
+TEST(Baselines, WritesLogsHistogramAndSummary) {
+  const Config c;
+  BaselinesOptions o = Small(2);
+  o.behaviors = {"always-hold"};
+  auto r = RunBaselines(c, o);
+  ASSERT_TRUE(r.ok());
+  const auto dir = std::filesystem::temp_directory_path() / "ka_baselines_test";
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(WriteBaselinesOutputs(*r, {}, dir.string()).ok());
+  EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "durations_histogram.csv"));
+  auto log = ReadFile((dir / "episodes_always-hold_ekf.csv").string());
+  ASSERT_TRUE(log.ok());
+  EXPECT_EQ(log->rfind("episode,start_s,end_s,duration_s,ended", 0), 0u);
+  EXPECT_EQ(std::count(log->begin(), log->end(), '\n'), 4);  // header and three episodes
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Baselines, BadInputIsOneClearError) {
+  Config c;
+  BaselinesOptions o = Small(1);
+  o.episodes = 0;
+  auto r = RunBaselines(c, o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("--episodes"), std::string::npos);
+  o = Small(1);
+  c.keepaway.keepers = 12;
+  EXPECT_FALSE(RunBaselines(c, o).ok());
+  c = Config{};
+  c.keepaway.region_width_m = 0.2;
+  r = RunBaselines(c, o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("too small"), std::string::npos);
+  c = Config{};
+  o.behaviors = {"always-pass"};
+  EXPECT_FALSE(RunBaselines(c, o).ok());
+}
+
+TEST(Baselines, ImprovementIsRelativeToNaive) {
+  EXPECT_DOUBLE_EQ(ImprovementPct(9.26, 11.66), 100 * (11.66 - 9.26) / 9.26);
+  EXPECT_EQ(ImprovementPct(0, 3), 0.0);
+  EXPECT_EQ(PaperTable2Rows().size(), 3u);
+}
+
+}  // namespace
+}  // namespace ka::exp
