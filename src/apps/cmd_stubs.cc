@@ -3,6 +3,5 @@
 #include "apps/commands.h"
 
 namespace ka::apps {
-void RegisterLearn(CLI::App&, Context&) {}
 void RegisterReproduce(CLI::App&, Context&) {}
 }  // namespace ka::apps

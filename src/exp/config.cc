@@ -26,6 +26,7 @@ void Describe(Config& c, ParamRegistry& r) {
   Describe(c.soccer, r);
   Describe(c.standing, r);
   keepaway::Describe(c.keepaway, r);
+  Describe(c.learn, r);
 }
 
 // Flattens a TOML table into key=value assignments with dotted keys.

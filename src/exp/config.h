@@ -9,6 +9,7 @@
 #include "agent/skills.h"
 #include "agent/world_model.h"
 #include "core/params.h"
+#include "exp/learn_params.h"
 #include "exp/scenarios.h"
 #include "keepaway/task.h"
 #include "sim/simulator.h"
@@ -25,6 +26,7 @@ struct Config {
   SoccerScenarioParams soccer;
   StandingScenarioParams standing;
   keepaway::KeepawayParams keepaway;
+  LearnParams learn;
   Status Validate() const;
 };
 
