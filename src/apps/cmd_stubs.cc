@@ -3,5 +3,4 @@
 #include "apps/commands.h"
 
 namespace ka::apps {
-void RegisterReproduce(CLI::App&, Context&) {}
 }  // namespace ka::apps
