@@ -6,4 +6,4 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/setup.sh
 bash scripts/build.sh release
-./build/src/apps/keepaway3d track --out out/track "$@"
+./build/src/apps/keepaway3d reproduce --out out "$@"
