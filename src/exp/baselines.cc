@@ -29,8 +29,10 @@ void SummarizeCell(CellResult& cell) {
   ps = {};
   cell.ended_out = cell.ended_taken = cell.ended_time = 0;
   cell.decisions = cell.pass_decisions = cell.kick_misses = cell.falls = 0;
-  double skill = 0, speed = 0, dist = 0;
+  double skill = 0, speed = 0, dist = 0, err = 0, unseen = 0;
   for (const auto& e : cell.episodes) {
+    err += e.keeper_ball_error_m;
+    unseen += e.keeper_ball_unseen;
     d.push_back(e.duration_s);
     cell.ended_out += e.reason == keepaway::EndReason::kOut;
     cell.ended_taken += e.reason == keepaway::EndReason::kTaken;
@@ -54,6 +56,10 @@ void SummarizeCell(CellResult& cell) {
     }
   }
   cell.duration = Summarize(d);
+  if (!cell.episodes.empty()) {
+    cell.keeper_ball_error_m = err / static_cast<double>(cell.episodes.size());
+    cell.keeper_ball_unseen = unseen / static_cast<double>(cell.episodes.size());
+  }
   if (ps.kicks > 0) {
     const double k = static_cast<double>(ps.kicks);
     ps.mean_skill_s = skill / k;

@@ -42,6 +42,8 @@ struct CellResult {
   MeanCi duration;                 // episode length, s
   long long ended_out = 0, ended_taken = 0, ended_time = 0;
   long long decisions = 0, pass_decisions = 0, kick_misses = 0, falls = 0;
+  double keeper_ball_error_m = 0;  // mean over episodes of the keepers' mean ball-belief error
+  double keeper_ball_unseen = 0;   // mean over episodes of the fraction of keeper cycles without a fresh sighting
   PassSummary passes;
 };
 

@@ -51,6 +51,8 @@ nlohmann::json BaselinesSummaryJson(const BaselinesResult& r, const std::vector<
     cell["kick_misses"] = c.kick_misses;
     cell["falls"] = c.falls;
     cell["passes"] = PassJson(c.passes);
+    cell["keeper_ball_error_m"] = c.keeper_ball_error_m;
+    cell["keeper_ball_unseen_fraction"] = c.keeper_ball_unseen;
     cell["log"] = CellFile(c);
   }
   for (const auto& b : r.options.behaviors) {
