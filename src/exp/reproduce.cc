@@ -17,6 +17,8 @@ namespace ka::exp {
 
 namespace {
 
+constexpr double kOnlineLambda = 0.9;  // 1, trace decay of the true online comparison, ours (a common choice; lambda 0 would make it Sarsa(0))
+
 std::string Fmt(const char* f, double v) {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
@@ -132,7 +134,10 @@ Status RunReproduce(const Config& c, const std::vector<std::string>& overrides, 
   // Figure 5, then the two experiments beyond the paper
   auto learn = Learn(c, o, "sarsa", plan.learn_hours, plan.learn_seeds, &*base, overrides, (d / "learn").string(), "learn");
   if (!learn.ok()) return learn.status();
-  auto online = Learn(c, o, "true-online-sarsa", plan.extra_hours, plan.extra_seeds, &*base, overrides,
+  // with lambda = 0 true online Sarsa is exactly Sarsa(0): it is compared with traces on
+  Config online_c = c;
+  online_c.learn.sarsa.lambda = kOnlineLambda;
+  auto online = Learn(online_c, o, "true-online-sarsa", plan.extra_hours, plan.extra_seeds, &*base, overrides,
                       (d / "learn_true_online").string(), "learn true-online-sarsa");
   if (!online.ok()) return online.status();
   Config better = c;
@@ -222,7 +227,8 @@ Status RunReproduce(const Config& c, const std::vector<std::string>& overrides, 
         "learning beat always-hold. Overrides (a faster, better aligned, stronger kick): `" +
         Join(ImprovedPassOverrides(), "`, `") + "`. Baselines and learning rerun with them:\n\n" + CurveRows(*improved);
   md += "\n![improved pass](learn_improved_pass/figure5.png)\n\n### True online Sarsa(λ)\n\nThe same task and paper "
-        "parameters with true online Sarsa(λ) (van Seijen et al. 2016):\n\n" + CurveRows(*online);
+        "parameters but λ = " + Fmt("%g", kOnlineLambda) + " with true online Sarsa(λ) (van Seijen et al. 2016; with λ = 0 it is "
+        "exactly the paper's Sarsa(0)):\n\n" + CurveRows(*online);
   md += "\n![true online](learn_true_online/figure5.png)\n\n";
   md += "## Honest notes\n\n- Our levels come from the embedded simulator, not SimSpark; absolute seconds differ from "
         "the paper's (docs/keepaway.md, docs/table1.md).\n- The final learned level is read off the learning curve, "
