@@ -14,6 +14,8 @@ Status Config::Validate() const {
   KA_RETURN_IF_ERROR(skill.Validate());
   KA_RETURN_IF_ERROR(soccer.Validate());
   KA_RETURN_IF_ERROR(standing.Validate());
+  KA_RETURN_IF_ERROR(simspark.Validate());
+  KA_RETURN_IF_ERROR(head.Validate());
   return Status::Ok();
 }
 
@@ -27,6 +29,8 @@ void Describe(Config& c, ParamRegistry& r) {
   Describe(c.standing, r);
   keepaway::Describe(c.keepaway, r);
   Describe(c.learn, r);
+  simspark::Describe(c.simspark, r);
+  Describe(c.head, r);
 }
 
 // Flattens a TOML table into key=value assignments with dotted keys.

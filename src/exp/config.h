@@ -11,8 +11,10 @@
 #include "core/params.h"
 #include "exp/learn_params.h"
 #include "exp/scenarios.h"
+#include "exp/simspark_head.h"
 #include "keepaway/task.h"
 #include "sim/simulator.h"
+#include "simspark/sim_percepts.h"
 #include "track/params.h"
 
 namespace ka::exp {
@@ -27,6 +29,8 @@ struct Config {
   StandingScenarioParams standing;
   keepaway::KeepawayParams keepaway;
   LearnParams learn;
+  simspark::PerceptOptions simspark;  // the SimSpark client's percept conversion
+  HeadControlParams head;             // the live SimSpark agent's neck control
   Status Validate() const;
 };
 

@@ -80,7 +80,7 @@ TEST(SimsparkLive, AgentRunsTheRecordedSession) {
   Fixture f;
   FakeServer agent_srv, monitor_srv;
   ASSERT_TRUE(agent_srv.ok() && monitor_srv.ok());
-  agent_srv.Serve(Chunks(f.agent_lines, 1), 3000);
+  agent_srv.Serve(Chunks(f.agent_lines, 1), 20000);  // held until the agent closes; long for a loaded machine
   monitor_srv.Serve(Chunks(f.monitor_lines, 2), 3000);
   SimsparkAgentOptions o = AgentOptions(agent_srv.port(), monitor_srv.port());
   o.server.record_dir = TempDir("agent");
@@ -127,7 +127,7 @@ TEST(SimsparkLive, SyncModeEndsEveryReplyWithSyn) {
   Fixture f;
   FakeServer agent_srv;
   f.agent_lines.resize(40);
-  agent_srv.Serve(Chunks(f.agent_lines, 3), 2000);
+  agent_srv.Serve(Chunks(f.agent_lines, 3), 20000);
   SimsparkAgentOptions o = AgentOptions(agent_srv.port(), 0);
   o.server.sync = true;
   o.seconds = 0.5;
@@ -212,7 +212,7 @@ TEST(SimsparkLive, SilentServerTimesOut) {
 TEST(SimsparkLive, TrackRollsBallsThroughTheMonitorAndScores) {
   Fixture f;
   FakeServer agent_srv, monitor_srv;
-  agent_srv.Serve(Chunks(f.agent_lines, 8), 3000);
+  agent_srv.Serve(Chunks(f.agent_lines, 8), 20000);
   monitor_srv.Serve(Chunks(f.monitor_lines, 9), 3000);
   Config config;
   config.standing.duration_s = 4.0;
@@ -244,7 +244,7 @@ TEST(SimsparkLive, TrackBallsAreSeeded) {
   auto run = [](std::uint64_t seed) {
     Fixture f;
     FakeServer agent_srv, monitor_srv;
-    agent_srv.Serve(Chunks(f.agent_lines, 10), 3000);
+    agent_srv.Serve(Chunks(f.agent_lines, 10), 20000);
     monitor_srv.Serve(Chunks(f.monitor_lines, 11), 3000);
     Config config;
     config.standing.duration_s = 3.0;

@@ -19,6 +19,25 @@ inline double NormalizeAngle(double a) {
   return a;
 }
 
+// atan2 to within 1.2e-5 rad (7e-4 deg), several times faster than std::atan2:
+// the polynomial of Abramowitz and Stegun 4.4.49 (|error| <= 1e-5 on [-1, 1])
+// after reducing to |t| <= 1 by octant. For sensor models whose output is
+// rounded far more coarsely (SimSpark prints 0.01 deg).
+inline double FastAtan2(double y, double x) {
+  auto poly = [](double t) {
+    const double t2 = t * t;
+    return t * (0.9998660 + t2 * (-0.3302995 + t2 * (0.1801410 + t2 * (-0.0851330 + t2 * 0.0208351))));
+  };
+  if (x == 0 && y == 0) return 0.0;
+  if (std::abs(y) <= std::abs(x)) {
+    const double r = poly(y / x);
+    if (x > 0) return r;
+    return y >= 0 ? r + kPi : r - kPi;
+  }
+  const double r = poly(x / y);
+  return y > 0 ? kPi / 2 - r : -kPi / 2 - r;
+}
+
 struct Vec2 {
   double x = 0;
   double y = 0;

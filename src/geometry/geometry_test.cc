@@ -54,5 +54,21 @@ TEST(Geometry, AngleAtIsUnsigned) {
   EXPECT_NEAR(AngleAt({1, 0}, {0, 0}, {-1, 0}), kPi, 1e-12);
 }
 
+TEST(Geometry, FastAtan2IsWithinItsBoundEverywhere) {
+  double worst = 0;
+  for (int i = 0; i < 3600; ++i) {
+    for (double r : {1e-3, 0.7, 5.0}) {
+      const double a = -kPi + 2 * kPi * (i + 0.5) / 3600;
+      const double y = r * std::sin(a), x = r * std::cos(a);
+      worst = std::max(worst, std::abs(NormalizeAngle(FastAtan2(y, x) - std::atan2(y, x))));
+    }
+  }
+  EXPECT_LT(worst, 1.2e-5);
+  EXPECT_GT(worst, 1e-7);  // it is an approximation, not std::atan2
+  EXPECT_EQ(FastAtan2(0, 1), 0.0);
+  EXPECT_NEAR(FastAtan2(1, 0), kPi / 2, 1.2e-5);
+  EXPECT_NEAR(FastAtan2(0, -1), kPi, 1.2e-5);
+}
+
 }  // namespace
 }  // namespace ka

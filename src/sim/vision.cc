@@ -141,8 +141,9 @@ std::optional<Polar> Observe(const VisionParams& p, const CameraPose& camera_in_
   const Derived& c = Derive(p);
   if (!WithinHalfCone(x, y, c.h_half, c.tan_h) || !WithinHalfCone(rho, z, c.v_half, c.tan_v))
     return std::nullopt;
-  double h_deg = std::atan2(y, x) * kRadToDeg;
-  double v_deg = std::atan2(z, rho) * kRadToDeg;
+  // angles to 1e-5 rad (6e-4 deg), far below the 0.01 deg the server prints
+  double h_deg = FastAtan2(y, x) * kRadToDeg;
+  double v_deg = FastAtan2(z, rho) * kRadToDeg;
   // Gaussian noise: distance in percent of itself, then the two angles
   if (p.noise) {
     double n_dist, n_h, n_v, unused;

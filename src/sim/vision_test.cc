@@ -217,15 +217,15 @@ TEST(Vision, CalibrationOffsetMovesOnlyTheAngles) {
   ASSERT_TRUE(o.has_value());
   // the distance is the true one (simspark-measured.md) ...
   EXPECT_DOUBLE_EQ(o->distance_m, Norm(pt));
-  // ... the angles are those of the shifted point
+  // ... the angles are those of the shifted point (to the arctangent's 1.2e-5 rad)
   const Spherical s = ToSpherical(pt + offset);
-  EXPECT_NEAR(o->horizontal_rad, s.horizontal, 1e-12);
-  EXPECT_NEAR(o->vertical_rad, s.vertical, 1e-12);
+  EXPECT_NEAR(o->horizontal_rad, s.horizontal, 1.2e-5);
+  EXPECT_NEAR(o->vertical_rad, s.vertical, 1.2e-5);
   EXPECT_GT(std::abs(o->horizontal_rad - ToSpherical(pt).horizontal), 1e-3);
   // the offset is in the field frame: a turned camera sees it turned
   const CameraPose turned = ToField(LevelCamera(), {{0, 0}, kPi / 2});
   const auto t = Observe(p, turned, {-0.5, 2, -0.4}, {0.005, 0, 0}, rng);
-  EXPECT_NEAR(t->horizontal_rad, ToSpherical(Vec3{2, 0.5 - 0.005, -0.4}).horizontal, 1e-12);
+  EXPECT_NEAR(t->horizontal_rad, ToSpherical(Vec3{2, 0.5 - 0.005, -0.4}).horizontal, 1.2e-5);
   // with the default noise a fixed offset is a constant bias of the angle mean
   const VisionParams noisy;
   double sum_h = 0;
