@@ -55,5 +55,14 @@ if "$bin" params --config "$tmp/good.toml" | grep -q '^vision.sigma_horizontal_d
 else
   fail=$((fail + 1)); echo "FAIL: params did not apply the TOML file"
 fi
+# docs/parameters.md is the output of `params --markdown`: it must not go stale
+docs="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/docs/parameters.md"
+if [ -f "$docs" ]; then
+  if diff <("$bin" params --markdown) <(sed -n '/^| key |/,$p' "$docs") >"$tmp/pdiff"; then
+    pass=$((pass + 1))
+  else
+    fail=$((fail + 1)); echo "FAIL: docs/parameters.md differs from 'keepaway3d params --markdown' (regenerate it):"; head -5 "$tmp/pdiff"
+  fi
+fi
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
