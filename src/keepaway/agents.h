@@ -7,10 +7,10 @@
 // themselves from self-localization, the others from the latest percepts of
 // them (remembered beyond the world model's timeout). The head keeps the
 // ball in view and, every KeeperSkillParams::glance_interval_s while the
-// ball is not about to be kicked, glances at the player seen longest ago
-// (or, every glances_per_landmark-th time, at a landmark for
-// self-localization); with a 120 degree cone, what a player does not look
-// at it does not see.
+// ball is not about to be kicked and not believed to be rolling, glances at
+// the player seen longest ago (holding: the taker first; every
+// glances_per_landmark-th time a landmark, for self-localization); with a
+// 120 degree cone, what a player does not look at it does not see.
 #pragma once
 
 #include <optional>
