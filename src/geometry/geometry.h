@@ -55,7 +55,8 @@ struct Vec2 {
 
 inline double Dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 inline double Cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-inline double Norm(Vec2 a) { return std::hypot(a.x, a.y); }
+// plain sqrt: positions and speeds here are far from overflow, and std::hypot is several times slower
+inline double Norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 inline double SquaredNorm(Vec2 a) { return a.x * a.x + a.y * a.y; }
 inline double Distance(Vec2 a, Vec2 b) { return Norm(a - b); }
 inline double Heading(Vec2 a) { return std::atan2(a.y, a.x); }
@@ -116,7 +117,7 @@ struct Spherical {
   double vertical = 0;
 };
 inline Spherical ToSpherical(Vec3 p) {
-  return {Norm(p), std::atan2(p.y, p.x), std::atan2(p.z, std::hypot(p.x, p.y))};
+  return {Norm(p), std::atan2(p.y, p.x), std::atan2(p.z, std::sqrt(p.x * p.x + p.y * p.y))};
 }
 inline Vec3 FromSpherical(Spherical s) {
   const double c = std::cos(s.vertical);

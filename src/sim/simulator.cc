@@ -202,21 +202,31 @@ void Simulator::ResolveKick(int i) {
 void Simulator::ResolveCollisions() {
   const RobotParams& p = params_.robot;
   BallState& ball = world_.ball;
-  // robot against robot: push apart; a hard bump may topple
-  for (int i = 0; i < num_robots(); ++i) {
-    for (int j = i + 1; j < num_robots(); ++j) {
+  // robot against robot: push apart; a hard bump may topple, drawn once when
+  // the contact starts (a sustained push is one collision)
+  const int n = num_robots();
+  if (static_cast<int>(in_contact_.size()) != n * n) in_contact_.assign(static_cast<std::size_t>(n * n), 0);
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
       RobotState& a = world_.robots[i].state;
       RobotState& b = world_.robots[j].state;
       const Vec2 d = b.pose.p - a.pose.p;
       const double dist = Norm(d);
       const double min_d = 2 * p.body_radius_m;
-      if (dist >= min_d) continue;
-      const Vec2 n = dist > 1e-9 ? d / dist : Vec2{1, 0};
-      const Vec2 push = n * (0.5 * (min_d - dist));
+      char& contact = in_contact_[static_cast<std::size_t>(i * n + j)];
+      if (dist >= min_d) {
+        contact = 0;
+        continue;
+      }
+      const Vec2 nrm = dist > 1e-9 ? d / dist : Vec2{1, 0};
+      const Vec2 push = nrm * (0.5 * (min_d - dist));
       a.pose.p -= push;
       b.pose.p += push;
+      const bool new_contact = !contact;
+      contact = 1;
+      if (!new_contact) continue;
       const Vec2 va = Rotate(a.vel_body, a.pose.theta), vb = Rotate(b.vel_body, b.pose.theta);
-      if (std::abs(Dot(va - vb, n)) > p.collision_fall_speed_mps) {
+      if (std::abs(Dot(va - vb, nrm)) > p.collision_fall_speed_mps) {
         for (RobotState* s : {&a, &b}) {
           if (s->fallen_timer < 0 && physics_rng_.Bernoulli(p.collision_fall_probability)) {
             s->fallen_timer = 0;

@@ -109,6 +109,7 @@ class Simulator {
   std::vector<Command> active_;   // the command acting in this step
   std::vector<std::vector<HeardMessage>> inbox_;  // heard next cycle
   std::vector<HearCapacity> hear_capacity_;
+  std::vector<char> in_contact_;  // robot pairs touching in the last step (i * n + j)
 };
 
 }  // namespace ka::sim

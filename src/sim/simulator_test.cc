@@ -168,6 +168,28 @@ TEST(Simulator, InvalidSayIsDropped) {
   EXPECT_TRUE(per.heard.empty());
 }
 
+TEST(Simulator, ASustainedPushIsOneCollision) {
+  // two robots walk into each other and keep pushing: each may topple once,
+  // with robot.collision_fall_probability, not once per cycle of contact
+  long long falls = 0;
+  const int worlds = 300;
+  for (int seed = 1; seed <= worlds; ++seed) {
+    Simulator sim(Quiet(), static_cast<std::uint64_t>(seed));
+    sim.AddRobot(Team::kLeft, 1, {{-0.5, 0}, 0});
+    sim.AddRobot(Team::kRight, 1, {{0.5, 0}, kPi});
+    Percepts per;
+    Command walk;
+    walk.walk.vx_mps = 0.7;
+    for (int i = 0; i < 150; ++i) {
+      for (int r = 0; r < 2; ++r) sim.Sense(r, &per), sim.Act(r, walk);
+      sim.Step();
+    }
+    falls += sim.truth().falls;
+  }
+  const double per_robot = static_cast<double>(falls) / (2.0 * worlds);
+  EXPECT_NEAR(per_robot, Quiet().robot.collision_fall_probability, 0.06);
+}
+
 TEST(Simulator, SameSeedSameWorld) {
   auto run = [](std::uint64_t seed) {
     Simulator sim(SimParams{}, seed);
