@@ -57,7 +57,20 @@ Connection& Connection::operator=(Connection&& o) noexcept {
 }
 
 void Connection::Close() {
-  if (fd_ >= 0) ::close(fd_);
+  // a graceful close: FIN after what was sent, then read and drop what the
+  // peer still sends for a moment, so that closing with unread data does not
+  // reset the connection and make the peer lose our last messages
+  if (fd_ >= 0) {
+    ::shutdown(fd_, SHUT_WR);
+    char buf[4096];
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+    while (std::chrono::steady_clock::now() < end) {
+      pollfd q{fd_, POLLIN, 0};
+      if (::poll(&q, 1, 20) <= 0) break;  // 20 ms of silence: nothing more is coming
+      if (::recv(fd_, buf, sizeof buf, 0) <= 0) break;
+    }
+    ::close(fd_);
+  }
   fd_ = -1;
 }
 
