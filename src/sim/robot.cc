@@ -54,7 +54,9 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("kick_max_angle_rad", &p.kick_max_angle_rad, "rad", "largest kick direction off the body axis", "ours", {0, 1.6});
   r.Add("kick_fall_probability", &p.kick_fall_probability, "1", "chance a kick topples the kicker", "ours", unit);
   r.Add("collision_fall_speed_mps", &p.collision_fall_speed_mps, "m/s", "relative speed above which robots may topple on contact", "ours", pos);
-  r.Add("collision_fall_probability", &p.collision_fall_probability, "1", "chance of falling in such a collision", "ours", unit);
+  r.Add("collision_fall_probability", &p.collision_fall_probability, "1", "chance each robot topples when such a contact starts", "ours", unit);
+  r.Add("push_fall_rate_per_s", &p.push_fall_rate_per_s, "1/s", "fall rate of each robot while a push goes on",
+        "ours: 2011 walks did not withstand sustained pushing", {0, 1000});
   r.Add("getup_time_s", &p.getup_time_s, "s", "time lying plus getting up", "ours: several seconds in 2011", {0, 60});
 }
 

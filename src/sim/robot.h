@@ -63,7 +63,8 @@ struct RobotParams {
   double kick_fall_probability = 0.03;   // 1, chance that a kick makes the robot fall, ours
   // falls
   double collision_fall_speed_mps = 0.3;  // m/s, relative speed above which a robot collision may topple, ours
-  double collision_fall_probability = 0.25;  // 1, per such collision, ours
+  double collision_fall_probability = 0.25;  // 1, chance that each robot topples when such a contact starts, ours
+  double push_fall_rate_per_s = 1.0;  // 1/s, while the push goes on: 2011 Nao walks did not withstand being pushed for long; ours, about one fall per second of pushing
   double getup_time_s = 3.5;          // s, lying plus get-up motion, ours (2011 get-ups took several seconds)
 
   Status Validate() const;

@@ -224,15 +224,17 @@ void Simulator::ResolveCollisions() {
       b.pose.p += push;
       const bool new_contact = !contact;
       contact = 1;
-      if (!new_contact) continue;
+      // a hard bump may topple either robot when the contact starts; a push
+      // that goes on topples at a rate per second of pushing
       const Vec2 va = Rotate(a.vel_body, a.pose.theta), vb = Rotate(b.vel_body, b.pose.theta);
-      if (std::abs(Dot(va - vb, nrm)) > p.collision_fall_speed_mps) {
-        for (RobotState* s : {&a, &b}) {
-          if (s->fallen_timer < 0 && physics_rng_.Bernoulli(p.collision_fall_probability)) {
-            s->fallen_timer = 0;
-            s->kick_timer = -1;
-            ++world_.falls;
-          }
+      if (std::abs(Dot(va - vb, nrm)) <= p.collision_fall_speed_mps) continue;
+      const double pf = new_contact ? p.collision_fall_probability
+                                    : 1.0 - std::exp(-p.push_fall_rate_per_s * params_.timing.cycle_s);
+      for (RobotState* s : {&a, &b}) {
+        if (s->fallen_timer < 0 && physics_rng_.Bernoulli(pf)) {
+          s->fallen_timer = 0;
+          s->kick_timer = -1;
+          ++world_.falls;
         }
       }
     }

@@ -169,12 +169,15 @@ TEST(Simulator, InvalidSayIsDropped) {
 }
 
 TEST(Simulator, ASustainedPushIsOneCollision) {
-  // two robots walk into each other and keep pushing: each may topple once,
-  // with robot.collision_fall_probability, not once per cycle of contact
+  // two robots walk into each other and keep pushing: without the push rate
+  // each may topple once, with robot.collision_fall_probability, not once per
+  // cycle of contact
   long long falls = 0;
   const int worlds = 300;
+  SimParams params = Quiet();
+  params.robot.push_fall_rate_per_s = 0;
   for (int seed = 1; seed <= worlds; ++seed) {
-    Simulator sim(Quiet(), static_cast<std::uint64_t>(seed));
+    Simulator sim(params, static_cast<std::uint64_t>(seed));
     sim.AddRobot(Team::kLeft, 1, {{-0.5, 0}, 0});
     sim.AddRobot(Team::kRight, 1, {{0.5, 0}, kPi});
     Percepts per;
@@ -187,7 +190,32 @@ TEST(Simulator, ASustainedPushIsOneCollision) {
     falls += sim.truth().falls;
   }
   const double per_robot = static_cast<double>(falls) / (2.0 * worlds);
-  EXPECT_NEAR(per_robot, Quiet().robot.collision_fall_probability, 0.06);
+  EXPECT_NEAR(per_robot, params.robot.collision_fall_probability, 0.06);
+}
+
+TEST(Simulator, PushingGoesOnTopplesAtTheRate) {
+  // no impact falls; 1 s of pushing at 1/s: each robot stays up with e^-1 for the first fall
+  SimParams params = Quiet();
+  params.robot.collision_fall_probability = 0;
+  params.robot.push_fall_rate_per_s = 1.0;
+  int up = 0;
+  const int worlds = 300;
+  for (int seed = 1; seed <= worlds; ++seed) {
+    Simulator sim(params, static_cast<std::uint64_t>(seed));
+    sim.AddRobot(Team::kLeft, 1, {{-0.099, 0}, 0});  // touching
+    sim.AddRobot(Team::kRight, 1, {{0.099, 0}, kPi});
+    Percepts per;
+    Command walk;
+    walk.walk.vx_mps = 0.7;
+    // the closing speed passes 0.3 m/s after 10 cycles (0.8 m/s^2 each); then 50 cycles = 1 s of pushing
+    for (int i = 0; i < 60; ++i) {
+      for (int r = 0; r < 2; ++r) sim.Sense(r, &per), sim.Act(r, walk);
+      sim.Step();
+    }
+    if (sim.truth().falls == 0) ++up;
+  }
+  // both stand after 1 s of pushing with probability e^-2
+  EXPECT_NEAR(static_cast<double>(up) / worlds, std::exp(-2.0), 0.07);
 }
 
 TEST(Simulator, SameSeedSameWorld) {
