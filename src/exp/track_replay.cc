@@ -33,9 +33,11 @@ Result<TrackResult> ReplayTrackLog(const Config& c, const std::string& text, con
   std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line) || line.empty()) return Status::Error(name + ": empty log");
-  const auto header = SplitCsv(line);
+  // the header's names are copied: `line` is reused for the rows
+  std::vector<std::string> header;
+  for (std::string_view h : SplitCsv(line)) header.emplace_back(h);
   std::map<std::string, int, std::less<>> col;
-  for (int i = 0; i < static_cast<int>(header.size()); ++i) col[std::string(header[i])] = i;
+  for (int i = 0; i < static_cast<int>(header.size()); ++i) col[header[i]] = i;
   static const char* kNeed[] = {"run",    "cycle",  "time_s", "ball_x", "ball_y",     "agent_x",     "agent_y",
                                 "agent_theta", "self_x", "self_y", "self_theta", "odo_dx", "odo_dy", "odo_dtheta",
                                 "seen",   "meas_x", "meas_y", "heard",  "heard_x", "heard_y", "heard_vx",
@@ -70,7 +72,7 @@ Result<TrackResult> ReplayTrackLog(const Config& c, const std::string& text, con
     for (std::size_t i = 0; i < f.size(); ++i) {
       empty[i] = f[i].empty();
       if (!empty[i] && !ParseDouble(f[i], &v[i]))
-        return Status::Error(name + ": row " + std::to_string(row_no) + ", column " + std::string(header[i]) +
+        return Status::Error(name + ": row " + std::to_string(row_no) + ", column " + header[i] +
                              ": '" + std::string(f[i]) + "' is not a number");
     }
     auto get = [&](const char* k) { return v[col.find(k)->second]; };
