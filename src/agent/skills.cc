@@ -74,7 +74,8 @@ std::optional<Vec2> HeadController::ChooseLandmark(const WorldModel& wm) const {
     const double dir = Heading(local);
     const double off = std::abs(NormalizeAngle(dir - ball_dir));
     if (std::abs(dir) > p_.head_search_yaw_rad || off < p_.glance_min_offset_rad) continue;
-    if (Norm(local) > 12.0) continue;
+    // only landmarks the localizer will use
+    if (Norm(local) > wm.config().localizer.max_landmark_distance_m) continue;
     if (off < best_cost) best_cost = off, best = Vec2{l.x, l.y};
   }
   return best;

@@ -38,8 +38,8 @@ struct SkillParams {
 };
 void Describe(SkillParams& p, ParamRegistry& r);
 
-// Neck speeds that keep the ball in view, or sweep for it when lost.
-// `phase_s` is a free-running clock for the sweep.
+// Neck speeds that keep the ball in view, or sweep for it when lost (the
+// sweep's phase runs from the moment the ball counted as lost).
 void TrackBallWithHead(const WorldModel& wm, const SkillParams& p, const sim::Percepts& percepts, sim::Command* cmd);
 // Neck speeds that point the camera at a field point.
 void LookAt(const WorldModel& wm, const SkillParams& p, const sim::Percepts& percepts, Vec2 target, sim::Command* cmd);

@@ -18,7 +18,6 @@ void Describe(PerceptionParams& p, ParamRegistry& r) {
   r.Add("sigma_cross_walking_rad", &p.sigma_cross_walking_rad, "rad", "believed cross-range angle sd, walking", "ours: sway the IMU misses", {1e-5, 1});
   r.Add("walking_speed_mps", &p.walking_speed_mps, "m/s", "own speed above which the walking sd applies", "ours", {0, 10});
   r.Add("player_timeout_s", &p.player_timeout_s, "s", "a player unseen this long is forgotten", "ours", {0, 1e3});
-  r.Add("say_interval_s", &p.say_interval_s, "s", "ball broadcast period", "SimSpark hear capacity: one message per 2 cycles", {0.02, 100});
   r.Add("say_max_age_s", &p.say_max_age_s, "s", "only balls seen this recently are broadcast", "ours", {0, 100});
 }
 

@@ -27,7 +27,6 @@ struct PerceptionParams {
   double sigma_cross_walking_rad = 0.02;    // rad, walking: torso sway the IMU misses (~1.1 deg), ours
   double walking_speed_mps = 0.05;    // m/s, believed own speed above which the walking sigma applies, ours
   double player_timeout_s = 4.0;      // s, a player not seen for this long is forgotten, ours
-  double say_interval_s = 0.04;       // s, how often the agent broadcasts its ball, every 2 cycles (SimSpark hear capacity)
   double say_max_age_s = 0.5;         // s, only balls seen this recently are broadcast, ours
   Status Validate() const;
 };
@@ -56,7 +55,6 @@ class WorldModel {
     double cycle_s = 0.02;
     track::CommParams comm;        // the paper's fallback: a heard ball replaces the percept after 3000 ms unseen
     double rolling_decay_per_s = 1.0616;  // 1/s, to roll a heard ball forward to now (simspark-measured.md)
-    double field_length_m = 21, field_width_m = 14;
     bool localize = true;          // false: the pose stays at the beam (a standing robot that knows where it was beamed)
   };
 
@@ -96,6 +94,7 @@ class WorldModel {
   // the camera pose the agent believes it has (walking frame)
   const sim::CameraPose& camera() const { return camera_; }
   const FieldKnowledge& field() const { return config_.field; }
+  const Config& config() const { return config_; }
   // players as last seen
   const std::vector<PlayerBelief>& players() const { return players_; }
   // The ball message to broadcast this cycle, if any.

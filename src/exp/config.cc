@@ -92,8 +92,6 @@ agent::WorldModel::Config MakeWorldModelConfig(const Config& c) {
   w.cycle_s = c.sim.timing.cycle_s;
   w.comm = c.track.comm;
   w.rolling_decay_per_s = c.sim.ball.rolling_decay_per_s;
-  w.field_length_m = f.length_m;
-  w.field_width_m = f.width_m;
   return w;
 }
 
