@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <unistd.h>
 
 #include "core/io.h"
 
@@ -59,7 +60,7 @@ TEST(Baselines, WritesLogsHistogramAndSummary) {
   o.behaviors = {"always-hold"};
   auto r = RunBaselines(c, o);
   ASSERT_TRUE(r.ok());
-  const auto dir = std::filesystem::temp_directory_path() / "ka_baselines_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("ka_baselines_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   ASSERT_TRUE(WriteBaselinesOutputs(*r, {}, dir.string()).ok());
   EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));

@@ -1,6 +1,7 @@
 #include "rl/serialize.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -138,7 +139,8 @@ TEST_P(Formats, CheckpointResumeContinuesBitForBit) {
   while (whole.Advance(episodes)) {
   }
   // interrupted after several decisions, mid-episode, saved through a file
-  const std::string path = ::testing::TempDir() + "/rl_checkpoint_test.bin";
+  // one file per test instance and process: ctest runs instances in parallel
+  const std::string path = ::testing::TempDir() + "/rl_checkpoint_test_" + std::string(GetParam()) + "_" + std::to_string(::getpid()) + ".bin";
   for (int stop : {1, 37, 150}) {
     ResumableRun first = NewRun(GetParam(), p);
     for (int i = 0; i < stop; ++i) ASSERT_TRUE(first.Advance(episodes));
@@ -251,7 +253,7 @@ TEST(Checkpoint, ANewerVersionIsRefused) {
 }
 
 TEST(Policy, SavedFileLoadsAndIsReplacedAtomically) {
-  const std::string path = ::testing::TempDir() + "/rl_policy_test.bin";
+  const std::string path = ::testing::TempDir() + "/rl_policy_test_" + std::to_string(::getpid()) + ".bin";
   auto l = Make("true-online-sarsa", SarsaParams{.initial_weight = 0.25});
   ASSERT_TRUE(SavePolicy(path, *l).ok());
   auto back = LoadPolicy(path);
