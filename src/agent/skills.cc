@@ -39,7 +39,7 @@ static void PointHead(const sim::Percepts& per, const SkillParams& p, double yaw
 static void AnglesTo(const WorldModel& wm, Vec2 local, double z, double* yaw, double* pitch) {
   *yaw = std::clamp(Heading(local), -2.0, 2.0);
   const double cam_h = wm.camera().origin.z;
-  *pitch = std::clamp(std::atan2(z - cam_h, std::max(Norm(local), 0.15)), -0.78, 0.78);
+  *pitch = std::clamp(Atan2(z - cam_h, std::max(Norm(local), 0.15)), -0.78, 0.78);
 }
 
 void LookAt(const WorldModel& wm, const SkillParams& p, const sim::Percepts& per, Vec2 target, sim::Command* cmd) {
@@ -122,9 +122,9 @@ sim::WalkCommand WalkTo(const WorldModel& wm, const SkillParams& p, Vec2 target,
   if (dist > p.face_target_beyond_m || !heading) {
     const double err = Heading(local);
     w.omega_rps = p.turn_gain * err;
-    const double v = std::min(1.0, p.walk_gain * dist) * std::max(0.0, std::cos(err));
+    const double v = std::min(1.0, p.walk_gain * dist) * std::max(0.0, Cos(err));
     w.vx_mps = v * 10;  // the walk engine clamps to its limits
-    w.vy_mps = std::sin(err) * std::min(1.0, p.walk_gain * dist) * 0.5;
+    w.vy_mps = Sin(err) * std::min(1.0, p.walk_gain * dist) * 0.5;
     if (dist < 0.02) w = {};
     return w;
   }

@@ -38,6 +38,85 @@ inline double FastAtan2(double y, double x) {
   return y > 0 ? kPi / 2 - r : -kPi / 2 - r;
 }
 
+// sin and cos of one angle together, to within a few units in the last place
+// for |a| <= 1e6 (beyond, and for non-finite input, the standard library's),
+// in plain double arithmetic and so the same on every IEEE-754 machine:
+// reduction by a multiple of pi/2 in three parts (Cody and Waite; the first
+// two have 27 significant bits, so their products with the multiple are
+// exact), then the Taylor series of sin to r^15 and cos to r^16 on
+// |r| <= pi/4, whose truncation errors are below 5e-17. Several times faster
+// than std::sin plus std::cos, which switch the rounding mode on every call.
+inline void SinCos(double a, double* sin_out, double* cos_out) {
+  double r = a;
+  long long k = 0;
+  if (!(std::abs(a) <= kPi / 4)) {
+    if (!(std::abs(a) <= 1e6)) {
+      *sin_out = std::sin(a);
+      *cos_out = std::cos(a);
+      return;
+    }
+    constexpr double kTwoOverPi = 0.6366197723675814;
+    constexpr double kPio2Hi = 1.570796325802803;       // 27 bits of pi/2
+    constexpr double kPio2Mid = 9.920935739593517e-10;  // the next 27 bits
+    constexpr double kPio2Lo = 5.721188726109832e-18;   // the rest
+    const double q = a * kTwoOverPi;
+    k = static_cast<long long>(q + (q >= 0 ? 0.5 : -0.5));
+    const double kd = static_cast<double>(k);
+    r = ((a - kd * kPio2Hi) - kd * kPio2Mid) - kd * kPio2Lo;
+  }
+  const double r2 = r * r;
+  const double s =
+      r + r * r2 *
+              (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 + r2 * (-1.0 / 39916800 +
+              r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000)))))));
+  const double c =
+      1.0 - 0.5 * r2 +
+      r2 * r2 *
+          (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 + r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 +
+          r2 * (-1.0 / 87178291200 + r2 * (1.0 / 20922789888000)))))));
+  switch (k & 3) {
+    case 0: *sin_out = s, *cos_out = c; break;
+    case 1: *sin_out = c, *cos_out = -s; break;
+    case 2: *sin_out = -s, *cos_out = -c; break;
+    default: *sin_out = -c, *cos_out = s; break;
+  }
+}
+inline double Sin(double a) {
+  double s, c;
+  SinCos(a, &s, &c);
+  return s;
+}
+inline double Cos(double a) {
+  double s, c;
+  SinCos(a, &s, &c);
+  return c;
+}
+
+// atan2 to within a few units in the last place, in plain double arithmetic
+// (zeros and non-finite input go to std::atan2): the octant reduces the
+// ratio to t = min/max in [0, 1]; t is moved to u = tan(atan(t) - j pi/12)
+// with |u| <= tan(7.5 deg) = 0.132 by the angle-difference identity, in one
+// division; the Taylor series of atan(u) to u^17 truncates below 1e-17.
+inline double Atan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  if (!(ax > 0 || ay > 0) || !(ax + ay < 1e300)) return std::atan2(y, x);
+  const bool swap = ay > ax;
+  const double num = swap ? ax : ay, den = swap ? ay : ax;  // t = num / den
+  // the segment j with |atan(t) - j pi/12| <= pi/24 and tan(j pi/12)
+  constexpr double kTan[4] = {0.0, 0.2679491924311227, 0.5773502691896257, 1.0};
+  constexpr double kAngle[4] = {0.0, 0.26179938779914946, 0.5235987755982989, 0.7853981633974483};
+  int j = 0;
+  if (num > 0.13165249758739586 * den) j = num > 0.7673269879789604 * den ? 3 : (num > 0.41421356237309503 * den ? 2 : 1);
+  const double u = (num - kTan[j] * den) / (den + kTan[j] * num);
+  const double u2 = u * u;
+  const double poly =
+      -1.0 / 3 + u2 * (1.0 / 5 + u2 * (-1.0 / 7 + u2 * (1.0 / 9 + u2 * (-1.0 / 11 + u2 * (1.0 / 13 + u2 * (-1.0 / 15 + u2 * (1.0 / 17)))))));
+  const double at = kAngle[j] + (u + u * u2 * poly);
+  double r = swap ? kPi / 2 - at : at;
+  if (x < 0) r = kPi - r;
+  return y < 0 || (y == 0 && std::signbit(y)) ? -r : r;
+}
+
 struct Vec2 {
   double x = 0;
   double y = 0;
@@ -59,12 +138,17 @@ inline double Cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double Norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 inline double SquaredNorm(Vec2 a) { return a.x * a.x + a.y * a.y; }
 inline double Distance(Vec2 a, Vec2 b) { return Norm(a - b); }
-inline double Heading(Vec2 a) { return std::atan2(a.y, a.x); }
+inline double Heading(Vec2 a) { return Atan2(a.y, a.x); }
 inline Vec2 Rotate(Vec2 a, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
+  double s, c;
+  SinCos(angle, &s, &c);
   return {c * a.x - s * a.y, s * a.x + c * a.y};
 }
-inline Vec2 FromPolar(double r, double angle) { return {r * std::cos(angle), r * std::sin(angle)}; }
+inline Vec2 FromPolar(double r, double angle) {
+  double s, c;
+  SinCos(angle, &s, &c);
+  return {r * c, r * s};
+}
 inline Vec2 Normalized(Vec2 a) {
   const double n = Norm(a);
   return n > 0 ? a / n : Vec2{1, 0};
@@ -72,7 +156,7 @@ inline Vec2 Normalized(Vec2 a) {
 // Unsigned angle at b between the rays b->a and b->c, in [0, pi].
 inline double AngleAt(Vec2 a, Vec2 b, Vec2 c) {
   const Vec2 u = a - b, v = c - b;
-  return std::abs(std::atan2(Cross(u, v), Dot(u, v)));
+  return std::abs(Atan2(Cross(u, v), Dot(u, v)));
 }
 
 struct Vec3 {
@@ -96,15 +180,18 @@ inline Vec2 XY(Vec3 a) { return {a.x, a.y}; }
 
 // Rotations about the x (roll), y (pitch) and z (yaw) axes.
 inline Vec3 RotateX(Vec3 a, double r) {
-  const double c = std::cos(r), s = std::sin(r);
+  double s, c;
+  SinCos(r, &s, &c);
   return {a.x, c * a.y - s * a.z, s * a.y + c * a.z};
 }
 inline Vec3 RotateY(Vec3 a, double r) {
-  const double c = std::cos(r), s = std::sin(r);
+  double s, c;
+  SinCos(r, &s, &c);
   return {c * a.x + s * a.z, a.y, -s * a.x + c * a.z};
 }
 inline Vec3 RotateZ(Vec3 a, double r) {
-  const double c = std::cos(r), s = std::sin(r);
+  double s, c;
+  SinCos(r, &s, &c);
   return {c * a.x - s * a.y, s * a.x + c * a.y, a.z};
 }
 
@@ -117,12 +204,13 @@ struct Spherical {
   double vertical = 0;
 };
 inline Spherical ToSpherical(Vec3 p) {
-  return {Norm(p), std::atan2(p.y, p.x), std::atan2(p.z, std::sqrt(p.x * p.x + p.y * p.y))};
+  return {Norm(p), Atan2(p.y, p.x), Atan2(p.z, std::sqrt(p.x * p.x + p.y * p.y))};
 }
 inline Vec3 FromSpherical(Spherical s) {
-  const double c = std::cos(s.vertical);
-  return {s.distance * c * std::cos(s.horizontal), s.distance * c * std::sin(s.horizontal),
-          s.distance * std::sin(s.vertical)};
+  double sv, cv, sh, ch;
+  SinCos(s.vertical, &sv, &cv);
+  SinCos(s.horizontal, &sh, &ch);
+  return {s.distance * cv * ch, s.distance * cv * sh, s.distance * sv};
 }
 
 // A pose in the plane: position and heading (radians, CCW from +x).
@@ -148,7 +236,7 @@ struct Frame2 {
   Vec2 p;
   double c = 1, s = 0;
   Frame2() = default;
-  explicit Frame2(const Pose2& pose) : p(pose.p), c(std::cos(pose.theta)), s(std::sin(pose.theta)) {}
+  explicit Frame2(const Pose2& pose) : p(pose.p) { SinCos(pose.theta, &s, &c); }
   Vec2 ToGlobal(Vec2 local) const { return {p.x + c * local.x - s * local.y, p.y + s * local.x + c * local.y}; }
   Vec2 ToLocal(Vec2 global) const {
     const Vec2 d = global - p;

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace ka {
 namespace {
 
@@ -68,6 +72,60 @@ TEST(Geometry, FastAtan2IsWithinItsBoundEverywhere) {
   EXPECT_EQ(FastAtan2(0, 1), 0.0);
   EXPECT_NEAR(FastAtan2(1, 0), kPi / 2, 1.2e-5);
   EXPECT_NEAR(FastAtan2(0, -1), kPi, 1.2e-5);
+}
+
+
+// ulp-scaled distance between a and the reference b
+double UlpsOff(double a, double b) {
+  const double scale = std::max(std::abs(b), 1e-300);
+  return std::abs(a - b) / (scale * std::numeric_limits<double>::epsilon());
+}
+
+TEST(Geometry, SinCosMatchesTheLibraryToAFewUlps) {
+  double worst_abs = 0;
+  for (int i = -200000; i <= 200000; ++i) {
+    const double a = i * 1.37e-4 + (i % 7) * 1e-9;  // +-27 rad, not on a grid of pi
+    double s, c;
+    SinCos(a, &s, &c);
+    worst_abs = std::max({worst_abs, std::abs(s - std::sin(a)), std::abs(c - std::cos(a))});
+  }
+  EXPECT_LT(worst_abs, 4e-16);
+  // tiny angles keep their relative accuracy
+  for (double a : {1e-300, -3e-200, 1e-12, -2.5e-8, 0.1, -0.7853, 0.7854}) {
+    EXPECT_LT(UlpsOff(Sin(a), std::sin(a)), 2.0) << a;
+    EXPECT_LT(UlpsOff(Cos(a), std::cos(a)), 2.0) << a;
+  }
+  // quadrant boundaries and large arguments
+  for (double a : {kPi / 2, kPi, -kPi, 1.5 * kPi, 1000.0, -12345.678, 999999.5}) {
+    EXPECT_NEAR(Sin(a), std::sin(a), 1e-15 * std::max(1.0, std::abs(a) / 1000)) << a;
+    EXPECT_NEAR(Cos(a), std::cos(a), 1e-15 * std::max(1.0, std::abs(a) / 1000)) << a;
+  }
+  EXPECT_EQ(Sin(3e7), std::sin(3e7));  // beyond 1e6: the library's
+  EXPECT_TRUE(std::isnan(Sin(std::numeric_limits<double>::infinity())));
+  EXPECT_TRUE(std::isnan(Cos(std::nan(""))));
+}
+
+TEST(Geometry, Atan2MatchesTheLibraryToAFewUlps) {
+  double worst = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const double t = i * (2 * kPi / 100000) - kPi + 1e-7;
+    for (double r : {1e-9, 0.37, 1.0, 250.0}) {
+      const double y = r * std::sin(t), x = r * std::cos(t);
+      worst = std::max(worst, UlpsOff(Atan2(y, x), std::atan2(y, x)));
+    }
+  }
+  EXPECT_LT(worst, 4.0);
+  // signed zeros, axes and non-finite input follow std::atan2
+  for (double y : {0.0, -0.0, 1.0, -1.0})
+    for (double x : {0.0, -0.0, 2.0, -2.0}) {
+      const double a = Atan2(y, x), b = std::atan2(y, x);
+      EXPECT_NEAR(a, b, 1e-15) << y << " " << x;
+      EXPECT_EQ(std::signbit(a), std::signbit(b)) << y << " " << x;
+    }
+  EXPECT_TRUE(std::isnan(Atan2(std::nan(""), 1.0)));
+  EXPECT_NEAR(Atan2(1.0, std::numeric_limits<double>::infinity()), 0.0, 0);
+  EXPECT_NEAR(Atan2(1e-310, 1.0), 1e-310, 1e-320);
+  EXPECT_NEAR(Atan2(1.0, 1e-310), kPi / 2, 1e-16);
 }
 
 }  // namespace

@@ -134,7 +134,7 @@ static double GetOpenScore(const GetOpenInput& in, const KeeperSkillParams& p, V
   const double dball = Dist(in.ball, c);
   if (dball < p.getopen_min_pass_m || dball > p.getopen_max_pass_m) return lost;
   // the pass lane from the ball must be open: no taker nearer than the candidate within the lane's angle
-  const double cos_lane = std::cos(p.getopen_lane_rad);
+  const double cos_lane = Cos(p.getopen_lane_rad);
   const Vec2 lane = c - in.ball;
   double near_taker = 4.0;
   for (const Vec2& t : in.takers) {

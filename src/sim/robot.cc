@@ -120,7 +120,7 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double d
   // torso sway with the gait, and the IMU estimate's error
   if (effort > 0.02) s.gait_phase = std::fmod(s.gait_phase + 2 * kPi * p.step_frequency_hz * dt_s, 2 * kPi);
   // sines of the gait phase and its shifts, by the angle-addition formulas
-  const double sp = std::sin(s.gait_phase), cp = std::cos(s.gait_phase);
+  const double sp = Sin(s.gait_phase), cp = Cos(s.gait_phase);
   auto shifted = [&](double sin_a, double cos_a) { return sp * cos_a + cp * sin_a; };
   const double s2p = 2 * sp * cp, c2p = cp * cp - sp * sp;
   s.sway.roll_rad = p.sway_roll_rad * effort * sp;

@@ -206,7 +206,7 @@ std::vector<RobotTruth> MonitorScene::Robots() const {
     t.unum = r.unum;
     t.torso_m = Translation(w);
     // the Nao's forward axis is its local +Y: the matrix's second column
-    t.pose = {{t.torso_m.x, t.torso_m.y}, std::atan2(w[5], w[4])};
+    t.pose = {{t.torso_m.x, t.torso_m.y}, Atan2(w[5], w[4])};
     out.push_back(t);
   }
   return out;

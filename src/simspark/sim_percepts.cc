@@ -28,8 +28,8 @@ sim::TorsoOrientation TiltFromAccelerometer(Vec3 a) {
   const double n = Norm(a);
   if (!(n > 0)) return t;
   const Vec3 u = a * (1.0 / n);
-  t.pitch_rad = std::atan2(-u.x, std::hypot(u.y, u.z));
-  t.roll_rad = std::atan2(u.y, u.z);
+  t.pitch_rad = Atan2(-u.x, std::hypot(u.y, u.z));
+  t.roll_rad = Atan2(u.y, u.z);
   return t;
 }
 

@@ -23,7 +23,7 @@ struct Cov2 {
 // R(-dtheta) (p - d); a velocity (a direction) is R(-dtheta) v.
 struct FrameStep {
   explicit FrameStep(const Motion& m)
-      : d{m.dx_m, m.dy_m}, c(std::cos(m.dtheta_rad)), s(std::sin(m.dtheta_rad)) {}
+      : d{m.dx_m, m.dy_m}, c(Cos(m.dtheta_rad)), s(Sin(m.dtheta_rad)) {}
   Vec2 Point(Vec2 p) const { return Direction(p - d); }
   // R(-dtheta) v = [c s; -s c] v
   Vec2 Direction(Vec2 v) const { return {c * v.x + s * v.y, -s * v.x + c * v.y}; }

@@ -21,15 +21,15 @@ struct Rot3 {
   }
 };
 Rot3 Rx(double a) {
-  const double c = std::cos(a), s = std::sin(a);
+  const double c = Cos(a), s = Sin(a);
   return {{{1, 0, 0}, {0, c, -s}, {0, s, c}}};
 }
 Rot3 Ry(double a) {
-  const double c = std::cos(a), s = std::sin(a);
+  const double c = Cos(a), s = Sin(a);
   return {{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}};
 }
 Rot3 Rz(double a) {
-  const double c = std::cos(a), s = std::sin(a);
+  const double c = Cos(a), s = Sin(a);
   return {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
 }
 
