@@ -94,11 +94,11 @@ TEST(Referee, ATakersTouchEndsAtOnce) {
 }
 
 TEST(Referee, ControlAccumulatesAndAKeeperAloneResetsIt) {
-  const KeepawayParams p;  // 0.35 m, 0.4 s
+  const KeepawayParams p;  // 0.28 m, 0.4 s
   Referee ref(p);
   ref.Reset(0);
   Scene s;
-  const Vec2 near_taker{2.3, 2};  // 0.3 m from the taker, beyond a touch
+  const Vec2 near_taker{2.25, 2};  // 0.25 m from the taker, beyond a touch
   double t = 0;
   // 0.38 s of control: still on
   for (int i = 0; i < 19; ++i) ASSERT_EQ(ref.Update(s.At(t += 0.02, near_taker)), EndReason::kNone);
@@ -110,6 +110,28 @@ TEST(Referee, ControlAccumulatesAndAKeeperAloneResetsIt) {
   for (int i = 0; i < 19; ++i) ASSERT_EQ(ref.Update(s.At(t += 0.02, near_taker)), EndReason::kNone);
   // the 20th cycle of control (0.4 s) ends it
   EXPECT_EQ(ref.Update(s.At(t += 0.02, near_taker)), EndReason::kTaken);
+}
+
+// The control distance is the taker's foot reach: a taker pressed against a
+// keeper that stands between it and the ball (bodies touching, the ball
+// against the keeper) is 0.2 + 0.142 = 0.342 m from the ball and must not
+// win it through the keeper's body.
+TEST(Referee, ATakerBehindAShieldingKeeperDoesNotControl) {
+  const KeepawayParams p;
+  constexpr double kBody = 0.10, kBall = 0.042;  // m, robot.body_radius_m and ball.radius_m
+  Referee ref(p);
+  ref.Reset(0);
+  Scene s;  // the taker at (2, 2)
+  s.keepers[0] = {2 + 2 * kBody, 2};
+  const Vec2 shielded{s.keepers[0].x + kBody + kBall, 2};
+  double t = 0;
+  for (int i = 0; i < 200; ++i) ASSERT_EQ(ref.Update(s.At(t += 0.02, shielded)), EndReason::kNone) << t;
+  // with the keeper gone, the same distance is still beyond the reach
+  s.keepers[0] = {-2, -2};
+  for (int i = 0; i < 200; ++i) ASSERT_EQ(ref.Update(s.At(t += 0.02, shielded)), EndReason::kNone) << t;
+  // one foot length nearer, it is in reach and the count runs
+  for (int i = 0; i < 25; ++i) ref.Update(s.At(t += 0.02, {2.2, 2}));
+  EXPECT_TRUE(ref.ended());
 }
 
 TEST(Referee, TheEndIsAbsorbing) {
