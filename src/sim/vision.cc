@@ -55,24 +55,6 @@ double RoundTo(double x, const Derived& c) {
   return c.divide ? k / c.inv_q : k * c.rounding;
 }
 
-// two independent standard normals by Marsaglia's polar method: no
-// trigonometry, one 64-bit draw per attempt (two 32-bit coordinates, ample
-// resolution for sensor noise), deterministic given the stream (the
-// rejection loop consumes a varying but reproducible number of draws)
-void NormalPair(Rng& rng, double* n1, double* n2) {
-  constexpr double kScale = 2.0 / 4294967296.0;  // 2 / 2^32
-  double u, v, s;
-  do {
-    const std::uint64_t bits = rng.NextU64();
-    u = static_cast<double>(bits >> 32) * kScale - 1.0;
-    v = static_cast<double>(bits & 0xffffffffu) * kScale - 1.0;
-    s = u * u + v * v;
-  } while (s >= 1.0 || s == 0.0);
-  const double f = std::sqrt(-2.0 * std::log(s) / s);
-  *n1 = u * f;
-  *n2 = v * f;
-}
-
 Status CheckNonNegative(double v, const char* key) {
   if (std::isfinite(v) && v >= 0) return Status::Ok();
   return Status::Error(std::string("vision.") + key + " must be a finite number >= 0");
@@ -146,12 +128,9 @@ std::optional<Polar> Observe(const VisionParams& p, const CameraPose& camera_in_
   double v_deg = FastAtan2(z, rho) * kRadToDeg;
   // Gaussian noise: distance in percent of itself, then the two angles
   if (p.noise) {
-    double n_dist, n_h, n_v, unused;
-    NormalPair(rng, &n_dist, &n_h);
-    NormalPair(rng, &n_v, &unused);
-    dist += n_dist * p.sigma_distance_pct * dist / 100.0;
-    h_deg += n_h * p.sigma_horizontal_deg;
-    v_deg += n_v * p.sigma_vertical_deg;
+    dist += rng.Normal() * p.sigma_distance_pct * dist / 100.0;
+    h_deg += rng.Normal() * p.sigma_horizontal_deg;
+    v_deg += rng.Normal() * p.sigma_vertical_deg;
   }
   // rounding as the server prints, in metres and degrees
   Polar out;

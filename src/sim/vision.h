@@ -55,7 +55,7 @@ Vec3 DrawCalibrationOffset(const VisionParams& p, Rng& rng);
 // What the camera reports of a point: nullopt outside the cone or too close;
 // else polar in the camera frame, noisy and rounded as described above,
 // radians in the result. Draws from `rng` only when the point is seen and
-// noise is on (three normals, Marsaglia's polar method). No allocation.
+// noise is on (three normals from Rng::Normal). No allocation.
 std::optional<Polar> Observe(const VisionParams& p, const CameraPose& camera_in_field, Vec3 point_in_field,
                              Vec3 calibration_offset, Rng& rng);
 
