@@ -109,20 +109,24 @@ Vec3 DrawCalibrationOffset(const VisionParams& p, Rng& rng) {
 
 std::optional<Polar> Observe(const VisionParams& p, const CameraPose& camera_in_field, Vec3 point_in_field,
                              Vec3 calibration_offset, Rng& rng) {
-  // true distance; too close points (the own head) are dropped
+  // too close points (the own head) are dropped, tested on squares: the
+  // square roots wait until the point is known to be seen
   const Vec3 rel = point_in_field - camera_in_field.origin;
-  double dist = Norm(rel);
-  if (dist <= p.min_distance_m) return std::nullopt;
+  const double dist2 = Dot(rel, rel);
+  if (!(dist2 > p.min_distance_m * p.min_distance_m)) return std::nullopt;
   // the calibration offset moves the direction only, then the camera axes
   const Vec3 d = p.noise ? rel + calibration_offset : rel;
   const double x = Dot(d, camera_in_field.fwd);
   const double y = Dot(d, camera_in_field.left);
   const double z = Dot(d, camera_in_field.up);
   // the view cone, before noise (noisy angles may exceed it slightly)
-  const double rho = std::sqrt(x * x + y * y);
   const Derived& c = Derive(p);
-  if (!WithinHalfCone(x, y, c.h_half, c.tan_h) || !WithinHalfCone(rho, z, c.v_half, c.tan_v))
+  if (!WithinHalfCone(x, y, c.h_half, c.tan_h)) return std::nullopt;
+  const double rho2 = x * x + y * y;
+  if (c.v_half < 90 ? !(z * z <= c.tan_v * c.tan_v * rho2) : !WithinHalfCone(std::sqrt(rho2), z, c.v_half, c.tan_v))
     return std::nullopt;
+  const double rho = std::sqrt(rho2);
+  double dist = std::sqrt(dist2);
   // angles to 1e-5 rad (6e-4 deg), far below the 0.01 deg the server prints
   double h_deg = FastAtan2(y, x) * kRadToDeg;
   double v_deg = FastAtan2(z, rho) * kRadToDeg;
