@@ -72,7 +72,7 @@ struct SeenLine {
 struct SeenPlayer {
   std::string team;  // team name as sent
   int unum = 0;
-  std::vector<sim::BodyPartPercept> parts;
+  sim::BodyParts parts;
 };
 
 // The content of one `See`, angles in radians.

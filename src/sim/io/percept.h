@@ -10,6 +10,8 @@
 // to 0.01, then converted to radians).
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -46,10 +48,35 @@ struct BodyPartPercept {
   Polar polar;
 };
 
+// The parts seen of one robot, at most one of each kind, stored inline (a
+// frame is built every third cycle for every agent; no allocation).
+class BodyParts {
+ public:
+  // Adds a part; a second percept of a kind already present replaces it.
+  void push_back(const BodyPartPercept& p) {
+    for (int i = 0; i < n_; ++i)
+      if (parts_[static_cast<std::size_t>(i)].part == p.part) {
+        parts_[static_cast<std::size_t>(i)] = p;
+        return;
+      }
+    parts_[static_cast<std::size_t>(n_++)] = p;
+  }
+  void clear() { n_ = 0; }
+  bool empty() const { return n_ == 0; }
+  std::size_t size() const { return static_cast<std::size_t>(n_); }
+  const BodyPartPercept& operator[](std::size_t i) const { return parts_[i]; }
+  const BodyPartPercept* begin() const { return parts_.data(); }
+  const BodyPartPercept* end() const { return parts_.data() + n_; }
+
+ private:
+  std::array<BodyPartPercept, kNumBodyParts> parts_{};
+  int n_ = 0;
+};
+
 struct PlayerPercept {
   bool teammate = false;  // same team as the observer
   int unum = 0;           // uniform number, 1..11
-  std::vector<BodyPartPercept> parts;
+  BodyParts parts;
 };
 
 // One camera frame (SimSpark's `See`), every third cycle.
