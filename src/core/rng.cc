@@ -28,22 +28,6 @@ Rng Rng::Split(std::uint64_t stream) const {
   return Rng(Mix64(seed_ ^ Mix64(stream + 0x632be59bd9b4e019ULL)));
 }
 
-static inline std::uint64_t Rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-
-std::uint64_t Rng::NextU64() {
-  const std::uint64_t result = Rotl(s_[1] * 5, 7) * 9;
-  const std::uint64_t t = s_[1] << 17;
-  s_[2] ^= s_[0];
-  s_[3] ^= s_[1];
-  s_[1] ^= s_[2];
-  s_[0] ^= s_[3];
-  s_[2] ^= t;
-  s_[3] = Rotl(s_[3], 45);
-  return result;
-}
-
-double Rng::Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
-
 std::uint64_t Rng::UniformInt(std::uint64_t n) {
   // rejection sampling removes the modulo bias
   const std::uint64_t limit = UINT64_MAX - UINT64_MAX % n;
@@ -54,50 +38,39 @@ std::uint64_t Rng::UniformInt(std::uint64_t n) {
   return x % n;
 }
 
-namespace {
+namespace detail {
 
-// Tables of the ziggurat method (Marsaglia and Tsang, "The Ziggurat Method
-// for Generating Random Variables", J. Stat. Software 5(8), 2000), with 128
-// layers, computed once from the method's two constants.
-struct Ziggurat {
-  std::uint32_t k[128];
-  double w[128];
-  double f[128];
-  Ziggurat() {
-    const double m1 = 2147483648.0;  // 2^31
-    const double vn = 9.91256303526217e-3;
-    double dn = 3.442619855899, tn = dn;
-    const double q = vn / std::exp(-0.5 * dn * dn);
-    k[0] = static_cast<std::uint32_t>((dn / q) * m1);
-    k[1] = 0;
-    w[0] = q / m1;
-    w[127] = dn / m1;
-    f[0] = 1.0;
-    f[127] = std::exp(-0.5 * dn * dn);
-    for (int i = 126; i >= 1; --i) {
-      dn = std::sqrt(-2.0 * std::log(vn / dn + std::exp(-0.5 * dn * dn)));
-      k[i + 1] = static_cast<std::uint32_t>((dn / tn) * m1);
-      tn = dn;
-      f[i] = std::exp(-0.5 * dn * dn);
-      w[i] = dn / m1;
-    }
+// The tables of the ziggurat method (Marsaglia and Tsang, "The Ziggurat
+// Method for Generating Random Variables", J. Stat. Software 5(8), 2000),
+// with 128 layers, computed once from the method's two constants.
+Ziggurat::Ziggurat() {
+  const double m1 = 2147483648.0;  // 2^31
+  const double vn = 9.91256303526217e-3;
+  double dn = 3.442619855899, tn = dn;
+  const double q = vn / std::exp(-0.5 * dn * dn);
+  k[0] = static_cast<std::uint32_t>((dn / q) * m1);
+  k[1] = 0;
+  w[0] = q / m1;
+  w[127] = dn / m1;
+  f[0] = 1.0;
+  f[127] = std::exp(-0.5 * dn * dn);
+  for (int i = 126; i >= 1; --i) {
+    dn = std::sqrt(-2.0 * std::log(vn / dn + std::exp(-0.5 * dn * dn)));
+    k[i + 1] = static_cast<std::uint32_t>((dn / tn) * m1);
+    tn = dn;
+    f[i] = std::exp(-0.5 * dn * dn);
+    w[i] = dn / m1;
   }
-};
-
-const Ziggurat& Tables() {
-  static const Ziggurat z;
-  return z;
 }
 
-}  // namespace
+}  // namespace detail
 
-double Rng::Normal(double mean, double sd) {
-  // the ziggurat: one 64-bit draw almost always suffices; the layer index
-  // and the signed 32-bit abscissa come from separate bits
-  const Ziggurat& z = Tables();
+double Rng::NormalSlow(double mean, double sd, std::uint64_t u) {
+  // the draw u missed its layer's rectangle: the tail or the wedge decides,
+  // else the loop draws again exactly as Normal does
+  const detail::Ziggurat& z = detail::kZiggurat;
   constexpr double kR = 3.442619855899;
   while (true) {
-    const std::uint64_t u = NextU64();
     const auto hz = static_cast<std::int32_t>(static_cast<std::uint32_t>(u >> 32));
     const int iz = static_cast<int>(u & 127);
     const std::uint32_t abs_hz = hz < 0 ? static_cast<std::uint32_t>(-static_cast<std::int64_t>(hz)) : static_cast<std::uint32_t>(hz);
@@ -114,6 +87,7 @@ double Rng::Normal(double mean, double sd) {
     }
     // the wedge between layers
     if (z.f[iz] + Uniform() * (z.f[iz - 1] - z.f[iz]) < std::exp(-0.5 * x * x)) return mean + sd * x;
+    u = NextU64();
   }
 }
 
