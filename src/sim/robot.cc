@@ -67,11 +67,33 @@ static double Approach(double v, double target, double max_step) {
   return v + std::clamp(target - v, -max_step, max_step);
 }
 
-// One step of an Ornstein-Uhlenbeck process with stationary sd `sd`, for a
-// step whose decay factor is a = exp(-dt / tau).
-static double OuStep(double x, double sd, double a, Rng& rng) {
-  if (sd == 0) return a * x;
-  return a * x + sd * std::sqrt(1 - a * a) * rng.Normal();
+// The decay factor a = exp(-dt / tau) of an Ornstein-Uhlenbeck step and the
+// innovation scale sqrt(1 - a^2), remembered for the last few (dt, tau)
+// asked: every robot asks the same two every cycle.
+struct OuFactors {
+  double a = 1, k = 0;
+};
+static OuFactors Ou(double dt_s, double tau_s) {
+  struct Entry {
+    double dt = -1, tau = -1;
+    OuFactors f;
+  };
+  thread_local Entry memo[4];
+  thread_local int next = 0;
+  for (const Entry& e : memo)
+    if (e.dt == dt_s && e.tau == tau_s) return e.f;
+  Entry& e = memo[next];
+  next = (next + 1) % 4;
+  e.dt = dt_s, e.tau = tau_s;
+  e.f.a = std::exp(-dt_s / tau_s);
+  e.f.k = std::sqrt(1 - e.f.a * e.f.a);
+  return e.f;
+}
+
+// One step of an Ornstein-Uhlenbeck process with stationary sd `sd`.
+static double OuStep(double x, double sd, const OuFactors& f, Rng& rng) {
+  if (sd == 0) return f.a * x;
+  return f.a * x + sd * f.k * rng.Normal();
 }
 
 void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double dt_s, Rng& rng) {
@@ -98,7 +120,7 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double d
                                    0.0, 1.0);
 
   // true motion: the plan scaled by slip and shifted by slowly varying drift
-  const double a_drift = std::exp(-dt_s / p.motion_drift_tau_s), a_imu = std::exp(-dt_s / p.imu_error_tau_s);
+  const OuFactors a_drift = Ou(dt_s, p.motion_drift_tau_s), a_imu = Ou(dt_s, p.imu_error_tau_s);
   s.drift.x = OuStep(s.drift.x, p.motion_drift_sd_mps * effort, a_drift, rng);
   s.drift.y = OuStep(s.drift.y, p.motion_drift_sd_mps * effort, a_drift, rng);
   s.turn_drift = OuStep(s.turn_drift, p.motion_turn_drift_sd_rps * effort, a_drift, rng);

@@ -4,52 +4,34 @@
 
 namespace ka::sim {
 
-namespace {
-
-// A 3x3 rotation, rows r[i].
-struct Rot3 {
-  double m[3][3];
-  Vec3 operator*(Vec3 v) const {
-    return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z, m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
-            m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
-  }
-  Rot3 operator*(const Rot3& o) const {
-    Rot3 r;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) r.m[i][j] = m[i][0] * o.m[0][j] + m[i][1] * o.m[1][j] + m[i][2] * o.m[2][j];
-    return r;
-  }
-};
-Rot3 Rx(double a) {
-  const double c = Cos(a), s = Sin(a);
-  return {{{1, 0, 0}, {0, c, -s}, {0, s, c}}};
-}
-Rot3 Ry(double a) {
-  const double c = Cos(a), s = Sin(a);
-  return {{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}};
-}
-Rot3 Rz(double a) {
-  const double c = Cos(a), s = Sin(a);
-  return {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
-}
-
-}  // namespace
-
 CameraPose ComputeCameraPose(const CameraGeometry& g, const TorsoOrientation& torso, double neck_yaw_rad,
                              double neck_pitch_rad) {
-  // torso relative to the walking frame: yaw, then pitch, then roll (a
-  // torso-frame vector is rolled first)
-  const Rot3 torso_rot = Rz(torso.yaw_rad) * (Ry(torso.pitch_rad) * Rx(torso.roll_rad));
-  // head relative to the torso: neck yaw about z, then pitch (looking up is
-  // positive, i.e. a negative rotation about the lateral y axis)
-  const Rot3 head_rot = Rz(neck_yaw_rad) * Ry(-neck_pitch_rad);
-  const Rot3 cam = torso_rot * head_rot;
+  // torso relative to the walking frame: T = Rz(yaw) Ry(pitch) Rx(roll) (a
+  // torso-frame vector is rolled first), written out
+  double sr, cr, sp, cp, sy, cy;
+  SinCos(torso.roll_rad, &sr, &cr);
+  SinCos(torso.pitch_rad, &sp, &cp);
+  SinCos(torso.yaw_rad, &sy, &cy);
+  const double t00 = cy * cp, t01 = cy * sp * sr - sy * cr, t02 = cy * sp * cr + sy * sr;
+  const double t10 = sy * cp, t11 = sy * sp * sr + cy * cr, t12 = sy * sp * cr - cy * sr;
+  const double t20 = -sp, t21 = cp * sr, t22 = cp * cr;
+  // head relative to the torso: H = Rz(neck yaw) Ry(-neck pitch) (looking
+  // up is positive, a negative rotation about the lateral y axis)
+  double sa, ca, sb, cb;
+  SinCos(neck_yaw_rad, &sa, &ca);
+  SinCos(-neck_pitch_rad, &sb, &cb);
+  const double h00 = ca * cb, h01 = -sa, h02 = ca * sb;
+  const double h10 = sa * cb, h11 = ca, h12 = sa * sb;
+  const double h20 = -sb, h22 = cb;  // h21 = 0
+  // the camera axes are the columns of T H
   CameraPose c;
-  const Vec3 head_in_torso = Vec3{0, 0, g.neck_offset_z_m} + head_rot * Vec3{0, 0, g.head_offset_z_m};
-  c.origin = Vec3{0, 0, g.torso_height_m} + torso_rot * head_in_torso;
-  c.fwd = {cam.m[0][0], cam.m[1][0], cam.m[2][0]};
-  c.left = {cam.m[0][1], cam.m[1][1], cam.m[2][1]};
-  c.up = {cam.m[0][2], cam.m[1][2], cam.m[2][2]};
+  c.fwd = {t00 * h00 + t01 * h10 + t02 * h20, t10 * h00 + t11 * h10 + t12 * h20, t20 * h00 + t21 * h10 + t22 * h20};
+  c.left = {t00 * h01 + t01 * h11, t10 * h01 + t11 * h11, t20 * h01 + t21 * h11};
+  c.up = {t00 * h02 + t01 * h12 + t02 * h22, t10 * h02 + t11 * h12 + t12 * h22, t20 * h02 + t21 * h12 + t22 * h22};
+  // the camera centre: the neck joint above the torso, the head offset along the head's z
+  const Vec3 head{h02 * g.head_offset_z_m, h12 * g.head_offset_z_m, g.neck_offset_z_m + h22 * g.head_offset_z_m};
+  c.origin = {t00 * head.x + t01 * head.y + t02 * head.z, t10 * head.x + t11 * head.y + t12 * head.z,
+              g.torso_height_m + t20 * head.x + t21 * head.y + t22 * head.z};
   return c;
 }
 
