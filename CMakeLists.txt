@@ -13,9 +13,10 @@ option(KA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 option(KA_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(KA_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 
-# Determinism: no fused multiply-add contraction, no fast-math; the same
+# Determinism: no fused multiply-add contraction, no fast-math (errno is
+# never read, so -fno-math-errno changes no value, only lets sqrt inline); the same
 # binary gives the same numbers whatever the thread count.
-add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math)
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math -fno-math-errno)
 if(KA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

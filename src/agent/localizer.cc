@@ -57,7 +57,7 @@ void Localizer::Predict(const sim::Odometry& odo) {
     N[i][2] = FP[i][2];
   }
   // a standing robot barely drifts; a walking one slips and drifts
-  const double step = std::hypot(odo.dx_m, odo.dy_m);
+  const double step = Norm(Vec2{odo.dx_m, odo.dy_m});
   walking_ = step > 1e-3 || std::abs(odo.dtheta_rad) > 2e-3;
   const double idle = walking_ ? 1.0 : 0.05;
   const double q_xy = std::pow(p_.odo_sd_rel * step + p_.odo_sd_abs_m * idle, 2);

@@ -28,7 +28,7 @@ track::BallMeasurement MakeBallMeasurement(Vec2 pos, const sim::Odometry& odo, c
   z.range_m = Norm(pos);
   z.bearing_rad = Heading(pos);
   // walking or turning shakes the camera more than the IMU can follow
-  const double speed = std::hypot(odo.dx_m, odo.dy_m) / cycle_s;
+  const double speed = Norm(Vec2{odo.dx_m, odo.dy_m}) / cycle_s;
   const bool moving = speed > pp.walking_speed_mps || std::abs(odo.dtheta_rad) / cycle_s > 0.25;
   const double cross = moving ? pp.sigma_cross_walking_rad : pp.sigma_cross_standing_rad;
   z.sigma_range_m = pp.sigma_range_floor_m + pp.sigma_range_rel * z.range_m;
@@ -37,7 +37,7 @@ track::BallMeasurement MakeBallMeasurement(Vec2 pos, const sim::Odometry& odo, c
 }
 
 WorldModel::WorldModel(const Config& config, std::vector<std::unique_ptr<track::BallTracker>> trackers, int control)
-    : config_(config), localizer_(config.localizer, config.field), trackers_(std::move(trackers)), control_(control) {
+    : config_(config), localizer_(config.localizer, config.field), trackers_(std::move(trackers)), fallback_(config.comm), control_(control) {
   KA_CHECK(!trackers_.empty());
   KA_CHECK(control_ >= 0 && control_ < num_trackers());
 }
@@ -90,13 +90,12 @@ void WorldModel::Update(const sim::Percepts& p) {
 
 void WorldModel::UseHeard(const sim::Percepts& p) {
   // the paper's fallback: a teammate's ball replaces the percept after 3 s unseen
-  const track::CommFallback fallback(config_.comm);
   for (const auto& m : p.heard) {
     if (m.self || !m.teammate) continue;
     auto decoded = track::DecodeBall(m.text);
     if (!decoded.ok()) continue;
     const double age_s = static_cast<double>(track::CyclesSince(decoded->cycle, cycle_)) * config_.cycle_s;
-    if (!fallback.UseHeard(time_s_ - last_seen_s_, *decoded, age_s)) continue;
+    if (!fallback_.UseHeard(time_s_ - last_seen_s_, *decoded, age_s)) continue;
     const track::BallMeasurement z =
         track::HeardToMeasurement(*decoded, age_s, self(), config_.rolling_decay_per_s, config_.comm.heard_sigma_m);
     measurement_ = z;

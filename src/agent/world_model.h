@@ -15,6 +15,7 @@
 #include "sim/io/camera.h"
 #include "sim/io/percept.h"
 #include "track/ball_codec.h"
+#include "track/comm_fallback.h"
 #include "track/params.h"
 #include "track/tracker.h"
 
@@ -107,6 +108,7 @@ class WorldModel {
   Config config_;
   Localizer localizer_;
   std::vector<std::unique_ptr<track::BallTracker>> trackers_;
+  track::CommFallback fallback_;  // the paper's 3 s communication fallback
   int control_ = 0;
   double time_s_ = 0;
   double last_seen_s_ = -1e9;
