@@ -92,9 +92,13 @@ std::string FormatLearnTable(const LearnResult& r) {
   out += buf;
   out += "tracker   start            final (95 % CI)    greedy final |  random  always-hold  hand-coded | paper: random  hold   hand\n";
   for (const auto& c : r.curves) {
-    auto level = [&](const char* b) {
+    // a level, or "-" when the baselines were not run (--baseline-episodes 0)
+    auto level = [&](const char* b, int width) {
       const CellResult* cell = r.has_baselines ? r.baselines.Find(b, c.tracker) : nullptr;
-      return cell ? cell->duration.mean : std::numeric_limits<double>::quiet_NaN();
+      char v[32];
+      if (cell) std::snprintf(v, sizeof v, "%*.2f", width, cell->duration.mean);
+      else std::snprintf(v, sizeof v, "%*s", width, "-");
+      return std::string(v);
     };
     double pr = 0, ph = 0, pc = 0;
     for (const auto& p : PaperTable2Rows()) {
@@ -103,9 +107,9 @@ std::string FormatLearnTable(const LearnResult& r) {
       if (p.behavior == "always-hold") ph = v;
       if (p.behavior == "hand-coded") pc = v;
     }
-    std::snprintf(buf, sizeof buf, "%-8s %6.2f +- %-5.2f  %6.2f +- %-5.2f   %8.2f     | %7.2f %11.2f %11.2f |", c.tracker.c_str(),
+    std::snprintf(buf, sizeof buf, "%-8s %6.2f +- %-5.2f  %6.2f +- %-5.2f   %8.2f     | %s %s %s |", c.tracker.c_str(),
                   c.start_level.mean, c.start_level.ci95, c.final_level.mean, c.final_level.ci95, c.greedy.mean,
-                  level("random"), level("always-hold"), level("hand-coded"));
+                  level("random", 7).c_str(), level("always-hold", 11).c_str(), level("hand-coded", 11).c_str());
     out += buf;
     if (c.tracker == "naive" || c.tracker == "ekf") {
       std::snprintf(buf, sizeof buf, "  %12.2f %6.2f %6.2f", pr, ph, pc);
