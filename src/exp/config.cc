@@ -16,6 +16,7 @@ Status Config::Validate() const {
   KA_RETURN_IF_ERROR(standing.Validate());
   KA_RETURN_IF_ERROR(simspark.Validate());
   KA_RETURN_IF_ERROR(head.Validate());
+  KA_RETURN_IF_ERROR(keepaway.Validate());
   return Status::Ok();
 }
 

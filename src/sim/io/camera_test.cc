@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace ka::sim {
 namespace {
 
@@ -39,6 +41,30 @@ TEST(Camera, OrientationErrorShiftsTheBallLaterally) {
   const Spherical s = WalkToCamera(ComputeCameraPose({}, {0, 0, 0.0}, 0, -0.3), ball);
   const Vec3 q = CameraToWalk(ComputeCameraPose({}, {0, 0, 1 * kDegToRad}, 0, -0.3), s);
   EXPECT_NEAR(q.y, 3 * std::sin(1 * kDegToRad), 2e-3);
+}
+
+// The closed form against the rotations applied one by one: torso
+// T = Rz(yaw) Ry(pitch) Rx(roll), head H = Rz(neck yaw) Ry(-neck pitch), the
+// camera centre at torso height + T (neck offset + H head offset).
+TEST(Camera, ClosedFormEqualsTheComposedRotations) {
+  const CameraGeometry g;
+  for (int i = 0; i < 200; ++i) {
+    const TorsoOrientation t{0.3 * std::sin(1.3 * i), 0.2 * std::cos(0.7 * i), 0.4 * std::sin(0.31 * i + 1)};
+    const double yaw = 2.0 * std::sin(0.11 * i), pitch = 0.7 * std::cos(0.23 * i);
+    auto torso = [&](Vec3 v) { return RotateZ(RotateY(RotateX(v, t.roll_rad), t.pitch_rad), t.yaw_rad); };
+    auto head = [&](Vec3 v) { return RotateZ(RotateY(v, -pitch), yaw); };
+    const CameraPose c = ComputeCameraPose(g, t, yaw, pitch);
+    const Vec3 axes[3][2] = {{c.fwd, torso(head({1, 0, 0}))}, {c.left, torso(head({0, 1, 0}))}, {c.up, torso(head({0, 0, 1}))}};
+    for (const auto& a : axes) {
+      EXPECT_NEAR(a[0].x, a[1].x, 1e-14) << i;
+      EXPECT_NEAR(a[0].y, a[1].y, 1e-14) << i;
+      EXPECT_NEAR(a[0].z, a[1].z, 1e-14) << i;
+    }
+    const Vec3 o = Vec3{0, 0, g.torso_height_m} + torso(Vec3{0, 0, g.neck_offset_z_m} + head({0, 0, g.head_offset_z_m}));
+    EXPECT_NEAR(c.origin.x, o.x, 1e-14) << i;
+    EXPECT_NEAR(c.origin.y, o.y, 1e-14) << i;
+    EXPECT_NEAR(c.origin.z, o.z, 1e-14) << i;
+  }
 }
 
 }  // namespace
