@@ -34,7 +34,9 @@ printf 'not,a,log\n1,2,3\n' >"$tmp/bad.csv"
 expect_bad "malformed log" track --replay "$tmp/bad.csv" --out "$tmp/r2"
 printf '[vision\nsigma=1\n' >"$tmp/bad.toml"
 expect_bad "malformed config" track --runs 1 --config "$tmp/bad.toml" --out "$tmp/r3"
-for d in r r2 r3; do
+expect_bad "unknown keeper tracker" baselines --episodes 1 --trackers naive telepathy --out "$tmp/r4"
+expect_bad "zero episodes" baselines --episodes 0 --out "$tmp/r5"
+for d in r r2 r3 r4 r5; do
   if [ -e "$tmp/$d/summary.json" ]; then fail=$((fail + 1)); echo "FAIL: $d/summary.json written for bad input"; fi
 done
 # good input: the files of the contract, a log, and its replay

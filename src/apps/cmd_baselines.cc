@@ -19,6 +19,8 @@ void RegisterBaselines(CLI::App& app, Context& ctx) {
   cmd->add_option("--keepers", keepers, "number of keepers (default: keepaway.keepers, 3)");
   cmd->add_option("--takers", takers, "number of takers (default: keepaway.takers, 1)");
   cmd->add_option("--behaviors", bo.behaviors, "behaviours to run (default: random always-hold hand-coded)");
+  cmd->add_option("--trackers", bo.trackers,
+                  "keepers' ball trackers (default: naive ekf; others, e.g. rolling-kf, are compared with naive)");
   cmd->callback([&ctx] {
     auto lc = LoadConfig(opts);
     if (!lc.ok()) {

@@ -59,6 +59,12 @@ nlohmann::json BaselinesSummaryJson(const BaselinesResult& r, const std::vector<
     const CellResult* naive = r.Find(b, "naive");
     const CellResult* ekf = r.Find(b, "ekf");
     if (naive && ekf) j["table2"][b]["improvement_pct"] = ImprovementPct(naive->duration.mean, ekf->duration.mean);
+    // trackers beyond the paper's two, against naive
+    for (const auto& t : r.options.trackers) {
+      const CellResult* c = r.Find(b, t);
+      if (naive && c && t != "naive" && t != "ekf")
+        j["table2"][b][t]["improvement_over_naive_pct"] = ImprovementPct(naive->duration.mean, c->duration.mean);
+    }
   }
   for (const auto& p : PaperTable2Rows())
     j["paper"]["table2"][p.behavior] = {{"naive_s", p.naive_s}, {"ekf_s", p.ekf_s}, {"improvement_pct", p.improvement_pct}};
@@ -88,6 +94,27 @@ std::string FormatBaselinesTable(const BaselinesResult& r) {
       out += buf;
     }
     out += "\n";
+  }
+  // trackers beyond the paper's two, against naive on the same episodes
+  bool other = false;
+  for (const auto& t : r.options.trackers) other = other || (t != "naive" && t != "ekf");
+  if (other) {
+    out += "\nother trackers (beyond the paper), against naive on the same episodes:\n";
+    for (const auto& b : r.options.behaviors) {
+      const CellResult* naive = r.Find(b, "naive");
+      for (const auto& t : r.options.trackers) {
+        if (t == "naive" || t == "ekf") continue;
+        const CellResult* c = r.Find(b, t);
+        if (!c) continue;
+        std::snprintf(buf, sizeof buf, "%-12s %-12s %6.2f +- %-6.2f", b.c_str(), t.c_str(), c->duration.mean, c->duration.ci95);
+        out += buf;
+        if (naive) {
+          std::snprintf(buf, sizeof buf, "   %+7.1f %%", ImprovementPct(naive->duration.mean, c->duration.mean));
+          out += buf;
+        }
+        out += "\n";
+      }
+    }
   }
   out += "\ncell                  out  taken  time  decisions  passes: kicks  received  intercepted  out  skill_s  speed_mps  dist_m\n";
   for (const auto& c : r.cells) {

@@ -92,6 +92,31 @@ TEST(Baselines, BadInputIsOneClearError) {
   EXPECT_FALSE(RunBaselines(c, o).ok());
 }
 
+// Trackers beyond the paper's two run on the same episodes and are compared with naive.
+TEST(Baselines, OtherTrackersAreComparedWithNaive) {
+  const Config c;
+  BaselinesOptions o = Small(2);
+  o.behaviors = {"always-hold"};
+  o.trackers = {"naive", "ekf", "rolling-kf"};
+  auto r = RunBaselines(c, o);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r->cells.size(), 3u);
+  const CellResult* naive = r->Find("always-hold", "naive");
+  const CellResult* rk = r->Find("always-hold", "rolling-kf");
+  ASSERT_TRUE(naive && rk);
+  const nlohmann::json j = BaselinesSummaryJson(*r, {});
+  EXPECT_DOUBLE_EQ(j["table2"]["always-hold"]["rolling-kf"]["improvement_over_naive_pct"].get<double>(),
+                   ImprovementPct(naive->duration.mean, rk->duration.mean));
+  const std::string table = FormatBaselinesTable(*r);
+  EXPECT_NE(table.find("other trackers"), std::string::npos);
+  EXPECT_NE(table.find("rolling-kf"), std::string::npos);
+  // the paper's two alone print no such section
+  o.trackers = {"naive", "ekf"};
+  auto plain = RunBaselines(c, o);
+  ASSERT_TRUE(plain.ok());
+  EXPECT_EQ(FormatBaselinesTable(*plain).find("other trackers"), std::string::npos);
+}
+
 TEST(Baselines, ImprovementIsRelativeToNaive) {
   EXPECT_DOUBLE_EQ(ImprovementPct(9.26, 11.66), 100 * (11.66 - 9.26) / 9.26);
   EXPECT_EQ(ImprovementPct(0, 3), 0.0);
