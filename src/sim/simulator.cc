@@ -102,13 +102,14 @@ void Simulator::SenseVision(int i, VisionFrame* out) {
       out->landmarks.push_back({id, *p});
   }
   // other robots: head and feet
+  const double head_z = params_.camera.torso_height_m + params_.camera.neck_offset_z_m + params_.camera.head_offset_z_m;
   for (int j = 0; j < num_robots(); ++j) {
     if (j == i) continue;
     const RobotTruth& o = world_.robots[j];
     const Pose2& op = o.state.pose;
-    const double head_z = params_.camera.torso_height_m + params_.camera.neck_offset_z_m + params_.camera.head_offset_z_m;
-    const Vec2 lf = ToGlobal(op, {0, params_.robot.kick_foot_y_m});
-    const Vec2 rf = ToGlobal(op, {0, -params_.robot.kick_foot_y_m});
+    const Frame2 of(op);
+    const Vec2 lf = of.ToGlobal({0, params_.robot.kick_foot_y_m});
+    const Vec2 rf = of.ToGlobal({0, -params_.robot.kick_foot_y_m});
     PlayerPercept pp;
     pp.teammate = o.team == me.team;
     pp.unum = o.unum;

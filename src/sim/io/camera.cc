@@ -46,7 +46,10 @@ Vec3 CameraToWalk(const CameraPose& cam, const Spherical& s) {
 }
 
 CameraPose ToField(const CameraPose& c, const Pose2& robot) {
-  auto rot = [&](Vec3 v) { return RotateZ(v, robot.theta); };
+  // one rotation about z for the origin and the three axes
+  double sn, cs;
+  SinCos(robot.theta, &sn, &cs);
+  auto rot = [&](Vec3 v) { return Vec3{cs * v.x - sn * v.y, sn * v.x + cs * v.y, v.z}; };
   CameraPose f;
   f.origin = rot(c.origin) + Vec3{robot.p.x, robot.p.y, 0};
   f.fwd = rot(c.fwd);
