@@ -58,6 +58,8 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("push_fall_rate_per_s", &p.push_fall_rate_per_s, "1/s", "fall rate of each robot while a push goes on",
         "ours: 2011 walks did not withstand sustained pushing", {0, 1000});
   r.Add("getup_time_s", &p.getup_time_s, "s", "time lying plus getting up", "ours: several seconds in 2011", {0, 60});
+  r.Add("contact_friction", &p.contact_friction, "1", "share of two touching robots' sliding past each other that the contact stops (1: they stick)",
+        "SimSpark: every contact has friction mu = dInfinity (simspark-facts.md)", unit);
 }
 
 bool MotionBusy(const RobotState& s) { return s.kick_timer >= 0 || s.fallen_timer >= 0; }

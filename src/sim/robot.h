@@ -66,6 +66,8 @@ struct RobotParams {
   double collision_fall_probability = 0.25;  // 1, chance that each robot topples when such a contact starts, ours
   double push_fall_rate_per_s = 1.0;  // 1/s, while the push goes on: 2011 Nao walks did not withstand being pushed for long; ours, about one fall per second of pushing
   double getup_time_s = 3.5;          // s, lying plus get-up motion, ours (2011 get-ups took several seconds)
+  // contact
+  double contact_friction = 1.0;      // 1, share of two touching robots' sliding past each other that the contact stops (1: they stick), SimSpark contacts have mu = dInfinity (simspark-facts.md)
 
   Status Validate() const;
 };

@@ -220,6 +220,15 @@ void Simulator::ResolveCollisions() {
         continue;
       }
       const Vec2 nrm = dist > 1e-9 ? d / dist : Vec2{1, 0};
+      // friction: the contact stops a share of their sliding past each other
+      // this cycle (each takes half), then they are pushed apart
+      if (p.contact_friction > 0) {
+        const Vec2 tng{-nrm.y, nrm.x};
+        const Vec2 rel = (a.pose.p - step_start_[static_cast<std::size_t>(i)]) - (b.pose.p - step_start_[static_cast<std::size_t>(j)]);
+        const Vec2 slide = tng * (0.5 * p.contact_friction * Dot(rel, tng));
+        a.pose.p -= slide;
+        b.pose.p += slide;
+      }
       const Vec2 push = nrm * (0.5 * (min_d - dist));
       a.pose.p -= push;
       b.pose.p += push;
@@ -265,6 +274,8 @@ void Simulator::ResolveCollisions() {
 
 void Simulator::Step() {
   const double dt = params_.timing.cycle_s;
+  step_start_.resize(static_cast<std::size_t>(num_robots()));
+  for (int i = 0; i < num_robots(); ++i) step_start_[static_cast<std::size_t>(i)] = world_.robots[i].state.pose.p;
   // each robot executes the command whose latency has passed
   for (int i = 0; i < num_robots(); ++i) {
     auto& q = pending_[i].queue;

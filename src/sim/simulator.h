@@ -110,6 +110,7 @@ class Simulator {
   std::vector<std::vector<HeardMessage>> inbox_;  // heard next cycle
   std::vector<HearCapacity> hear_capacity_;
   std::vector<char> in_contact_;  // robot pairs touching in the last step (i * n + j)
+  std::vector<Vec2> step_start_;  // robot positions before this cycle's motion
 };
 
 }  // namespace ka::sim

@@ -254,5 +254,37 @@ TEST(Simulator, ParamsValidateAndDescribeEveryField) {
   EXPECT_FALSE(p.Validate().ok());
 }
 
+
+// A robot walking into another off-centre slides round it without contact
+// friction and is held by it with friction 1 (SimSpark's contacts: mu =
+// dInfinity): the tangential motion while touching is stopped.
+TEST(Simulator, ContactFrictionStopsRobotsSlidingPastEachOther) {
+  auto lateral_after_contact = [](double friction) {
+    SimParams params = Quiet();
+    params.robot.collision_fall_probability = 0;
+    params.robot.push_fall_rate_per_s = 0;
+    params.robot.contact_friction = friction;
+    Simulator sim(params, 7);
+    sim.AddRobot(Team::kLeft, 1, {{-0.5, 0.05}, 0});  // walks +x, 5 cm off the other's centre
+    sim.AddRobot(Team::kRight, 1, {{0.0, 0.0}, kPi});  // stands
+    Percepts per;
+    Command walk, stand;
+    walk.walk.vx_mps = 0.7;
+    for (int i = 0; i < 150; ++i) {
+      sim.Sense(0, &per), sim.Act(0, walk);
+      sim.Sense(1, &per), sim.Act(1, stand);
+      sim.Step();
+    }
+    // where the walker is relative to the other robot
+    return sim.truth().robots[0].state.pose.p - sim.truth().robots[1].state.pose.p;
+  };
+  const Vec2 slides = lateral_after_contact(0.0), sticks = lateral_after_contact(1.0);
+  // frictionless: it has slid round and past the other robot
+  EXPECT_GT(slides.x, 0.0);
+  // with friction it is still behind it, pushing it along, barely moved sideways
+  EXPECT_LT(sticks.x, -0.15);
+  EXPECT_LT(std::abs(sticks.y), 0.1);
+}
+
 }  // namespace
 }  // namespace ka::sim
