@@ -37,7 +37,8 @@ void Localizer::Reset(const Pose2& pose, double sd_xy, double sd_th) {
 }
 
 void Localizer::Predict(const sim::Odometry& odo) {
-  const double c = Cos(pose_.theta), s = Sin(pose_.theta);
+  double s, c;
+  SinCos(pose_.theta, &s, &c);
   // pose update in the field frame
   pose_.p.x += c * odo.dx_m - s * odo.dy_m;
   pose_.p.y += s * odo.dx_m + c * odo.dy_m;
@@ -71,7 +72,8 @@ void Localizer::Predict(const sim::Odometry& odo) {
 
 void Localizer::CorrectOne(Vec2 z, Vec2 L, double sd_range, double sd_cross) {
   // h(pose) = R(-theta) (L - p)
-  const double c = Cos(pose_.theta), s = Sin(pose_.theta);
+  double s, c;
+  SinCos(pose_.theta, &s, &c);
   const Vec2 d = L - pose_.p;
   const Vec2 h{c * d.x + s * d.y, -s * d.x + c * d.y};
   // Jacobian rows for hx, hy w.r.t. (x, y, theta)
@@ -83,7 +85,8 @@ void Localizer::CorrectOne(Vec2 z, Vec2 L, double sd_range, double sd_cross) {
   for (int a = 0; a < 2; ++a)
     for (int b = 0; b < 2; ++b) S[a][b] = H[a][0] * PHt[0][b] + H[a][1] * PHt[1][b] + H[a][2] * PHt[2][b];
   // measurement covariance: range along the line of sight, bearing across it
-  const double zb = Heading(z), cb = Cos(zb), sb = Sin(zb);
+  double sb, cb;
+  SinCos(Heading(z), &sb, &cb);
   const double vr = sd_range * sd_range, vc = sd_cross * sd_cross;
   S[0][0] += cb * cb * vr + sb * sb * vc;
   S[1][1] += sb * sb * vr + cb * cb * vc;

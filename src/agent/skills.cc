@@ -122,9 +122,11 @@ sim::WalkCommand WalkTo(const WorldModel& wm, const SkillParams& p, Vec2 target,
   if (dist > p.face_target_beyond_m || !heading) {
     const double err = Heading(local);
     w.omega_rps = p.turn_gain * err;
-    const double v = std::min(1.0, p.walk_gain * dist) * std::max(0.0, Cos(err));
+    double serr, cerr;
+    SinCos(err, &serr, &cerr);
+    const double v = std::min(1.0, p.walk_gain * dist) * std::max(0.0, cerr);
     w.vx_mps = v * 10;  // the walk engine clamps to its limits
-    w.vy_mps = Sin(err) * std::min(1.0, p.walk_gain * dist) * 0.5;
+    w.vy_mps = serr * std::min(1.0, p.walk_gain * dist) * 0.5;
     if (dist < 0.02) w = {};
     return w;
   }

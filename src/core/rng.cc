@@ -66,29 +66,23 @@ Ziggurat::Ziggurat() {
 }  // namespace detail
 
 double Rng::NormalSlow(double mean, double sd, std::uint64_t u) {
-  // the draw u missed its layer's rectangle: the tail or the wedge decides,
-  // else the loop draws again exactly as Normal does
+  // the draw u missed its layer's rectangle: the tail (layer 0) or the wedge
+  // between layers decides; failing both, a fresh draw as Normal makes it
   const detail::Ziggurat& z = detail::kZiggurat;
   constexpr double kR = 3.442619855899;
-  while (true) {
-    const auto hz = static_cast<std::int32_t>(static_cast<std::uint32_t>(u >> 32));
-    const int iz = static_cast<int>(u & 127);
-    const std::uint32_t abs_hz = hz < 0 ? static_cast<std::uint32_t>(-static_cast<std::int64_t>(hz)) : static_cast<std::uint32_t>(hz);
-    const double x = static_cast<double>(hz) * z.w[iz];
-    if (abs_hz < z.k[iz]) return mean + sd * x;
-    if (iz == 0) {
-      // the tail beyond kR
-      double tx, ty;
-      do {
-        tx = -std::log(1.0 - Uniform()) / kR;
-        ty = -std::log(1.0 - Uniform());
-      } while (ty + ty < tx * tx);
-      return mean + sd * (hz > 0 ? kR + tx : -kR - tx);
-    }
-    // the wedge between layers
-    if (z.f[iz] + Uniform() * (z.f[iz - 1] - z.f[iz]) < std::exp(-0.5 * x * x)) return mean + sd * x;
-    u = NextU64();
+  const auto hz = static_cast<std::int32_t>(static_cast<std::uint32_t>(u >> 32));
+  const int iz = static_cast<int>(u & 127);
+  if (iz == 0) {
+    double tx, ty;
+    do {
+      tx = -std::log(1.0 - Uniform()) / kR;
+      ty = -std::log(1.0 - Uniform());
+    } while (ty + ty < tx * tx);
+    return mean + sd * (hz > 0 ? kR + tx : -kR - tx);
   }
+  const double x = static_cast<double>(hz) * z.w[iz];
+  if (z.f[iz] + Uniform() * (z.f[iz - 1] - z.f[iz]) < std::exp(-0.5 * x * x)) return mean + sd * x;
+  return Normal(mean, sd);
 }
 
 }  // namespace ka

@@ -44,8 +44,9 @@ inline double FastAtan2(double y, double x) {
 // reduction by a multiple of pi/2 in three parts (Cody and Waite; the first
 // two have 27 significant bits, so their products with the multiple are
 // exact), then the Taylor series of sin to r^15 and cos to r^16 on
-// |r| <= pi/4, whose truncation errors are below 5e-17. Several times faster
-// than std::sin plus std::cos, which switch the rounding mode on every call.
+// |r| <= pi/4, whose truncation errors are below 5e-17. About 1.4 times as
+// fast as std::sin plus std::cos (ka_geometry_bench), which switch the
+// rounding mode on every call.
 inline void SinCos(double a, double* sin_out, double* cos_out) {
   double r = a;
   long long k = 0;
@@ -97,6 +98,7 @@ inline double Cos(double a) {
 // ratio to t = min/max in [0, 1]; t is moved to u = tan(atan(t) - j pi/12)
 // with |u| <= tan(7.5 deg) = 0.132 by the angle-difference identity, in one
 // division; the Taylor series of atan(u) to u^17 truncates below 1e-17.
+// About twice as fast as std::atan2 (ka_geometry_bench).
 inline double Atan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
   if (!(ax > 0 || ay > 0) || !(ax + ay < 1e300)) return std::atan2(y, x);

@@ -69,36 +69,28 @@ static double Approach(double v, double target, double max_step) {
   return v + std::clamp(target - v, -max_step, max_step);
 }
 
-// The decay factor a = exp(-dt / tau) of an Ornstein-Uhlenbeck step and the
-// innovation scale sqrt(1 - a^2), remembered for the last few (dt, tau)
-// asked: every robot asks the same two every cycle.
-struct OuFactors {
-  double a = 1, k = 0;
-};
-static OuFactors Ou(double dt_s, double tau_s) {
-  struct Entry {
-    double dt = -1, tau = -1;
-    OuFactors f;
-  };
-  thread_local Entry memo[4];
-  thread_local int next = 0;
-  for (const Entry& e : memo)
-    if (e.dt == dt_s && e.tau == tau_s) return e.f;
-  Entry& e = memo[next];
-  next = (next + 1) % 4;
-  e.dt = dt_s, e.tau = tau_s;
-  e.f.a = std::exp(-dt_s / tau_s);
-  e.f.k = std::sqrt(1 - e.f.a * e.f.a);
-  return e.f;
+RobotStepFactors MakeRobotStepFactors(const RobotParams& p, double dt_s) {
+  RobotStepFactors f;
+  f.dt_s = dt_s;
+  f.drift = {std::exp(-dt_s / p.motion_drift_tau_s), 0};
+  f.drift.k = std::sqrt(1 - f.drift.a * f.drift.a);
+  f.imu = {std::exp(-dt_s / p.imu_error_tau_s), 0};
+  f.imu.k = std::sqrt(1 - f.imu.a * f.imu.a);
+  return f;
 }
 
 // One step of an Ornstein-Uhlenbeck process with stationary sd `sd`.
-static double OuStep(double x, double sd, const OuFactors& f, Rng& rng) {
+static double OuStep(double x, double sd, const RobotStepFactors::Ou& f, Rng& rng) {
   if (sd == 0) return f.a * x;
   return f.a * x + sd * f.k * rng.Normal();
 }
 
 void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double dt_s, Rng& rng) {
+  StepRobot(s, p, cmd, MakeRobotStepFactors(p, dt_s), rng);
+}
+
+void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, const RobotStepFactors& f, Rng& rng) {
+  const double dt_s = f.dt_s;
   // neck: joint speeds persist until changed, clamped to the motor limit and the joint range
   s.neck_yaw_speed = std::clamp(cmd.neck_yaw_speed_rps, -p.neck_max_speed_rps, p.neck_max_speed_rps);
   s.neck_pitch_speed = std::clamp(cmd.neck_pitch_speed_rps, -p.neck_max_speed_rps, p.neck_max_speed_rps);
@@ -122,10 +114,9 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double d
                                    0.0, 1.0);
 
   // true motion: the plan scaled by slip and shifted by slowly varying drift
-  const OuFactors a_drift = Ou(dt_s, p.motion_drift_tau_s), a_imu = Ou(dt_s, p.imu_error_tau_s);
-  s.drift.x = OuStep(s.drift.x, p.motion_drift_sd_mps * effort, a_drift, rng);
-  s.drift.y = OuStep(s.drift.y, p.motion_drift_sd_mps * effort, a_drift, rng);
-  s.turn_drift = OuStep(s.turn_drift, p.motion_turn_drift_sd_rps * effort, a_drift, rng);
+  s.drift.x = OuStep(s.drift.x, p.motion_drift_sd_mps * effort, f.drift, rng);
+  s.drift.y = OuStep(s.drift.y, p.motion_drift_sd_mps * effort, f.drift, rng);
+  s.turn_drift = OuStep(s.turn_drift, p.motion_turn_drift_sd_rps * effort, f.drift, rng);
   const double scale = effort > 0 ? 1.0 + p.motion_scale_sd * rng.Normal() : 1.0;
   const Vec2 true_v = s.vel_body * scale + s.drift;
   const double true_w = s.omega * scale + s.turn_drift;
@@ -144,7 +135,8 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double d
   // torso sway with the gait, and the IMU estimate's error
   if (effort > 0.02) s.gait_phase = std::fmod(s.gait_phase + 2 * kPi * p.step_frequency_hz * dt_s, 2 * kPi);
   // sines of the gait phase and its shifts, by the angle-addition formulas
-  const double sp = Sin(s.gait_phase), cp = Cos(s.gait_phase);
+  double sp, cp;
+  SinCos(s.gait_phase, &sp, &cp);
   auto shifted = [&](double sin_a, double cos_a) { return sp * cos_a + cp * sin_a; };
   const double s2p = 2 * sp * cp, c2p = cp * cp - sp * sp;
   s.sway.roll_rad = p.sway_roll_rad * effort * sp;
@@ -152,9 +144,9 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double d
   s.sway.yaw_rad = p.sway_yaw_rad * effort * shifted(0.479425538604203, 0.8775825618903728);  // phase + 0.5
   // the IMU estimate's error: slow drift, a part that follows the gait, and fast noise
   const double drift_sd = p.imu_error_standing_rad + p.imu_drift_walking_rad * effort;
-  s.imu_drift.roll_rad = OuStep(s.imu_drift.roll_rad, drift_sd, a_imu, rng);
-  s.imu_drift.pitch_rad = OuStep(s.imu_drift.pitch_rad, drift_sd, a_imu, rng);
-  s.imu_drift.yaw_rad = OuStep(s.imu_drift.yaw_rad, drift_sd, a_imu, rng);
+  s.imu_drift.roll_rad = OuStep(s.imu_drift.roll_rad, drift_sd, f.imu, rng);
+  s.imu_drift.pitch_rad = OuStep(s.imu_drift.pitch_rad, drift_sd, f.imu, rng);
+  s.imu_drift.yaw_rad = OuStep(s.imu_drift.yaw_rad, drift_sd, f.imu, rng);
   const double gait = p.imu_error_walking_rad * effort, fast = p.imu_error_noise_rad * effort;
   const double fr = fast > 0 ? fast * rng.Normal() : 0, fp = fast > 0 ? fast * rng.Normal() : 0,
                fy = fast > 0 ? fast * rng.Normal() : 0;

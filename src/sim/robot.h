@@ -97,9 +97,23 @@ struct RobotState {
 
 bool MotionBusy(const RobotState& s);
 
+// What a step derives from the parameters and the cycle length alone: the
+// decay a = exp(-dt / tau) and innovation scale sqrt(1 - a^2) of the
+// Ornstein-Uhlenbeck walk drifts and slow IMU error. The simulator makes it
+// once; nothing else depends on it.
+struct RobotStepFactors {
+  struct Ou {
+    double a = 1, k = 0;
+  };
+  double dt_s = 0;
+  Ou drift, imu;
+};
+RobotStepFactors MakeRobotStepFactors(const RobotParams& p, double dt_s);
+
 // Applies one cycle of the robot's own dynamics for the command being
-// executed: walk limits, motion noise, sway, IMU error, neck. Returns the
-// true planar displacement (body frame of the previous pose) applied.
+// executed: walk limits, motion noise, sway, IMU error, neck.
+void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, const RobotStepFactors& f, Rng& rng);
+// The same with the factors made for this call.
 void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double dt_s, Rng& rng);
 
 }  // namespace ka::sim

@@ -48,7 +48,9 @@ void Describe(SimParams& p, ParamRegistry& r) {
 }
 
 Simulator::Simulator(const SimParams& params, std::uint64_t seed)
-    : params_(params), physics_rng_(Rng(seed).Split(stream::kPhysics)) {
+    : params_(params),
+      step_factors_(MakeRobotStepFactors(params.robot, params.timing.cycle_s)),
+      physics_rng_(Rng(seed).Split(stream::kPhysics)) {
   world_.ball.pos = {0, 0, params_.ball.rest_height_m};
 }
 
@@ -285,7 +287,7 @@ void Simulator::Step() {
     }
     Command& c = active_[i];
     if (c.say) DeliverSay(i, *c.say);
-    StepRobot(world_.robots[i].state, params_.robot, c, dt, robot_rngs_[i]);
+    StepRobot(world_.robots[i].state, params_.robot, c, step_factors_, robot_rngs_[i]);
     // a one-shot request (kick, say) acts once
     c.kick.reset();
     c.say.reset();

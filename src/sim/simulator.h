@@ -101,6 +101,7 @@ class Simulator {
   void SenseVision(int i, VisionFrame* out);
 
   SimParams params_;
+  RobotStepFactors step_factors_;  // from params_ and the cycle length
   Rng physics_rng_;
   std::vector<Rng> robot_rngs_;   // motion noise per robot
   std::vector<Rng> vision_rngs_;  // vision noise per robot

@@ -21,7 +21,9 @@ Cov2 RotatedDiagonal(double c, double s, double sigma_range_m, double sigma_cros
 }  // namespace
 
 Cov2 PolarCovariance(double bearing_rad, double sigma_range_m, double sigma_cross_m) {
-  return RotatedDiagonal(Cos(bearing_rad), Sin(bearing_rad), sigma_range_m, sigma_cross_m);
+  double s, c;
+  SinCos(bearing_rad, &s, &c);
+  return RotatedDiagonal(c, s, sigma_range_m, sigma_cross_m);
 }
 
 Cov2 PolarCovarianceAt(Vec2 pos_m, double sigma_range_m, double sigma_cross_m) {

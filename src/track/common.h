@@ -22,8 +22,7 @@ struct Cov2 {
 // A point p of the previous torso frame is, in the new one,
 // R(-dtheta) (p - d); a velocity (a direction) is R(-dtheta) v.
 struct FrameStep {
-  explicit FrameStep(const Motion& m)
-      : d{m.dx_m, m.dy_m}, c(Cos(m.dtheta_rad)), s(Sin(m.dtheta_rad)) {}
+  explicit FrameStep(const Motion& m) : d{m.dx_m, m.dy_m} { SinCos(m.dtheta_rad, &s, &c); }
   Vec2 Point(Vec2 p) const { return Direction(p - d); }
   // R(-dtheta) v = [c s; -s c] v
   Vec2 Direction(Vec2 v) const { return {c * v.x + s * v.y, -s * v.x + c * v.y}; }
