@@ -15,37 +15,18 @@ namespace ka::apps {
 
 namespace {
 
-// The simspark-side parameters (keys simspark.* and head.*), next to the
-// experiment configuration.
-struct SimsparkParams {
-  simspark::PerceptOptions percept;
-  exp::HeadControlParams head;
-};
-
-// Splits --set into our keys and the configuration's, then loads both.
-Result<std::pair<LoadedConfig, SimsparkParams>> LoadAll(const CommonOptions& o) {
-  SimsparkParams sp;
-  ParamRegistry reg;
-  simspark::Describe(sp.percept, reg);
-  exp::Describe(sp.head, reg);
-  CommonOptions rest = o;
-  rest.sets.clear();
-  std::vector<std::string> ours;
-  for (const std::string& s : o.sets) {
-    const std::string key = s.substr(0, s.find('='));
-    if (reg.Find(key) != nullptr) {
-      KA_RETURN_IF_ERROR(reg.SetAssignment(s));
-      ours.push_back(s);
-    } else {
-      rest.sets.push_back(s);
-    }
-  }
-  auto lc = LoadConfig(rest);
+// Every parameter, the simspark.* and head.* keys among them, from the one
+// configuration: --set camera.*, standing.* and the rest reach the live
+// commands as they reach the embedded ones.
+Result<LoadedConfig> LoadAll(const CommonOptions& o) {
+  auto lc = LoadConfig(o);
   if (!lc.ok()) return lc.status();
-  for (auto& s : ours) lc->overrides.push_back(s);
-  KA_RETURN_IF_ERROR(sp.percept.Validate());
-  KA_RETURN_IF_ERROR(sp.head.Validate());
-  return std::make_pair(std::move(lc).value(), sp);
+  KA_RETURN_IF_ERROR(lc->config.Validate());
+  return lc;
+}
+
+void PrintWarnings(const exp::SimsparkLiveResult& r) {
+  for (const std::string& w : exp::LiveWarnings(r)) std::fprintf(stderr, "keepaway3d: %s\n", w.c_str());
 }
 
 void AddServerOptions(CLI::App* cmd, exp::SimsparkServerOptions* s) {
@@ -102,12 +83,12 @@ void RegisterReplay(CLI::App* parent, Context& ctx) {
       in.monitor_name = std::filesystem::path(monitor).filename().string();
       in.monitor_text = std::move(m).value();
     }
-    auto r = exp::RunSimsparkReplay(all->first.config, all->second.percept, in, eval);
+    auto r = exp::RunSimsparkReplay(all->config, all->config.simspark, in, eval);
     if (!r.ok()) {
       ctx.exit_code = BadInput(r.status());
       return;
     }
-    const Status w = exp::WriteSimsparkReplay(*r, in, all->first.overrides, opts.out);
+    const Status w = exp::WriteSimsparkReplay(*r, in, all->overrides, opts.out);
     if (!w.ok()) {
       ctx.exit_code = BadInput(w);
       return;
@@ -137,13 +118,13 @@ void RegisterAgent(CLI::App* parent, Context& ctx) {
     ao.beam_x_m = beam[0];
     ao.beam_y_m = beam[1];
     ao.beam_rot_deg = beam[2];
-    auto r = exp::RunSimsparkAgent(all->first.config, all->second.percept, all->second.head, ao);
+    auto r = exp::RunSimsparkAgent(all->config, all->config.simspark, all->config.head, ao);
     if (!r.ok()) {
       ctx.exit_code = BadInput(r.status());
       return;
     }
     Status w = EnsureDirectory(opts.out);
-    if (w.ok()) w = WriteFileAtomic(opts.out + "/summary.json", exp::SimsparkAgentSummary(*r, ao, all->first.overrides).dump(2) + "\n");
+    if (w.ok()) w = WriteFileAtomic(opts.out + "/summary.json", exp::SimsparkAgentSummary(*r, ao, all->overrides).dump(2) + "\n");
     if (!w.ok()) {
       ctx.exit_code = BadInput(w);
       return;
@@ -152,6 +133,7 @@ void RegisterAgent(CLI::App* parent, Context& ctx) {
     std::printf("%.2f s simulated in %.2f s: %lld messages, %lld See, %lld ball percepts, %lld hear\n", r->sim_seconds,
                 r->wall_seconds, c.messages, c.see_messages, c.ball_percepts, c.hear_messages);
     if (r->tracking) std::printf("%s", exp::FormatTrackTable(*r->tracking).c_str());
+    PrintWarnings(*r);
     std::printf("outputs in %s\n", opts.out.c_str());
   });
 }
@@ -172,21 +154,21 @@ void RegisterLiveTrack(CLI::App* parent, Context& ctx) {
       ctx.exit_code = BadInput(all.status());
       return;
     }
-    exp::Config config = all->first.config;
+    exp::Config config = all->config;
     if (seconds > 0) config.standing.duration_s = seconds;
-    auto r = exp::RunSimsparkTrack(config, all->second.percept, all->second.head, to);
+    auto r = exp::RunSimsparkTrack(config, config.simspark, config.head, to);
     if (!r.ok()) {
       ctx.exit_code = BadInput(r.status());
       return;
     }
-    Status w = exp::WriteTrackOutputs(*r->tracking, all->first.overrides, opts.out, "");
-    nlohmann::json extra;
+    Status w = exp::WriteTrackOutputs(*r->tracking, all->overrides, opts.out, "");
+    nlohmann::json extra = exp::LiveSessionJson(*r);
     extra["command"] = "simspark track";
     extra["server"] = {{"host", to.server.host}, {"agent_port", to.server.agent_port},
                        {"monitor_port", to.server.monitor_port}, {"sync", to.server.sync}};
-    extra["agents"] = to.agents;
+    extra["agent_count"] = to.agents;
     extra["balls_rolled"] = r->balls_rolled;
-    extra["monitor_messages"] = r->monitor_messages;
+    extra["excluded_after_placement_s"] = config.standing.exclude_after_placement_s;
     extra["frame"] = "global, estimates placed with the robots' true poses from the monitor";
     if (w.ok()) w = AugmentSummary(opts.out + "/summary.json", extra);
     if (!w.ok()) {
@@ -194,6 +176,7 @@ void RegisterLiveTrack(CLI::App* parent, Context& ctx) {
       return;
     }
     std::printf("%s", exp::FormatTrackTable(*r->tracking).c_str());
+    PrintWarnings(*r);
     std::printf("outputs in %s\n", opts.out.c_str());
   });
 }

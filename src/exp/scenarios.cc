@@ -24,6 +24,8 @@ void Describe(SoccerScenarioParams& p, ParamRegistry& r) {
 Status StandingScenarioParams::Validate() const {
   if (min_distance_m > max_distance_m || min_speed_mps > max_speed_mps)
     return Status::Error("standing: minimum above maximum");
+  if (!(exclude_after_placement_s >= 0 && exclude_after_placement_s < interval_s))
+    return Status::Error("standing.exclude_after_placement_s must be in [0, standing.interval_s)");
   return Status::Ok();
 }
 
@@ -38,6 +40,9 @@ void Describe(StandingScenarioParams& p, ParamRegistry& r) {
   r.Add("max_bearing_rad", &p.max_bearing_rad, "rad", "ball placed within this bearing of the robot's facing", "ours", {0, 3.1416});
   r.Add("min_speed_mps", &p.min_speed_mps, "m/s", "rolled at least this fast", "simspark-measured.md: 0.5-3 m/s", {0, 20});
   r.Add("max_speed_mps", &p.max_speed_mps, "m/s", "at most this fast", "simspark-measured.md", {0, 20});
+  r.Add("exclude_after_placement_s", &p.exclude_after_placement_s, "s",
+        "cycles this soon after a ball placement are not scored",
+        "ours: the jump's latency (<= 0.04 s) + a monitor period (0.04 s) + a camera period (0.06 s), with room", {0, 10});
 }
 
 }  // namespace ka::exp

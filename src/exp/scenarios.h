@@ -30,6 +30,13 @@ struct StandingScenarioParams {
   double max_bearing_rad = 1.0472;    // rad, placed within +-60 deg of the robot's facing, ours (the measurement does not say; 92 % of its cycles had the ball in view)
   double min_speed_mps = 0.5;         // m/s, rolled at 0.5-3 m/s (simspark-measured.md)
   double max_speed_mps = 3.0;         // m/s
+  // s, cycles this soon after a placement are not scored. Ours: the ball
+  // jumps at the server's next cycle or two after the trainer's command
+  // (<= 0.04 s), the 25 Hz monitor shows it within 0.04 s (its truth is
+  // interpolated across the jump until then), and the next camera frame
+  // comes within 0.06 s; 0.2 s covers the three with room. A teleport is
+  // not a thing a tracker meets in a game.
+  double exclude_after_placement_s = 0.2;
   Status Validate() const;
 };
 void Describe(StandingScenarioParams& p, ParamRegistry& r);

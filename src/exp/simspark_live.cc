@@ -33,7 +33,14 @@ struct AgentLink {
   int stage = 0;         // 0: scene sent, 1: init sent, 2: beam sent, 3: running
   double first_now = -1;
   long long replies = 0;
+  // the monitor's view of this robot
+  bool lying = false;
+  double lying_since_s = 0;
+  LiveAgentReport report;
 };
+
+// Messages a monitor may skip before its (reqfullstate) is sent again.
+constexpr int kFullStateRetryMessages = 25;  // one second of the 25 Hz stream; ours
 
 // A live session: agents and an optional monitor, one polling loop.
 class LiveSession {
@@ -58,10 +65,15 @@ class LiveSession {
     return Status::Ok();
   }
 
+  // Connects one agent and asks the server for its robot. Call it for the
+  // next agent only once the previous one is beamed (running()): robots
+  // made in the same cycle appear in the same place and knock each other
+  // over.
   Status AddAgent(int unum, Vec3 beam) {
     auto link = std::make_unique<AgentLink>();
     link->unum = unum;
     link->beam = beam;
+    link->report.unum = unum;
     auto a = SimsparkAgent::Make(config_, percept_, head_);
     if (!a.ok()) return a.status();
     link->agent = std::move(a).value();
@@ -85,6 +97,11 @@ class LiveSession {
     return Status::Ok();
   }
 
+  // The newest agent has been beamed and has replied `cycles` times since.
+  bool LastAgentSettled(long long cycles) const {
+    return agents_.empty() || (agents_.back()->stage == 3 && agents_.back()->replies >= cycles + 2);
+  }
+
   Status SendMonitor(const std::string& msg) {
     if (!monitor_.is_open()) return Status::Error("trainer commands need the monitor port");
     if (monitor_sent_.is_open()) KA_RETURN_IF_ERROR(monitor_sent_.Write(msg));
@@ -100,11 +117,7 @@ class LiveSession {
     std::unique_ptr<bool[]> readable(new bool[conns.size()]());
     auto n = simspark::WaitReadable(conns.data(), static_cast<int>(conns.size()), server_.timeout_s, readable.get());
     if (!n.ok()) return n.status();
-    if (*n == 0) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%g", server_.timeout_s);
-      return Status::Error(std::string("timed out: the server sent nothing for ") + buf + " s");
-    }
+    if (*n == 0) return TimedOut();
     for (std::size_t i = 0; i < conns.size(); ++i) {
       if (!readable[i]) continue;
       KA_RETURN_IF_ERROR(conns[i]->ReadAvailable());
@@ -137,9 +150,30 @@ class LiveSession {
   const simspark::MonitorScene& scene() const { return scene_; }
   TruthTimeline& truth() { return truth_; }
   long long monitor_messages() const { return monitor_messages_; }
+  long long monitor_errors() const { return monitor_errors_; }
+  long long full_state_requests() const { return full_state_requests_; }
   bool has_monitor() const { return monitor_.is_open(); }
 
+  // Closes the lying spells still open at the end.
+  void FinishReports() {
+    for (auto& a : agents_)
+      if (a->lying) a->report.monitor_fallen_s += scene_.time_s() - a->lying_since_s;
+  }
+
  private:
+  Status TimedOut() const {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", server_.timeout_s);
+    std::string m = std::string("timed out: the server sent nothing for ") + buf + " s";
+    long long got = 0;
+    for (const auto& a : agents_) got += a->agent->counts().messages;
+    // a server in agent sync mode sends a message or two, then waits for (syn)
+    if (!server_.sync && got > 0 && got < 50)
+      m += " after " + std::to_string(got) +
+           " messages; it seems to wait for (syn): a server in agent sync mode needs --sync";
+    return Status::Error(m);
+  }
+
   Status SendAgent(AgentLink& a, const std::string& msg) {
     if (a.sent.is_open()) KA_RETURN_IF_ERROR(a.sent.Write(msg));
     return a.conn.Send(msg);
@@ -152,11 +186,11 @@ class LiveSession {
       auto got = a.conn.NextBuffered(&msg);
       if (!got.ok()) return got.status();
       if (!*got) return Status::Ok();
-      // record first, then use
+      // record first, then use; a message that does not decode is counted
+      // (SessionCounts::parse_errors) and answered from the last good one
       if (a.recv.is_open()) KA_RETURN_IF_ERROR(a.recv.Write(msg));
-      const Status s = a.agent->OnMessage(msg);
-      if (!s.ok()) return Status::Error("malformed message from the server on " + a.conn.peer() + ": " + s.message());
-      if (a.first_now < 0) a.first_now = a.agent->last().now_s.value_or(0);
+      const bool decoded = a.agent->OnMessage(msg).ok();
+      if (decoded && a.first_now < 0) a.first_now = a.agent->last().now_s.value_or(0);
       // start-up: init on the first message, beam on the next, then replies
       std::string reply;
       if (a.stage == 0) {
@@ -187,9 +221,39 @@ class LiveSession {
       if (!*got) return Status::Ok();
       if (monitor_recv_.is_open()) KA_RETURN_IF_ERROR(monitor_recv_.Write(msg));
       ++monitor_messages_;
-      const Status s = scene_.Apply(msg);
-      if (!s.ok()) return Status::Error("malformed message from the server on " + monitor_.peer() + ": " + s.message());
+      const int full_before = scene_.full_frames();
+      if (!scene_.Apply(msg).ok()) {
+        // a delta that does not fit the scene (another monitor connecting as
+        // a robot is made): skip it, ask for a full frame, go on
+        ++monitor_errors_;
+        if (skipped_since_request_ == 0 || skipped_since_request_ >= kFullStateRetryMessages) {
+          KA_RETURN_IF_ERROR(SendMonitor(simspark::TrainerRequestFullState()));
+          ++full_state_requests_;
+          skipped_since_request_ = 0;
+        }
+        ++skipped_since_request_;
+        continue;
+      }
+      if (scene_.full_frames() > full_before) skipped_since_request_ = 0;
       truth_.Add(scene_);
+      WatchFalls();
+    }
+  }
+
+  // Upright or lying, for each of our robots, from the monitor's torso height.
+  void WatchFalls() {
+    const double t = scene_.time_s();
+    for (auto& a : agents_) {
+      const auto r = scene_.Robot(simspark::Side::kLeft, a->unum);
+      if (!r || a->stage < 3) continue;
+      const bool lying = r->torso_m.z < kFallenTorsoHeightM;
+      if (lying && !a->lying) {
+        ++a->report.monitor_falls;
+        a->lying_since_s = t;
+      } else if (!lying && a->lying) {
+        a->report.monitor_fallen_s += t - a->lying_since_s;
+      }
+      a->lying = lying;
     }
   }
 
@@ -202,7 +266,8 @@ class LiveSession {
   TranscriptWriter monitor_recv_, monitor_sent_;
   simspark::MonitorScene scene_;
   TruthTimeline truth_;
-  long long monitor_messages_ = 0;
+  long long monitor_messages_ = 0, monitor_errors_ = 0, full_state_requests_ = 0;
+  int skipped_since_request_ = 0;
   std::function<bool()> done_;
 };
 
@@ -210,25 +275,60 @@ Status PrepareRecordDir(const SimsparkServerOptions& s) {
   return s.record_dir.empty() ? Status::Ok() : EnsureDirectory(s.record_dir);
 }
 
-// The agents' errors against the monitor's truth, one run per agent.
-std::optional<TrackResult> Score(const std::vector<std::unique_ptr<AgentLink>>& agents, const TruthTimeline& truth,
-                                 const std::string& scenario, std::uint64_t seed) {
+// Cycles an agent runs after its beam before the next robot is made.
+constexpr long long kSettleCyclesPerAgent = 25;  // 0.5 s: the beam acts two messages later; ours
+
+// The result of a session: counts, truth, reports, scores.
+SimsparkLiveResult Collect(LiveSession& s, double wall0, const std::string& scenario, std::uint64_t seed,
+                           const EvaluationOptions& eval) {
+  s.FinishReports();
+  SimsparkLiveResult r;
+  AgentLink& a0 = *s.agents()[0];
+  r.sim_seconds = a0.first_now >= 0 ? a0.agent->last().now_s.value_or(0) - a0.first_now : 0;
+  r.wall_seconds = WallNow() - wall0;
+  r.monitor_messages = s.monitor_messages();
+  r.monitor_errors = s.monitor_errors();
+  r.full_state_requests = s.full_state_requests();
+  r.placements_s = eval.placements_s;
+  std::vector<const SimsparkAgent*> agents;
+  for (auto& l : s.agents()) agents.push_back(l->agent.get());
+  if (!s.has_monitor()) {
+    r.not_scored_because = "no monitor port (--monitor-port 0), so no ground truth";
+  } else if (s.truth().samples().empty()) {
+    r.not_scored_because = "the game clock never ran while the monitor was connected";
+  } else {
+    r.tracking = ScoreLiveAgents(agents, s.truth(), scenario, seed, eval, r.sim_seconds);
+    if (r.tracking) r.tracking->wall_seconds = r.wall_seconds;
+  }
+  r.truth = s.truth();
+  for (auto& l : s.agents()) {
+    r.reports.push_back(l->report);
+    r.agents.push_back(std::move(l->agent));
+  }
+  return r;
+}
+
+}  // namespace
+
+std::optional<TrackResult> ScoreLiveAgents(const std::vector<const SimsparkAgent*>& agents, const TruthTimeline& truth,
+                                           const std::string& scenario, std::uint64_t seed,
+                                           const EvaluationOptions& eval, double sim_seconds) {
   if (truth.samples().empty() || agents.empty()) return std::nullopt;
   TrackResult tr;
   tr.options.scenario = scenario;
   tr.options.seed = seed;
   tr.options.runs = static_cast<int>(agents.size());
-  tr.trackers = agents[0]->agent->tracker_names();
-  EvaluationOptions eo;
+  tr.trackers = agents[0]->tracker_names();
+  EvaluationOptions eo = eval;
   for (std::size_t i = 0; i < agents.size(); ++i) {
     eo.keep_series = i == 0;
-    tr.runs.push_back(Evaluate(*agents[i]->agent, truth, eo));
+    tr.runs.push_back(Evaluate(*agents[i], truth, eo));
   }
   Summarize(tr);
+  // the agents share one world: its time, not the sum of theirs
+  tr.sim_seconds = sim_seconds;
   return tr;
 }
-
-}  // namespace
 
 Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const simspark::PerceptOptions& percept,
                                             const HeadControlParams& head, const SimsparkAgentOptions& opt) {
@@ -242,21 +342,27 @@ Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const simspark
   const double wall_limit = 3 * opt.seconds + 60;
   AgentLink& a = *s.agents()[0];
   s.set_done([&a, &opt] { return a.first_now >= 0 && a.agent->last().now_s.value_or(0) - a.first_now >= opt.seconds; });
+  bool kicked_off = false;
   for (;;) {
     KA_RETURN_IF_ERROR(s.Pump());
     const double now = a.agent->last().now_s.value_or(0);
+    // with a monitor: once the robot stands where it was beamed, start the
+    // game clock (a fresh server waits before kick-off, and without a
+    // running clock nothing can be placed in time and scored)
+    const auto& gs = a.agent->last().game_state;
+    if (!kicked_off && s.has_monitor() && s.LastAgentSettled(kSettleCyclesPerAgent)) {
+      if (!(gs && gs->game_time_s > 0)) {
+        KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerKickOff(simspark::Side::kLeft)));
+        KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)));
+      }
+      kicked_off = true;
+    }
     if (a.first_now >= 0 && now - a.first_now >= opt.seconds) break;
     if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the simulation in time");
   }
   if (const auto& gs = a.agent->last().game_state) s.CatchUpMonitor(gs->game_time_s, 2.0);
-  SimsparkLiveResult r;
-  r.sim_seconds = a.agent->last().now_s.value_or(0) - a.first_now;
-  r.wall_seconds = WallNow() - wall0;
-  r.monitor_messages = s.monitor_messages();
-  r.tracking = Score(s.agents(), s.truth(), "simspark-agent", 0);
-  if (r.tracking) r.tracking->wall_seconds = r.wall_seconds;
-  r.truth = s.truth();
-  for (auto& l : s.agents()) r.agents.push_back(std::move(l->agent));
+  SimsparkLiveResult r = Collect(s, wall0, "simspark-agent", 0, EvaluationOptions{});
+  r.kicked_off = kicked_off;
   return r;
 }
 
@@ -264,68 +370,117 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const simspark
                                             const HeadControlParams& head, const SimsparkTrackOptions& opt) {
   if (opt.agents < 1 || opt.agents > 11) return Status::Error("--agents must be 1..11");
   if (opt.server.monitor_port == 0) return Status::Error("simspark track needs the monitor port for the trainer and the truth");
-  KA_RETURN_IF_ERROR(config.standing.Validate());
+  KA_RETURN_IF_ERROR(config.Validate());
   KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
   const StandingScenarioParams& st = config.standing;
   const double wall0 = WallNow();
   LiveSession s(config, percept, head, opt.server);
   KA_RETURN_IF_ERROR(s.OpenMonitor());
-  for (int i = 0; i < opt.agents; ++i)
-    KA_RETURN_IF_ERROR(s.AddAgent(i + 1, {st.robot_x_m, st.robot_y_m + opt.spacing_m * i, 0}));
+  // the robots one at a time: each beamed and standing before the next is made
+  auto beam = [&](int i) { return Vec3{st.robot_x_m, st.robot_y_m + opt.spacing_m * i, 0}; };
+  KA_RETURN_IF_ERROR(s.AddAgent(1, beam(0)));
 
   // the balls: seeded positions, directions and speeds like passes
   Rng rng = Rng(opt.seed).Split(0x5153);
   bool kicked_off = false;
   double settle_until = -1, next_ball = 0;
+  // the game time at kick-off: a server that has run before keeps its clock
+  std::optional<double> game_t0;
   long long rolled = 0;
-  const double wall_limit = 3 * st.duration_s + 60;
+  EvaluationOptions eval;
+  eval.exclude_after_placement_s = st.exclude_after_placement_s;
+  const double wall_limit = 3 * st.duration_s + 60 + 10.0 * opt.agents;
   SimsparkAgent& first = *s.agents()[0]->agent;
-  s.set_done([&first, &st] {
+  s.set_done([&first, &st, &game_t0] {
     const auto& gs = first.last().game_state;
-    return gs && gs->game_time_s >= st.duration_s;
+    return game_t0 && gs && gs->game_time_s >= *game_t0 + st.duration_s;
   });
   for (;;) {
     KA_RETURN_IF_ERROR(s.Pump());
+    const bool all_made = static_cast<int>(s.agents().size()) == opt.agents;
+    if (!all_made && s.LastAgentSettled(kSettleCyclesPerAgent)) {
+      const int i = static_cast<int>(s.agents().size());
+      KA_RETURN_IF_ERROR(s.AddAgent(i + 1, beam(i)));
+    }
     // every agent running (beamed and replying)
-    bool all_running = true;
+    bool all_running = all_made;
     for (auto& a : s.agents()) all_running = all_running && a->stage == 3;
-    const double now = s.agents()[0]->agent->last().now_s.value_or(0);
+    const double now = first.last().now_s.value_or(0);
     if (all_running && settle_until < 0) settle_until = now + opt.settle_s;
     // kick-off, so that the game clock runs, then play on
+    const auto& gs = first.last().game_state;
+    const double game_t = gs ? gs->game_time_s : 0;
     if (!kicked_off && settle_until >= 0 && now >= settle_until) {
       KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerKickOff(simspark::Side::kLeft)));
       KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)));
       kicked_off = true;
+      game_t0 = game_t;
+      next_ball = game_t;
     }
-    const auto& gs = s.agents()[0]->agent->last().game_state;
-    const double game_t = gs ? gs->game_time_s : 0;
     // a new ball every interval, relative to the first robot's true pose
     if (kicked_off && game_t > 0 && game_t >= next_ball) {
       Pose2 base{{st.robot_x_m, st.robot_y_m}, 0};
       if (auto r = s.scene().Robot(simspark::Side::kLeft, 1)) base = r->pose;
-      const double d = rng.Uniform(st.min_distance_m, st.max_distance_m), ang = rng.Uniform(-kPi / 2, kPi / 2);
+      const double d = rng.Uniform(st.min_distance_m, st.max_distance_m),
+                   ang = rng.Uniform(-st.max_bearing_rad, st.max_bearing_rad);
       const Vec2 p = ToGlobal(base, FromPolar(d, ang));
       const Vec2 v = FromPolar(rng.Uniform(st.min_speed_mps, st.max_speed_mps), rng.Uniform(-kPi, kPi));
-      KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerBall({p.x, p.y, 0.042}, {v.x, v.y, 0})));
+      KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerBall({p.x, p.y, config.sim.ball.radius_m}, {v.x, v.y, 0})));
+      eval.placements_s.push_back(game_t);
       ++rolled;
       next_ball = game_t + st.interval_s;
     }
-    if (game_t >= st.duration_s) break;
+    if (game_t0 && game_t >= *game_t0 + st.duration_s) break;
     if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the game clock in time");
   }
-  s.CatchUpMonitor(st.duration_s, 2.0);
-  SimsparkLiveResult r;
-  AgentLink& a0 = *s.agents()[0];
-  r.sim_seconds = a0.agent->last().now_s.value_or(0) - a0.first_now;
-  r.wall_seconds = WallNow() - wall0;
-  r.monitor_messages = s.monitor_messages();
+  s.CatchUpMonitor(*game_t0 + st.duration_s, 2.0);
+  SimsparkLiveResult r = Collect(s, wall0, "simspark-standing", opt.seed, eval);
   r.balls_rolled = rolled;
-  r.tracking = Score(s.agents(), s.truth(), "simspark-standing", opt.seed);
+  r.kicked_off = kicked_off;
   if (!r.tracking) return Status::Error("the monitor gave no ground truth while the game clock ran");
-  r.tracking->wall_seconds = r.wall_seconds;
-  r.truth = s.truth();
-  for (auto& l : s.agents()) r.agents.push_back(std::move(l->agent));
   return r;
+}
+
+nlohmann::json LiveSessionJson(const SimsparkLiveResult& r) {
+  nlohmann::json j;
+  j["agents"] = nlohmann::json::array();
+  long long falls = 0;
+  for (std::size_t i = 0; i < r.agents.size(); ++i) {
+    const SessionCounts& c = r.agents[i]->counts();
+    const LiveAgentReport rep = i < r.reports.size() ? r.reports[i] : LiveAgentReport{};
+    j["agents"].push_back({{"unum", r.agents[i]->unum()},
+                           {"messages", c.messages},
+                           {"see_messages", c.see_messages},
+                           {"ball_percepts", c.ball_percepts},
+                           {"hear_messages", c.hear_messages},
+                           {"parse_errors", c.parse_errors},
+                           {"bad_see_objects", c.bad_see_objects},
+                           {"falls_accelerometer", c.falls},
+                           {"falls_monitor", rep.monitor_falls},
+                           {"fallen_s_monitor", rep.monitor_fallen_s}});
+    falls += std::max(c.falls, rep.monitor_falls);
+  }
+  j["falls"] = falls;
+  j["monitor_messages"] = r.monitor_messages;
+  j["monitor_errors"] = r.monitor_errors;
+  j["full_state_requests"] = r.full_state_requests;
+  j["kicked_off"] = r.kicked_off;
+  j["scored"] = r.tracking.has_value();
+  if (!r.tracking) j["not_scored_because"] = r.not_scored_because;
+  return j;
+}
+
+std::vector<std::string> LiveWarnings(const SimsparkLiveResult& r) {
+  std::vector<std::string> w;
+  for (std::size_t i = 0; i < r.agents.size(); ++i) {
+    const long long acc = r.agents[i]->counts().falls;
+    const long long mon = i < r.reports.size() ? r.reports[i].monitor_falls : 0;
+    if (acc > 0 || mon > 0)
+      w.push_back("warning: robot " + std::to_string(i + 1) + " fell (" + std::to_string(mon) + " times by the monitor, " +
+                  std::to_string(acc) + " by its accelerometer); its errors include the time it lay");
+  }
+  if (!r.tracking) w.push_back("nothing scored: " + r.not_scored_because);
+  return w;
 }
 
 nlohmann::json SimsparkAgentSummary(const SimsparkLiveResult& r, const SimsparkAgentOptions& opt,
@@ -337,6 +492,7 @@ nlohmann::json SimsparkAgentSummary(const SimsparkLiveResult& r, const SimsparkA
   j["team"] = opt.server.team;
   j["sim_seconds"] = r.sim_seconds;
   j["wall_seconds"] = r.wall_seconds;
+  j["speed_x_realtime"] = r.wall_seconds > 0 ? r.sim_seconds / r.wall_seconds : 0.0;
   if (!r.agents.empty()) {
     const SessionCounts& c = r.agents[0]->counts();
     j["unum"] = r.agents[0]->unum();
@@ -345,8 +501,9 @@ nlohmann::json SimsparkAgentSummary(const SimsparkLiveResult& r, const SimsparkA
     j["ball_percepts"] = c.ball_percepts;
     j["hear_messages"] = c.hear_messages;
     j["parse_errors"] = c.parse_errors;
+    j["bad_see_objects"] = c.bad_see_objects;
   }
-  j["monitor_messages"] = r.monitor_messages;
+  for (auto& [k, v] : LiveSessionJson(r).items()) j[k] = v;
   if (r.tracking) {
     j["scored_cycles"] = r.tracking->runs.empty() ? 0 : r.tracking->runs[0].cycles;
     for (const TrackerSummary& s : r.tracking->summary)

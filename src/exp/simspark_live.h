@@ -51,19 +51,48 @@ struct SimsparkTrackOptions {
   double settle_s = 1.0;      // s, wait after the beams before kick-off
 };
 
+// Robots the monitor saw lying (torso centre below kFallenTorsoHeightM).
+inline constexpr double kFallenTorsoHeightM = 0.25;  // m; standing 0.385 (simspark-facts.md 5), lying ~0.1; ours
+
+struct LiveAgentReport {
+  int unum = 0;
+  long long monitor_falls = 0;   // upright -> lying transitions in the monitor's scene
+  double monitor_fallen_s = 0;   // game seconds lying
+};
+
 struct SimsparkLiveResult {
   std::vector<std::unique_ptr<SimsparkAgent>> agents;
+  std::vector<LiveAgentReport> reports;  // per agent
   TruthTimeline truth;
   long long monitor_messages = 0;
+  long long monitor_errors = 0;          // monitor messages that did not fit the scene (skipped)
+  long long full_state_requests = 0;     // (reqfullstate) sent to recover the scene
   long long balls_rolled = 0;
-  double sim_seconds = 0, wall_seconds = 0;
-  std::optional<TrackResult> tracking;  // with ground truth: one run per agent
+  std::vector<double> placements_s;      // game time of each placement
+  bool kicked_off = false;               // the trainer started the game clock
+  double sim_seconds = 0, wall_seconds = 0;  // simulated seconds of the one world, not per agent
+  std::optional<TrackResult> tracking;   // with ground truth: one run per agent
+  std::string not_scored_because;        // when tracking is empty
 };
+
+// The agents' errors against the monitor's truth, one run per agent, the
+// cycles after each placement left out; the result's simulated time is the
+// world's (`sim_seconds`), not a sum over agents.
+std::optional<TrackResult> ScoreLiveAgents(const std::vector<const SimsparkAgent*>& agents, const TruthTimeline& truth,
+                                           const std::string& scenario, std::uint64_t seed,
+                                           const EvaluationOptions& eval, double sim_seconds);
 
 Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const simspark::PerceptOptions& percept,
                                             const HeadControlParams& head, const SimsparkAgentOptions& opt);
 Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const simspark::PerceptOptions& percept,
                                             const HeadControlParams& head, const SimsparkTrackOptions& opt);
+
+// What a live session did, for summary.json: per agent its counts (parse
+// errors, bad See objects, falls by the monitor and by its accelerometer),
+// the monitor's recoveries, whether anything was scored and why not.
+nlohmann::json LiveSessionJson(const SimsparkLiveResult& r);
+// One line each for what a user must know: falls, nothing scored.
+std::vector<std::string> LiveWarnings(const SimsparkLiveResult& r);
 
 // summary.json of `simspark agent`: the counts per agent and, with a
 // monitor, the trackers' errors in the `track` form.

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -13,12 +14,15 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/io.h"
 #include "core/rng.h"
 #include "simspark/connection.h"
 #include "simspark/fake_server_for_test.h"
 #include "simspark/fixtures_for_test.h"
 #include "simspark/framing.h"
+#include "simspark/monitor.h"
 #include "simspark/transcript.h"
 
 namespace ka::exp {
@@ -101,6 +105,12 @@ TEST(SimsparkLive, AgentRunsTheRecordedSession) {
   EXPECT_EQ(sent[0], "(scene rsg/agent/nao/nao_hetero.rsg 0)");
   EXPECT_EQ(sent[1], "(init (unum 1)(teamname Alpha))");
   EXPECT_EQ(sent[2].rfind("(beam -2 0 0)(he1 ", 0), 0u) << sent[2];
+  // the game clock was stopped: the agent kicked off once its robot stood
+  EXPECT_TRUE(r->kicked_off);
+  const auto trainer = Frames(monitor_srv.received());
+  ASSERT_GE(trainer.size(), 2u);
+  EXPECT_EQ(trainer[0], "(kickOff Left)");
+  EXPECT_EQ(trainer[1], "(playMode PlayOn)");
   for (std::size_t i = 2; i < sent.size(); ++i) EXPECT_EQ(sent[i].find("(syn)"), std::string::npos);
   // one reply per message after the first
   EXPECT_EQ(static_cast<long long>(sent.size()), c.messages + 1);
@@ -185,16 +195,69 @@ TEST(SimsparkLive, OversizedLengthPrefix) {
       << r.status().message();
 }
 
-TEST(SimsparkLive, MalformedFrame) {
+// A message that does not decode, and the real server's nan line, are
+// counted; the session goes on and every message is still answered.
+TEST(SimsparkLive, BadMessagesAreCountedAndTheSessionGoesOn) {
   Fixture f;
-  std::vector<std::string_view> msgs(f.agent_lines.begin(), f.agent_lines.begin() + 5);
-  msgs.push_back("(time (now 5.10))(See (B (pol 1.00 x 2.00)))");
+  std::string nan_line = ReadFixture("see_nan_line.txt");
+  while (!nan_line.empty() && nan_line.back() == '\n') nan_line.pop_back();
+  std::vector<std::string_view> msgs(f.agent_lines.begin(), f.agent_lines.begin() + 60);
+  msgs.insert(msgs.begin() + 20, "(time (now 5.10))(See (B (pol 1.00 x 2.00)))(GS (t x))");
+  msgs.insert(msgs.begin() + 40, nan_line);  // last: its clock is that of another session
   FakeServer agent_srv;
-  agent_srv.Serve(Chunks(msgs, 6), 1000);
-  auto r = RunSimsparkAgent(Config{}, {}, {}, AgentOptions(agent_srv.port(), 0));
+  agent_srv.Serve(Chunks(msgs, 6), 20000);
+  SimsparkAgentOptions o = AgentOptions(agent_srv.port(), 0);
+  o.seconds = 0.9;
+  auto r = RunSimsparkAgent(Config{}, {}, {}, o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  const SessionCounts& c = r->agents[0]->counts();
+  EXPECT_EQ(c.parse_errors, 1);
+  EXPECT_EQ(c.bad_see_objects, 1);
+  EXPECT_EQ(c.messages, 41);
+  // one reply per message after the first, the bad one included
+  EXPECT_EQ(static_cast<long long>(Frames(agent_srv.received()).size()), c.messages + 1);
+  const nlohmann::json j = LiveSessionJson(*r);
+  EXPECT_EQ(j["agents"][0]["parse_errors"], 1);
+  EXPECT_EQ(j["agents"][0]["bad_see_objects"], 1);
+  // no monitor: said so, not silently empty
+  EXPECT_FALSE(j["scored"].get<bool>());
+  EXPECT_NE(j["not_scored_because"].get<std::string>().find("no monitor"), std::string::npos);
+}
+
+// A sync-mode server sends a message or two and then waits for (syn).
+TEST(SimsparkLive, ForgettingSyncIsNamed) {
+  Fixture f;
+  f.agent_lines.resize(2);
+  FakeServer agent_srv;
+  agent_srv.Serve(Chunks(f.agent_lines, 12), 1500);
+  SimsparkAgentOptions o = AgentOptions(agent_srv.port(), 0);
+  o.server.timeout_s = 0.3;
+  auto r = RunSimsparkAgent(Config{}, {}, {}, o);
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.status().message().find("malformed message from the server on agent port"), std::string::npos)
-      << r.status().message();
+  EXPECT_NE(r.status().message().find("seems to wait for (syn)"), std::string::npos) << r.status().message();
+  EXPECT_NE(r.status().message().find("--sync"), std::string::npos);
+}
+
+// Deltas that do not fit the scene (a second monitor connecting as a robot
+// is made) are skipped and a full frame is asked for; the scene recovers.
+TEST(SimsparkLive, AMonitorOutOfStepAsksForTheFullState) {
+  Fixture f;
+  // the empty field's full frame, its deltas, then deltas of the two-robot
+  // scene before that scene's full frame
+  std::vector<std::string_view> mon(f.monitor_lines.begin(), f.monitor_lines.begin() + 17);
+  for (int i = 29; i < 60; ++i) mon.push_back(f.monitor_lines[static_cast<std::size_t>(i)]);
+  for (std::size_t i = 28; i < f.monitor_lines.size(); ++i) mon.push_back(f.monitor_lines[i]);
+  FakeServer agent_srv, monitor_srv;
+  agent_srv.Serve(Chunks(f.agent_lines, 13), 20000);
+  monitor_srv.Serve(Chunks(mon, 14), 3000);
+  SimsparkAgentOptions o = AgentOptions(agent_srv.port(), monitor_srv.port());
+  auto r = RunSimsparkAgent(Config{}, {}, {}, o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(r->monitor_errors, 31);
+  EXPECT_EQ(r->full_state_requests, 2);  // at the first and again after 25 skipped
+  EXPECT_NE(monitor_srv.received().find("(reqfullstate)"), std::string::npos);
+  ASSERT_TRUE(r->tracking);
+  EXPECT_GT(r->tracking->runs[0].cycles, 100);
 }
 
 TEST(SimsparkLive, SilentServerTimesOut) {
@@ -263,58 +326,200 @@ TEST(SimsparkLive, TrackBallsAreSeeded) {
   EXPECT_NE(a, c);
 }
 
-// With a real rcssserver3d on PATH: start it in agent sync mode with
-// real-time off (user copies of spark.rb and rcssserver3d.rb under a
-// private HOME, which SimSpark honours: simspark-facts.md §2.2), run
-// `simspark agent` and the live Table I for a few simulated seconds.
-TEST(SimsparkLive, RealServerIntegration) {
-  if (std::system("command -v rcssserver3d > /dev/null 2>&1") != 0) GTEST_SKIP() << "rcssserver3d is not on PATH";
-  const std::string dir = TempDir("real");
-  std::filesystem::create_directories(dir + "/.simspark");
-  // the installed scripts with sync on and real-time off
-  const std::string prep =
-      "p=$(dirname $(command -v rcssserver3d))/..; "
-      "f=$(find $p/share -name spark.rb 2>/dev/null | head -1); g=$(find $p/share -name rcssserver3d.rb 2>/dev/null | head -1); "
-      "[ -n \"$f\" ] && sed 's/\\$agentSyncMode *= *false/$agentSyncMode = true/' \"$f\" > " + dir + "/.simspark/spark.rb; "
-      "[ -n \"$g\" ] && sed 's/\\$enableRealTimeMode *= *true/$enableRealTimeMode = false/' \"$g\" > " + dir +
-      "/.simspark/rcssserver3d.rb; true";
-  ASSERT_EQ(std::system(prep.c_str()), 0);
-  const bool sync = std::filesystem::exists(dir + "/.simspark/spark.rb");
-  const std::string cmd = "cd " + dir + " && (HOME=" + dir + " rcssserver3d > server.log 2>&1 & echo $! > server.pid)";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  auto stop = [&] { (void)std::system(("kill $(cat " + dir + "/server.pid) 2>/dev/null").c_str()); };
-  // wait for the server to listen (bounded)
-  Result<simspark::Connection> probe = Status::Error("not tried");
-  for (int i = 0; i < 50 && !probe.ok(); ++i) {
-    probe = simspark::Connection::Open("127.0.0.1", 3200, 0.2, "monitor port");
-    if (!probe.ok()) ::usleep(200000);
-  }
-  if (!probe.ok()) {
-    stop();
-    FAIL() << "rcssserver3d did not start listening: " << probe.status().message();
-  }
-  probe->Close();
-  // the agent alone, then the live Table I
-  SimsparkAgentOptions ao;
-  ao.server.sync = sync;
-  ao.seconds = 3.0;
-  auto a = RunSimsparkAgent(Config{}, {}, {}, ao);
+TEST(SimsparkLive, TrackPlacesBallsWithinTheConfiguredBearing) {
+  Fixture f;
+  FakeServer agent_srv, monitor_srv;
+  agent_srv.Serve(Chunks(f.agent_lines, 15), 20000);
+  monitor_srv.Serve(Chunks(f.monitor_lines, 16), 3000);
   Config config;
-  config.standing.duration_s = 6.0;
+  config.standing.duration_s = 4.0;
+  config.standing.interval_s = 1.0;
+  config.standing.max_bearing_rad = 0;  // straight ahead of the robot
   SimsparkTrackOptions t;
-  t.server.sync = sync;
-  t.server.timeout_s = 10;
+  t.server.agent_port = agent_srv.port();
+  t.server.monitor_port = monitor_srv.port();
+  t.server.team = "Alpha";
   auto r = RunSimsparkTrack(config, {}, {}, t);
-  stop();
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  const auto robot = r->truth.RobotAt(simspark::Side::kLeft, 1, r->truth.samples().back().time_s);
+  ASSERT_TRUE(robot);
+  int balls = 0;
+  for (const std::string& c : Frames(monitor_srv.received())) {
+    double x = 0, y = 0;
+    if (std::sscanf(c.c_str(), "(ball (pos %lf %lf", &x, &y) != 2) continue;
+    ++balls;
+    // straight ahead of the recorded robot, which stands still
+    const Vec2 d = Vec2{x, y} - robot->p;
+    EXPECT_NEAR(NormalizeAngle(std::atan2(d.y, d.x) - robot->theta), 0.0, 0.01) << c;
+    EXPECT_GT(Norm(d), config.standing.min_distance_m - 0.01) << c;
+  }
+  EXPECT_GE(balls, 3);
+  EXPECT_EQ(static_cast<long long>(r->placements_s.size()), r->balls_rolled);
+}
+
+// Two agents fed the same recorded stream, scored against its monitor.
+struct TwoAgents {
+  std::vector<std::unique_ptr<SimsparkAgent>> agents;
+  TruthTimeline truth;
+  TwoAgents() {
+    Fixture f;
+    for (int i = 0; i < 2; ++i) {
+      auto a = SimsparkAgent::Make(Config{}, {}, {});
+      EXPECT_TRUE(a.ok());
+      agents.push_back(std::move(a).value());
+      for (auto l : f.agent_lines) EXPECT_TRUE(agents.back()->OnMessage(l).ok());
+    }
+    simspark::MonitorScene scene;
+    for (auto l : f.monitor_lines) {
+      EXPECT_TRUE(scene.Apply(l).ok());
+      truth.Add(scene);
+    }
+  }
+  std::vector<const SimsparkAgent*> view() const { return {agents[0].get(), agents[1].get()}; }
+};
+
+TEST(SimsparkLive, AgentsInOneWorldShareItsTime) {
+  TwoAgents w;
+  auto tr = ScoreLiveAgents(w.view(), w.truth, "simspark-standing", 1, {}, 8.0);
+  ASSERT_TRUE(tr);
+  ASSERT_EQ(tr->runs.size(), 2u);
+  EXPECT_GT(tr->runs[0].sim_seconds, 8.0);  // each agent's own span
+  EXPECT_EQ(tr->sim_seconds, 8.0);          // the world's, for the speed figure
+}
+
+TEST(SimsparkLive, CyclesJustAfterAPlacementAreNotScored) {
+  EXPECT_FALSE(InPlacementWindow({}, 0.2, 1.0));
+  EXPECT_FALSE(InPlacementWindow({1.0, 4.0}, 0.2, 0.99));
+  EXPECT_TRUE(InPlacementWindow({1.0, 4.0}, 0.2, 1.0));
+  EXPECT_TRUE(InPlacementWindow({1.0, 4.0}, 0.2, 1.19));
+  EXPECT_FALSE(InPlacementWindow({1.0, 4.0}, 0.2, 1.2));
+  EXPECT_TRUE(InPlacementWindow({1.0, 4.0}, 0.2, 4.1));
+  EXPECT_FALSE(InPlacementWindow({1.0, 4.0}, 0.0, 1.0));
+  TwoAgents w;
+  EvaluationOptions all, cut;
+  cut.placements_s = {3.0, 5.0};
+  cut.exclude_after_placement_s = 0.2;
+  const RunOutcome a = Evaluate(*w.agents[0], w.truth, all);
+  const RunOutcome b = Evaluate(*w.agents[0], w.truth, cut);
+  // two windows of 0.2 s: at most 10 agent cycles each
+  EXPECT_GT(a.cycles - b.cycles, 10);
+  EXPECT_LE(a.cycles - b.cycles, 20);
+}
+
+// --set camera.* reaches the live agent: with the head pitched 20 degrees
+// down, a pitch axis at the neck (0.065 m below the head centre, the old
+// geometry) puts the camera, and so the ball, 0.06 sin(20 deg) farther
+// forward than SimSpark's axis 0.005 m below the centre.
+TEST(SimsparkLive, TheConfiguredCameraGeometryPlacesThePercepts) {
+  Config neck;
+  neck.sim.camera.pitch_axis_below_head_m = 0.065;
+  auto a = SimsparkAgent::Make(Config{}, {}, {});
+  auto b = SimsparkAgent::Make(neck, {}, {});
+  ASSERT_TRUE(a.ok() && b.ok());
+  const char* msg = "(time (now 1.00))(HJ (n hj1) (ax 0.00))(HJ (n hj2) (ax -20.00))(See (B (pol 2.00 0.00 -10.00)))";
+  ASSERT_TRUE((*a)->OnMessage(msg).ok());
+  ASSERT_TRUE((*b)->OnMessage(msg).ok());
+  ASSERT_TRUE((*a)->cycles().back().seen && (*b)->cycles().back().seen);
+  EXPECT_NEAR((*b)->cycles().back().meas_m.x - (*a)->cycles().back().meas_m.x, 0.06 * std::sin(20 * kDegToRad), 1e-9);
+  EXPECT_NEAR((*b)->cycles().back().meas_m.y, (*a)->cycles().back().meas_m.y, 1e-12);
+}
+
+TEST(SimsparkLive, TheAgentsAccelerometerCountsFalls) {
+  auto a = SimsparkAgent::Make(Config{}, {}, {});
+  ASSERT_TRUE(a.ok());
+  ASSERT_TRUE((*a)->OnMessage("(time (now 1.00))(ACC (n torso) (a 0.00 0.00 9.81))").ok());
+  ASSERT_TRUE((*a)->OnMessage("(time (now 1.02))(ACC (n torso) (a 0.00 9.81 0.00))").ok());
+  ASSERT_TRUE((*a)->OnMessage("(time (now 1.04))(ACC (n torso) (a 0.00 9.81 0.00))").ok());
+  ASSERT_TRUE((*a)->OnMessage("(time (now 1.06))(ACC (n torso) (a 0.00 0.00 9.81))").ok());
+  EXPECT_EQ((*a)->counts().falls, 1);
+  EXPECT_EQ((*a)->counts().fallen_cycles, 2);
+}
+
+// A real rcssserver3d, started by scripts/rcssserver3d.sh (the one on PATH
+// or in /opt/rcssserver3d) in agent sync mode with real-time off, on free
+// ports, single-threaded, under a private HOME; stopped by SIGKILL (it
+// ignores SIGTERM) whatever the test's outcome.
+class RealServer {
+ public:
+  explicit RealServer(const std::string& home) : home_(home) {
+    std::filesystem::create_directories(home);
+    const std::string cmd =
+        "bash '" KA_SOURCE_DIR "/scripts/rcssserver3d.sh' start --sync --home '" + home + "' 2> '" + home + "/start.err'";
+    FILE* f = ::popen(cmd.c_str(), "r");
+    if (f == nullptr) return;
+    char line[256] = {};
+    const bool got = std::fgets(line, sizeof line, f) != nullptr;
+    status_ = ::pclose(f);
+    if (got) std::sscanf(line, "%d %d %d", &pid_, &agent_port_, &monitor_port_);
+  }
+  ~RealServer() {
+    if (pid_ > 0) (void)std::system(("bash '" KA_SOURCE_DIR "/scripts/rcssserver3d.sh' stop " + std::to_string(pid_)).c_str());
+    std::filesystem::remove_all(home_);
+  }
+  bool running() const { return pid_ > 0 && agent_port_ > 0 && monitor_port_ > 0; }
+  // 2 from the script: no server installed
+  bool not_installed() const { return WIFEXITED(status_) && WEXITSTATUS(status_) == 2; }
+  std::string error() const {
+    auto e = ReadFile(home_ + "/start.err");
+    return e.ok() ? *e : std::string("no message");
+  }
+  int agent_port() const { return agent_port_; }
+  int monitor_port() const { return monitor_port_; }
+
+ private:
+  std::string home_;
+  int pid_ = -1, agent_port_ = 0, monitor_port_ = 0, status_ = -1;
+};
+
+SimsparkServerOptions RealServerOptions(const RealServer& srv) {
+  SimsparkServerOptions o;
+  o.agent_port = srv.agent_port();
+  o.monitor_port = srv.monitor_port();
+  o.sync = true;
+  o.timeout_s = 20;
+  return o;
+}
+
+// `simspark agent` kicks off by itself and is scored; the live Table I with
+// one robot and with two, made one at a time: no fall, errors of a
+// standing robot's size (simspark-measured.md: millimetres in view).
+TEST(SimsparkLive, RealServerIntegration) {
+  RealServer srv(TempDir("real"));
+  if (srv.not_installed()) GTEST_SKIP() << "no rcssserver3d installed: " << srv.error();
+  ASSERT_TRUE(srv.running()) << srv.error();
+  SimsparkAgentOptions ao;
+  ao.server = RealServerOptions(srv);
+  ao.seconds = 4.0;
+  auto a = RunSimsparkAgent(Config{}, {}, {}, ao);
   ASSERT_TRUE(a.ok()) << a.status().message();
   EXPECT_GT(a->agents[0]->counts().see_messages, 0);
-  ASSERT_TRUE(r.ok()) << r.status().message();
-  ASSERT_TRUE(r->tracking);
-  for (const auto& s : r->tracking->summary) {
-    EXPECT_TRUE(std::isfinite(s.mae_x_m));
-    EXPECT_LT(s.inview_mae_x_m, 0.1) << s.name;  // a standing robot tracks to centimetres (simspark-measured.md)
+  EXPECT_TRUE(a->kicked_off);
+  ASSERT_TRUE(a->tracking) << a->not_scored_because;
+  EXPECT_GT(a->tracking->runs[0].cycles, 50);
+  for (int agents : {1, 2}) {
+    SCOPED_TRACE("agents " + std::to_string(agents));
+    Config config;
+    config.standing.duration_s = 7.0;
+    SimsparkTrackOptions t;
+    t.server = RealServerOptions(srv);
+    t.agents = agents;
+    t.seed = 3;
+    auto r = RunSimsparkTrack(config, {}, {}, t);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    ASSERT_TRUE(r->tracking);
+    ASSERT_EQ(r->tracking->runs.size(), static_cast<std::size_t>(agents));
+    EXPECT_GE(r->balls_rolled, 2);
+    for (std::size_t i = 0; i < r->agents.size(); ++i) {
+      EXPECT_EQ(r->agents[i]->counts().falls, 0) << "robot " << i + 1;
+      EXPECT_EQ(r->reports[i].monitor_falls, 0) << "robot " << i + 1;
+    }
+    for (const auto& s : r->tracking->summary) {
+      EXPECT_TRUE(std::isfinite(s.mae_x_m));
+      EXPECT_LT(s.inview_mae_x_m, 0.1) << s.name;
+    }
+    // the world's simulated time, not one per agent
+    EXPECT_NEAR(r->tracking->sim_seconds, r->sim_seconds, 1e-9);
   }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -74,6 +74,7 @@ Status SimsparkAgent::OnMessage(std::string_view message) {
   counts_.ball_percepts += msg_.see.ball ? 1 : 0;
   counts_.hear_messages += msg_.num_hear;
   counts_.unknown_predicates += msg_.unknown_predicates;
+  counts_.bad_see_objects += msg_.see.bad_objects;
   if (msg_.game_state && msg_.game_state->unum) {
     unum_ = *msg_.game_state->unum;
     side_ = msg_.game_state->side;
@@ -84,7 +85,12 @@ Status SimsparkAgent::OnMessage(std::string_view message) {
   }
 
   // percepts; the trackers move with zero odometry (a standing robot)
+  const bool was_fallen = percepts_.fallen;
   simspark::ToPercepts(msg_, team_, percept_opt_, &percepts_);
+  if (percepts_.fallen) {
+    ++counts_.fallen_cycles;
+    if (!was_fallen) ++counts_.falls;
+  }
   double dt = last_now_ ? now - *last_now_ : kCycleS;
   if (!(dt > 0 && dt <= 1.0)) dt = kCycleS;
   last_now_ = now;
@@ -104,7 +110,8 @@ Status SimsparkAgent::OnMessage(std::string_view message) {
   rec.game_time_s = msg_.game_state ? msg_.game_state->game_time_s : 0;
   if (percepts_.has_vision && percepts_.vision.ball) {
     const sim::Polar& b = *percepts_.vision.ball;
-    const Vec3 p = simspark::HeadPolarToTorso(b, percepts_.neck_yaw_rad, percepts_.neck_pitch_rad, percepts_.torso);
+    const Vec3 p =
+        simspark::HeadPolarToTorso(b, percepts_.neck_yaw_rad, percepts_.neck_pitch_rad, percepts_.torso, config_.sim.camera);
     const track::BallMeasurement z = agent::MakeBallMeasurement(XY(p), sim::Odometry{}, config_.perception, dt);
     for (auto& t : trackers_) t->Update(z);
     rec.seen = true;
@@ -214,6 +221,13 @@ std::optional<Pose2> TruthTimeline::RobotAt(simspark::Side side, int unum, doubl
   return std::nullopt;
 }
 
+bool InPlacementWindow(const std::vector<double>& placements, double window_s, double t) {
+  if (!(window_s > 0) || placements.empty()) return false;
+  // the last placement at or before t
+  const auto it = std::upper_bound(placements.begin(), placements.end(), t);
+  return it != placements.begin() && t < *(it - 1) + window_s;
+}
+
 RunOutcome Evaluate(const SimsparkAgent& agent, const TruthTimeline& truth, const EvaluationOptions& opt) {
   RunOutcome out;
   const std::size_t nt = agent.tracker_names().size();
@@ -225,6 +239,7 @@ RunOutcome Evaluate(const SimsparkAgent& agent, const TruthTimeline& truth, cons
   for (const CycleRecord& c : cycles) {
     // only cycles with a running game clock can be placed on the monitor's time line
     if (!c.scoring || !(c.game_time_s > 0)) continue;
+    if (InPlacementWindow(opt.placements_s, opt.exclude_after_placement_s, c.game_time_s)) continue;
     const double t = c.game_time_s + opt.truth_time_offset_s;
     const auto ball = truth.BallAt(t);
     const auto pose = truth.RobotAt(agent.side(), agent.unum(), t);

@@ -46,6 +46,9 @@ struct CycleRecord {
 struct SessionCounts {
   long long messages = 0, see_messages = 0, ball_percepts = 0, hear_messages = 0, parse_errors = 0;
   long long unknown_predicates = 0;
+  long long bad_see_objects = 0;  // See objects of the wrong form (the server's nan lines), skipped
+  long long fallen_cycles = 0;    // cycles the robot's own accelerometer said it was lying
+  long long falls = 0;            // times it went from upright to lying
 };
 
 class SimsparkAgent {
@@ -55,7 +58,8 @@ class SimsparkAgent {
                                                      const HeadControlParams& head);
 
   // Takes one server message. A message that does not decode is counted
-  // and returns its error; the agent's state is unchanged by it.
+  // and returns its error; the agent's state is unchanged by it, and the
+  // caller may go on (the next reply repeats the last good state's).
   Status OnMessage(std::string_view message);
 
   // The effector reply to the last message: neck joint speeds (and (syn)).
@@ -129,7 +133,17 @@ struct EvaluationOptions {
   // the same instant; measured on the fixtures (docs/simspark.md)
   double truth_time_offset_s = 0.0;
   bool keep_series = true;
+  // Game times at which the trainer placed the ball (ascending); the cycles
+  // in [t, t + exclude_after_placement_s) are not scored: the truth there
+  // is interpolated across the jump and no camera frame has seen the new
+  // ball yet (standing.exclude_after_placement_s).
+  std::vector<double> placements_s;
+  double exclude_after_placement_s = 0.0;
 };
+
+// True when game time `t` falls in a window after one of the ascending
+// `placements` (half-open, `window_s` long).
+bool InPlacementWindow(const std::vector<double>& placements, double window_s, double t);
 
 // Scores every tracker of `agent` against the truth: one RunOutcome in the
 // form of `track` (global errors with the true robot pose; in-view errors).

@@ -134,7 +134,7 @@ Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::str
   std::int64_t last_frame_cycle = 0;
   const double dt = c.sim.timing.cycle_s;
   const double end_s = soccer ? c.soccer.max_time_s : c.standing.duration_s;
-  double next_ball_s = 0;
+  double next_ball_s = 0, placed_at_s = -1e9;
   while (true) {
     // the standing setup: the trainer puts the ball 1-5 m away and rolls it, every few seconds
     if (!soccer && sim.truth().time_s >= next_ball_s - 1e-9) {
@@ -144,6 +144,7 @@ Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::str
       const Vec2 p = ToGlobal(start, FromPolar(d, a));
       const Vec2 v = FromPolar(scen.Uniform(s.min_speed_mps, s.max_speed_mps), scen.Uniform(-kPi, kPi));
       sim.PlaceBall({p.x, p.y, z0}, {v.x, v.y, 0});
+      placed_at_s = sim.truth().time_s;
       next_ball_s += s.interval_s;
       // the new ball is in view only once a camera frame has seen it
       in_view = false;
@@ -165,7 +166,9 @@ Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::str
     // score from the first sighting on: before it no tracker has anything to say
     if (wm.measurement()) scoring = true;
     const auto& truth = sim.truth();
-    if (scoring) {
+    // a placement is not a thing a tracker meets in a game: its first cycles are not scored
+    const bool settling = !soccer && truth.time_s < placed_at_s + c.standing.exclude_after_placement_s - 1e-9;
+    if (scoring && !settling) {
       Score(*out, wm, truth.ball.pos, truth.robots[0].state.pose, in_view, run == 0, per.time_s);
       ++out->cycles;
     }

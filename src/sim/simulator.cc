@@ -28,8 +28,10 @@ void DescribeCamera(CameraGeometry& g, ParamRegistry& r) {
   ParamRegistry::Scope s(r, "camera");
   r.Add("torso_height_m", &g.torso_height_m, "m", "torso centre above ground, standing",
         "head height 0.537 m (simspark-measured.md) minus neck and head offsets", {0.05, 2});
-  r.Add("neck_offset_z_m", &g.neck_offset_z_m, "m", "neck joint above torso centre", "SimSpark naoneckhead.rsg", {0, 1});
-  r.Add("head_offset_z_m", &g.head_offset_z_m, "m", "head centre (camera) above the neck joint", "SimSpark naoneckhead.rsg", {0, 1});
+  r.Add("neck_offset_z_m", &g.neck_offset_z_m, "m", "neck (yaw hinge hj1) above torso centre", "SimSpark naoneckhead.rsg $Neck_Z", {0, 1});
+  r.Add("head_offset_z_m", &g.head_offset_z_m, "m", "head centre (camera) above the neck", "SimSpark naoneckhead.rsg $Head_Z", {0, 1});
+  r.Add("pitch_axis_below_head_m", &g.pitch_axis_below_head_m, "m", "neck pitch hinge hj2 below the head centre",
+        "SimSpark naoneckhead.rsg, hj2 anchor 0 0 -0.005", {0, 1});
 }
 
 void Describe(SimParams& p, ParamRegistry& r) {

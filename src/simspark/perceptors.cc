@@ -127,37 +127,48 @@ Status DecodePlayer(SexpView p, SeenPlayer* out) {
   return Status::Ok();
 }
 
-Status DecodeSee(SexpView see, SeeMsg* out) {
-  out->Clear();
-  for (SexpView obj = see.at(1); obj.valid(); obj = obj.next()) {
-    if (!obj.is_list()) return Bad("See", "object is not a list");
-    const std::string_view name = obj.head();
-    sim::LandmarkPercept lm;
+// One object of `See`; false when its form is wrong (a missing number, a
+// "nan" from the server's line clipping).
+bool DecodeSeeObject(SexpView obj, SeeMsg* out) {
+  if (!obj.is_list()) return false;
+  const std::string_view name = obj.head();
+  sim::LandmarkPercept lm;
+  if (name == "B") {
     // the ball
-    if (name == "B") {
-      sim::Polar b;
-      if (obj.size() != 2 || !ReadPolar(obj.at(1), &b, &out->ball_raw)) return Bad("See", "ball without (pol d h v)");
-      out->ball = b;
-    } else if (ParseLandmark(name, &lm.id)) {
-      // flags and goal posts
-      if (obj.size() != 2 || !ReadPolar(obj.at(1), &lm.polar)) return Bad("See", "landmark without (pol d h v)");
-      out->landmarks.push_back(lm);
-    } else if (name == "P") {
-      // players, with their body parts
-      if (out->num_players == static_cast<int>(out->players.size())) out->players.emplace_back();
-      KA_RETURN_IF_ERROR(DecodePlayer(obj, &out->players[static_cast<std::size_t>(out->num_players)]));
-      ++out->num_players;
-    } else if (name == "L") {
-      // field lines: two end points
-      SeenLine l;
-      if (obj.size() != 3 || !ReadPolar(obj.at(1), &l.a) || !ReadPolar(obj.at(2), &l.b))
-        return Bad("See", "line without two (pol d h v)");
-      out->lines.push_back(l);
-    } else {
-      // debug elements (mypos, myorien, ballpos) and future objects
-      ++out->unknown_objects;
-    }
+    sim::Polar b;
+    std::array<std::string_view, 3> raw{};
+    if (obj.size() != 2 || !ReadPolar(obj.at(1), &b, &raw)) return false;
+    out->ball = b;
+    out->ball_raw = raw;
+  } else if (ParseLandmark(name, &lm.id)) {
+    // flags and goal posts
+    if (obj.size() != 2 || !ReadPolar(obj.at(1), &lm.polar)) return false;
+    out->landmarks.push_back(lm);
+  } else if (name == "P") {
+    // players, with their body parts
+    if (out->num_players == static_cast<int>(out->players.size())) out->players.emplace_back();
+    if (!DecodePlayer(obj, &out->players[static_cast<std::size_t>(out->num_players)]).ok()) return false;
+    ++out->num_players;
+  } else if (name == "L") {
+    // field lines: two end points
+    SeenLine l;
+    if (obj.size() != 3 || !ReadPolar(obj.at(1), &l.a) || !ReadPolar(obj.at(2), &l.b)) return false;
+    out->lines.push_back(l);
+  } else {
+    // debug elements (mypos, myorien, ballpos) and future objects
+    ++out->unknown_objects;
   }
+  return true;
+}
+
+Status DecodeSee(SexpView see, SeeMsg* out) {
+  // Each object stands alone: one that does not decode is counted and
+  // skipped, and the rest of the frame is kept. rcssserver3d 0.7.2 sends
+  // `(L (pol nan nan nan) ...)` about once per 5000 frames, when its line
+  // clipping takes acos of a value just above 1.
+  out->Clear();
+  for (SexpView obj = see.at(1); obj.valid(); obj = obj.next())
+    if (!DecodeSeeObject(obj, out)) ++out->bad_objects;
   return Status::Ok();
 }
 
@@ -233,6 +244,7 @@ void SeeMsg::Clear() {
   num_players = 0;
   lines.clear();
   unknown_objects = 0;
+  bad_objects = 0;
 }
 
 void AgentMessage::Clear() {

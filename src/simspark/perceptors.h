@@ -84,6 +84,7 @@ struct SeeMsg {
   int num_players = 0;  // entries of `players` in use (the rest keep their storage)
   std::vector<SeenLine> lines;
   int unknown_objects = 0;
+  int bad_objects = 0;   // objects of the wrong form (a "nan", a missing number): counted and skipped
   void Clear();
 };
 
@@ -116,9 +117,11 @@ struct AgentMessage {
   void Clear();
 };
 
-// Decodes one message (the payload of one frame). A predicate whose form is
-// wrong (a missing number, a bad angle) makes the whole message an error
-// naming it; unknown predicates are counted and skipped.
+// Decodes one message (the payload of one frame). A top-level predicate
+// whose form is wrong (a missing number, a bad angle) makes the whole message
+// an error naming it; inside `See` each object stands alone, and one of the
+// wrong form is counted in `see.bad_objects` and skipped. Unknown predicates
+// are counted and skipped.
 Status DecodeAgentMessage(std::string_view text, SexpDoc* scratch, AgentMessage* out);
 
 }  // namespace ka::simspark

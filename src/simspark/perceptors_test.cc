@@ -132,14 +132,43 @@ TEST(Perceptors, BrokenPredicatesAreErrorsUnknownOnesAreSkipped) {
   AgentMessage m;
   EXPECT_FALSE(DecodeAgentMessage("(time (now abc))", &doc, &m).ok());
   EXPECT_FALSE(DecodeAgentMessage("(HJ (n hj1))", &doc, &m).ok());
-  EXPECT_FALSE(DecodeAgentMessage("(See (B (pol 1 2)))", &doc, &m).ok());
-  EXPECT_FALSE(DecodeAgentMessage("(See (L (pol 1 2 3)))", &doc, &m).ok());
   EXPECT_FALSE(DecodeAgentMessage("(GYR (n torso) (rt 1 2))", &doc, &m).ok());
   EXPECT_FALSE(DecodeAgentMessage("((time (now 1)))", &doc, &m).ok());
   ASSERT_TRUE(DecodeAgentMessage("(foul 8)(time (now 1.00))(See (mypos 1 2 3) (B (pol 1 2 3)))", &doc, &m).ok());
   EXPECT_EQ(m.unknown_predicates, 1);
   EXPECT_EQ(m.see.unknown_objects, 1);
   EXPECT_TRUE(m.see.ball);
+}
+
+TEST(Perceptors, ABrokenSeeObjectIsCountedAndTheRestKept) {
+  SexpDoc doc;
+  AgentMessage m;
+  ASSERT_TRUE(DecodeAgentMessage("(time (now 1.00))(See (B (pol 1 2)) (F1L (pol 3 4 5)))", &doc, &m).ok());
+  EXPECT_FALSE(m.see.ball);
+  EXPECT_EQ(m.see.bad_objects, 1);
+  EXPECT_EQ(m.see.landmarks.size(), 1u);
+  ASSERT_TRUE(DecodeAgentMessage("(See (L (pol 1 2 3)) (B (pol 1 2 3)) (P (team A) (id x)))", &doc, &m).ok());
+  EXPECT_EQ(m.see.bad_objects, 2);
+  EXPECT_TRUE(m.see.ball);
+  EXPECT_EQ(m.see.num_players, 0);
+  EXPECT_TRUE(m.see.lines.empty());
+}
+
+// The real server's `(L (pol nan nan nan) ...)`: recorded in a live session
+// that it ended before objects were decoded one by one.
+TEST(Perceptors, TheServersNanLineLeavesTheFrameDecoded) {
+  std::string line = testing::ReadFixture("see_nan_line.txt");
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+  ASSERT_NE(line.find("(L (pol nan nan nan)"), std::string::npos);
+  SexpDoc doc;
+  AgentMessage m;
+  ASSERT_TRUE(DecodeAgentMessage(line, &doc, &m).ok());
+  EXPECT_TRUE(m.has_see);
+  EXPECT_EQ(m.see.bad_objects, testing::CountOccurrences(line, "nan nan nan"));
+  EXPECT_EQ(static_cast<int>(m.see.lines.size()) + m.see.bad_objects, testing::CountOccurrences(line, "(L "));
+  EXPECT_EQ(static_cast<int>(m.see.landmarks.size()),
+            testing::CountOccurrences(line, "(F1") + testing::CountOccurrences(line, "(F2") +
+                testing::CountOccurrences(line, "(G1") + testing::CountOccurrences(line, "(G2"));
 }
 
 TEST(Perceptors, ReusedMessageForgetsThePreviousOne) {

@@ -28,8 +28,10 @@ CameraPose ComputeCameraPose(const CameraGeometry& g, const TorsoOrientation& to
   c.fwd = {t00 * h00 + t01 * h10 + t02 * h20, t10 * h00 + t11 * h10 + t12 * h20, t20 * h00 + t21 * h10 + t22 * h20};
   c.left = {t00 * h01 + t01 * h11, t10 * h01 + t11 * h11, t20 * h01 + t21 * h11};
   c.up = {t00 * h02 + t01 * h12 + t02 * h22, t10 * h02 + t11 * h12 + t12 * h22, t20 * h02 + t21 * h12 + t22 * h22};
-  // the camera centre: the neck joint above the torso, the head offset along the head's z
-  const Vec3 head{h02 * g.head_offset_z_m, h12 * g.head_offset_z_m, g.neck_offset_z_m + h22 * g.head_offset_z_m};
+  // the camera centre: the pitch axis above the torso centre (on the yaw
+  // axis), then the head centre along the head's z from it
+  const double a = g.pitch_axis_below_head_m;
+  const Vec3 head{h02 * a, h12 * a, g.neck_offset_z_m + g.head_offset_z_m - a + h22 * a};
   c.origin = {t00 * head.x + t01 * head.y + t02 * head.z, t10 * head.x + t11 * head.y + t12 * head.z,
               g.torso_height_m + t20 * head.x + t21 * head.y + t22 * head.z};
   return c;

@@ -3,10 +3,13 @@
 // relative to the walking frame (the ground projection of the torso: x
 // forward, y left, z up, origin on the ground below the torso centre).
 //
-// Chain: walking frame -> torso (height, IMU roll/pitch/yaw sway) -> neck
-// joint (yaw hj1 about z, pitch hj2 about the lateral axis, positive looks
-// up, as SimSpark's hj2) -> head centre, where SimSpark's vision perceptor
-// sits.
+// Chain, as SimSpark's naoneckhead.rsg builds it: walking frame -> torso
+// (height, IMU roll/pitch/yaw sway) -> neck yaw hj1 about the torso's z axis
+// -> neck pitch hj2 about the lateral axis (positive looks up), anchored
+// 0.005 m below the head centre -> head centre, where SimSpark's vision
+// perceptor sits. The neck body (0.09 m above the torso) and the head
+// (0.065 m above the neck) place the head centre; the pitch hinge turns the
+// head about a point just below its centre, not about the neck.
 #pragma once
 
 #include "geometry/geometry.h"
@@ -16,8 +19,9 @@ namespace ka::sim {
 
 struct CameraGeometry {
   double torso_height_m = 0.382;   // m, torso centre above ground when standing; head 0.537 m (simspark-measured.md) minus the offsets below
-  double neck_offset_z_m = 0.09;   // m, neck joint above torso centre (SimSpark naoneckhead.rsg)
-  double head_offset_z_m = 0.065;  // m, head centre above the neck joint (SimSpark naoneckhead.rsg)
+  double neck_offset_z_m = 0.09;   // m, neck (yaw hinge hj1) above torso centre (SimSpark naoneckhead.rsg $Neck_Z)
+  double head_offset_z_m = 0.065;  // m, head centre above the neck (SimSpark naoneckhead.rsg $Head_Z)
+  double pitch_axis_below_head_m = 0.005;  // m, pitch hinge hj2's anchor below the head centre (naoneckhead.rsg: anchor 0 0 -0.005)
 };
 
 // A rigid transform: rotation (as three orthonormal columns) and origin.

@@ -45,7 +45,8 @@ TEST(Camera, OrientationErrorShiftsTheBallLaterally) {
 
 // The closed form against the rotations applied one by one: torso
 // T = Rz(yaw) Ry(pitch) Rx(roll), head H = Rz(neck yaw) Ry(-neck pitch), the
-// camera centre at torso height + T (neck offset + H head offset).
+// camera centre at torso height + T (the pitch axis + H (0, 0, its distance
+// below the head centre)).
 TEST(Camera, ClosedFormEqualsTheComposedRotations) {
   const CameraGeometry g;
   for (int i = 0; i < 200; ++i) {
@@ -60,11 +61,27 @@ TEST(Camera, ClosedFormEqualsTheComposedRotations) {
       EXPECT_NEAR(a[0].y, a[1].y, 1e-14) << i;
       EXPECT_NEAR(a[0].z, a[1].z, 1e-14) << i;
     }
-    const Vec3 o = Vec3{0, 0, g.torso_height_m} + torso(Vec3{0, 0, g.neck_offset_z_m} + head({0, 0, g.head_offset_z_m}));
+    const double axis_z = g.neck_offset_z_m + g.head_offset_z_m - g.pitch_axis_below_head_m;
+    const Vec3 o = Vec3{0, 0, g.torso_height_m} + torso(Vec3{0, 0, axis_z} + head({0, 0, g.pitch_axis_below_head_m}));
     EXPECT_NEAR(c.origin.x, o.x, 1e-14) << i;
     EXPECT_NEAR(c.origin.y, o.y, 1e-14) << i;
     EXPECT_NEAR(c.origin.z, o.z, 1e-14) << i;
   }
+}
+
+// SimSpark's head pitches about hj2's anchor, 0.005 m below the head centre
+// (naoneckhead.rsg), not about the neck: pitching the head by 15 degrees
+// moves the camera 1.3 mm forward, not 17 mm.
+TEST(Camera, TheHeadPitchesAboutTheAnchorJustBelowItsCentre) {
+  const CameraGeometry g;
+  const CameraPose level = ComputeCameraPose(g, {}, 0, 0);
+  const double p = -15 * kDegToRad;  // looking down
+  const CameraPose down = ComputeCameraPose(g, {}, 0, p);
+  EXPECT_NEAR(down.origin.x - level.origin.x, 0.005 * std::sin(-p), 1e-12);
+  EXPECT_NEAR(level.origin.z - down.origin.z, 0.005 * (1 - std::cos(p)), 1e-12);
+  // with the neck yawed the head still turns about the torso's vertical axis
+  const CameraPose turned = ComputeCameraPose(g, {}, 0.8, p);
+  EXPECT_NEAR(std::hypot(turned.origin.x, turned.origin.y), 0.005 * std::sin(-p), 1e-12);
 }
 
 }  // namespace
