@@ -36,8 +36,15 @@ printf '[vision\nsigma=1\n' >"$tmp/bad.toml"
 expect_bad "malformed config" track --runs 1 --config "$tmp/bad.toml" --out "$tmp/r3"
 expect_bad "unknown keeper tracker" baselines --episodes 1 --trackers naive telepathy --out "$tmp/r4"
 expect_bad "zero episodes" baselines --episodes 0 --out "$tmp/r5"
+# a parameter only a later stage uses is refused before the first stage writes
+expect_bad "bad keepaway parameter in reproduce" reproduce --quick --set keepaway.region_length_m=30 --out "$tmp/r6"
+expect_bad "bad keepaway parameter in track" track --runs 1 --set keepaway.region_length_m=30 --out "$tmp/r7"
+expect_bad "bad standing window" simspark track --set standing.exclude_after_placement_s=5 --port 1 --out "$tmp/r8"
 for d in r r2 r3 r4 r5; do
   if [ -e "$tmp/$d/summary.json" ]; then fail=$((fail + 1)); echo "FAIL: $d/summary.json written for bad input"; fi
+done
+for d in r6 r7 r8; do
+  if [ -e "$tmp/$d" ]; then fail=$((fail + 1)); echo "FAIL: $d written for bad input"; fi
 done
 # good input: the files of the contract, a log, and its replay
 if "$bin" track --runs 1 --seed 3 --out "$tmp/ok" --log "$tmp/ok/log.csv" >/dev/null 2>&1 &&

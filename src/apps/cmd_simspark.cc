@@ -16,14 +16,9 @@ namespace ka::apps {
 namespace {
 
 // Every parameter, the simspark.* and head.* keys among them, from the one
-// configuration: --set camera.*, standing.* and the rest reach the live
-// commands as they reach the embedded ones.
-Result<LoadedConfig> LoadAll(const CommonOptions& o) {
-  auto lc = LoadConfig(o);
-  if (!lc.ok()) return lc.status();
-  KA_RETURN_IF_ERROR(lc->config.Validate());
-  return lc;
-}
+// configuration (validated whole): --set camera.*, standing.* and the rest
+// reach the live commands as they reach the embedded ones.
+Result<LoadedConfig> LoadAll(const CommonOptions& o) { return LoadConfig(o); }
 
 void PrintWarnings(const exp::SimsparkLiveResult& r) {
   for (const std::string& w : exp::LiveWarnings(r)) std::fprintf(stderr, "keepaway3d: %s\n", w.c_str());

@@ -22,6 +22,8 @@ Result<LoadedConfig> LoadConfig(const CommonOptions& o) {
   auto applied = exp::ApplyOverrides(lc.config, o.config_file, o.sets);
   if (!applied.ok()) return applied.status();
   lc.overrides = std::move(applied).value();
+  // every parameter checked before a command writes anything
+  KA_RETURN_IF_ERROR(lc.config.Validate());
   return lc;
 }
 

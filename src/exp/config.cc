@@ -17,6 +17,11 @@ Status Config::Validate() const {
   KA_RETURN_IF_ERROR(simspark.Validate());
   KA_RETURN_IF_ERROR(head.Validate());
   KA_RETURN_IF_ERROR(keepaway.Validate());
+  // across sections: the keepaway region, its robots and the field
+  KA_RETURN_IF_ERROR(keepaway::ValidateRegion(keepaway, sim.robot.body_radius_m));
+  if (keepaway.region_length_m > sim.field.length_m || keepaway.region_width_m > sim.field.width_m)
+    return Status::Error("keepaway region " + FormatDouble(keepaway.region_length_m) + " m x " +
+                         FormatDouble(keepaway.region_width_m) + " m does not fit the field");
   return Status::Ok();
 }
 

@@ -57,14 +57,7 @@ struct PassTracker {
 
 }  // namespace
 
-Status ValidateKeepaway(const Config& c) {
-  KA_RETURN_IF_ERROR(c.keepaway.Validate());
-  KA_RETURN_IF_ERROR(keepaway::ValidateRegion(c.keepaway, c.sim.robot.body_radius_m));
-  if (c.keepaway.region_length_m > c.sim.field.length_m || c.keepaway.region_width_m > c.sim.field.width_m)
-    return Status::Error("keepaway region " + FormatDouble(c.keepaway.region_length_m) + " m x " +
-                         FormatDouble(c.keepaway.region_width_m) + " m does not fit the field");
-  return Status::Ok();
-}
+Status ValidateKeepaway(const Config& c) { return c.Validate(); }
 
 keepaway::EpisodeStart KeepawayStart(const Config& c, std::uint64_t seed, int episode) {
   Rng rng = EpisodeRoot(seed, episode).Split(kStreamStart);

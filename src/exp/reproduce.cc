@@ -169,7 +169,8 @@ Status RunReproduce(const Config& c, const std::vector<std::string>& overrides, 
   // REPORT.md
   std::string md;
   md += "# keepaway3d reproduce report\n\n";
-  md += std::string("Version ") + kVersion + ", seed " + std::to_string(o.seed) + ", " + (o.quick ? "**quick**" : "full") +
+  md += std::string("Version ") + kVersion + " (source revision " + SourceRevision() +
+        (SourceModified() ? ", with uncommitted changes" : "") + "), seed " + std::to_string(o.seed) + ", " + (o.quick ? "**quick**" : "full") +
         " version, " + std::to_string(o.threads) + " threads, " + Fmt("%.0f", wall) + " s wall. Configuration overrides: " +
         (overrides.empty() ? std::string("none") : "`" + Join(overrides, "`, `") + "`") + ".\n\n";
   md += "Sizes: Table I " + std::to_string(plan.track_runs) + " runs (paper: 15); Table II " +

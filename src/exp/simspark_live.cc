@@ -448,7 +448,18 @@ nlohmann::json LiveSessionJson(const SimsparkLiveResult& r) {
   for (std::size_t i = 0; i < r.agents.size(); ++i) {
     const SessionCounts& c = r.agents[i]->counts();
     const LiveAgentReport rep = i < r.reports.size() ? r.reports[i] : LiveAgentReport{};
+    nlohmann::json search = nullptr;
+    if (!r.placements_s.empty()) {
+      const BallSearchStats b = SearchStats(*r.agents[i], r.truth, r.placements_s);
+      search = {{"placed", b.placed}, {"found", b.found}, {"never_found", b.placed - b.found}};
+      if (b.found > 0) {
+        search["mean_s"] = b.mean_s;
+        search["median_s"] = b.median_s;
+        search["max_s"] = b.max_s;
+      }
+    }
     j["agents"].push_back({{"unum", r.agents[i]->unum()},
+                           {"ball_search", search},
                            {"messages", c.messages},
                            {"see_messages", c.see_messages},
                            {"ball_percepts", c.ball_percepts},

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/io.h"
+#include "core/version.h"
 #include "simspark/fixtures_for_test.h"
 #include "simspark/transcript.h"
 
@@ -152,6 +153,8 @@ TEST(SimsparkReplay, WritesTheOutputFiles) {
   EXPECT_EQ(j["hear_messages"], 23);
   EXPECT_EQ(j["parse_errors"], 0);
   EXPECT_TRUE(j.contains("version"));
+  EXPECT_EQ(j["revision"], SourceRevision());
+  EXPECT_EQ(j["source_modified"], SourceModified());
   for (const char* k : {"mae_x_m", "mae_y_m", "rmse_m", "inview_mae_x_m", "inview_mae_y_m"})
     EXPECT_TRUE(j["trackers"]["ekf"][k].is_number()) << k;
   EXPECT_TRUE(std::filesystem::exists(dir + "/truth.csv"));

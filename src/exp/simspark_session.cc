@@ -228,6 +228,38 @@ bool InPlacementWindow(const std::vector<double>& placements, double window_s, d
   return it != placements.begin() && t < *(it - 1) + window_s;
 }
 
+BallSearchStats SearchStats(const SimsparkAgent& agent, const TruthTimeline& truth, const std::vector<double>& placements_s) {
+  constexpr double kSameBallM = 0.3;  // m, a sighting this close to the true ball is of the new ball; ours
+  BallSearchStats st;
+  std::vector<double> times;
+  const auto& cycles = agent.cycles();
+  std::size_t c = 0;
+  for (std::size_t i = 0; i < placements_s.size(); ++i) {
+    const double p = placements_s[i];
+    const double next = i + 1 < placements_s.size() ? placements_s[i + 1] : 1e300;
+    ++st.placed;
+    while (c < cycles.size() && cycles[c].game_time_s < p) ++c;
+    for (std::size_t k = c; k < cycles.size() && cycles[k].game_time_s < next; ++k) {
+      if (!cycles[k].seen) continue;
+      const auto ball = truth.BallAt(cycles[k].game_time_s);
+      const auto pose = truth.RobotAt(agent.side(), agent.unum(), cycles[k].game_time_s);
+      if (!ball || !pose || Norm(ToGlobal(*pose, cycles[k].meas_m) - XY(*ball)) > kSameBallM) continue;
+      times.push_back(cycles[k].game_time_s - p);
+      break;
+    }
+  }
+  st.found = static_cast<long long>(times.size());
+  if (!times.empty()) {
+    double sum = 0;
+    for (double t : times) sum += t;
+    st.mean_s = sum / static_cast<double>(times.size());
+    std::sort(times.begin(), times.end());
+    st.median_s = times[times.size() / 2];
+    st.max_s = times.back();
+  }
+  return st;
+}
+
 RunOutcome Evaluate(const SimsparkAgent& agent, const TruthTimeline& truth, const EvaluationOptions& opt) {
   RunOutcome out;
   const std::size_t nt = agent.tracker_names().size();

@@ -145,6 +145,15 @@ struct EvaluationOptions {
 // `placements` (half-open, `window_s` long).
 bool InPlacementWindow(const std::vector<double>& placements, double window_s, double t);
 
+// How long the agent took to see each placed ball: from the placement to
+// its first sighting of the new ball (a measurement, placed with the true
+// robot pose, within 0.3 m of the true ball), before the next placement.
+struct BallSearchStats {
+  long long placed = 0, found = 0;
+  double mean_s = 0, median_s = 0, max_s = 0;  // over the balls found
+};
+BallSearchStats SearchStats(const SimsparkAgent& agent, const TruthTimeline& truth, const std::vector<double>& placements_s);
+
 // Scores every tracker of `agent` against the truth: one RunOutcome in the
 // form of `track` (global errors with the true robot pose; in-view errors).
 RunOutcome Evaluate(const SimsparkAgent& agent, const TruthTimeline& truth, const EvaluationOptions& opt);

@@ -217,6 +217,7 @@ void ScoreEstimate(ErrorSums& e, const Frame2& self, Vec2 local, Vec2 truth, con
   if (in_view) {
     e.in_abs_x += std::abs(dx);
     e.in_abs_y += std::abs(dy);
+    e.in_sq += dx * dx + dy * dy;
     ++e.in_n;
   }
   e.ego_abs_x += std::abs(local.x - ego_truth.x);
@@ -230,6 +231,7 @@ void ErrorSums::Add(const ErrorSums& o) {
   n += o.n;
   in_abs_x += o.in_abs_x;
   in_abs_y += o.in_abs_y;
+  in_sq += o.in_sq;
   in_n += o.in_n;
   ego_abs_x += o.ego_abs_x;
   ego_abs_y += o.ego_abs_y;
@@ -267,6 +269,11 @@ void Summarize(TrackResult& res) {
     s.rmse_m = std::sqrt(e.sq / n);
     s.inview_mae_x_m = e.in_abs_x / in;
     s.inview_mae_y_m = e.in_abs_y / in;
+    const double out = std::max<double>(1, static_cast<double>(e.n - e.in_n));
+    s.outview_mae_x_m = (e.abs_x - e.in_abs_x) / out;
+    s.outview_mae_y_m = (e.abs_y - e.in_abs_y) / out;
+    s.inview_fraction = static_cast<double>(e.in_n) / n;
+    s.outview_sq_share = e.sq > 0 ? (e.sq - e.in_sq) / e.sq : 0.0;
     s.ego_mae_x_m = e.ego_abs_x / n;
     s.ego_mae_y_m = e.ego_abs_y / n;
     res.summary.push_back(s);

@@ -27,6 +27,7 @@ struct ErrorSums {
   double abs_x = 0, abs_y = 0, sq = 0;  // global frame (through the agent's self-localization)
   long long n = 0;
   double in_abs_x = 0, in_abs_y = 0;    // cycles with the ball in view
+  double in_sq = 0;
   long long in_n = 0;
   double ego_abs_x = 0, ego_abs_y = 0;  // torso frame, against the truth in the true torso frame
   void Add(const ErrorSums& o);
@@ -43,6 +44,9 @@ struct TrackerSummary {
   std::string name;
   double mae_x_m = 0, mae_y_m = 0, rmse_m = 0;
   double inview_mae_x_m = 0, inview_mae_y_m = 0;
+  double outview_mae_x_m = 0, outview_mae_y_m = 0;  // the cycles without the ball in view
+  double inview_fraction = 0;                      // of the scored cycles
+  double outview_sq_share = 0;                     // of the squared error, from the cycles out of view
   double ego_mae_x_m = 0, ego_mae_y_m = 0;
   long long divergence_resets = 0, jump_resets = 0, rejected = 0;
 };

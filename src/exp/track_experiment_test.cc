@@ -92,6 +92,25 @@ TEST(TrackExperiment, BadOptionsAreRefused) {
   EXPECT_FALSE(RunTrackExperiment(c, o).ok());
 }
 
+// The standing scenario leaves the cycles just after each placement out:
+// 0.2 s (10 cycles) per ball, 4 balls in 12 s.
+TEST(TrackExperiment, StandingCyclesJustAfterAPlacementAreNotScored) {
+  Config c;
+  c.standing.duration_s = 12;
+  TrackOptions o = Small(1);
+  o.runs = 1;
+  o.scenario = "standing";
+  auto cut = RunTrackExperiment(c, o);
+  c.standing.exclude_after_placement_s = 0;
+  auto all = RunTrackExperiment(c, o);
+  ASSERT_TRUE(cut.ok() && all.ok());
+  // the first ball's window may begin before the first sighting, when scoring starts
+  EXPECT_GE(all->runs[0].cycles - cut->runs[0].cycles, 3 * 10);
+  EXPECT_LE(all->runs[0].cycles - cut->runs[0].cycles, 4 * 10);
+  c.standing.exclude_after_placement_s = 3.0;  // a window as long as the interval
+  EXPECT_FALSE(RunTrackExperiment(c, o).ok());
+}
+
 TEST(TrackExperiment, TheEkfBeatsNaiveOnAWalkingRobot) {
   // the paper's effect on a small sample: odometry between camera frames
   Config c;

@@ -35,6 +35,8 @@ double ZoomCentre(const Series& s, int naive, bool x_axis) {
 nlohmann::json RunMetadata(const std::string& command, std::uint64_t seed, const std::vector<std::string>& overrides) {
   nlohmann::json j;
   j["version"] = kVersion;
+  j["revision"] = SourceRevision();
+  j["source_modified"] = SourceModified();
   j["command"] = command;
   j["seed"] = seed;
   j["overrides"] = overrides;
@@ -66,6 +68,10 @@ nlohmann::json TrackSummaryJson(const TrackResult& r, const std::vector<std::str
                              {"rmse_m", s.rmse_m},
                              {"inview_mae_x_m", s.inview_mae_x_m},
                              {"inview_mae_y_m", s.inview_mae_y_m},
+                             {"outview_mae_x_m", s.outview_mae_x_m},
+                             {"outview_mae_y_m", s.outview_mae_y_m},
+                             {"inview_fraction", s.inview_fraction},
+                             {"outview_sq_error_share", s.outview_sq_share},
                              {"ego_mae_x_m", s.ego_mae_x_m},
                              {"ego_mae_y_m", s.ego_mae_y_m},
                              {"divergence_resets", s.divergence_resets},
