@@ -49,7 +49,8 @@ void LookAt(const WorldModel& wm, const SkillParams& p, const sim::Percepts& per
 }
 
 void TrackBallWithHead(const WorldModel& wm, const SkillParams& p, const sim::Percepts& per, sim::Command* cmd) {
-  if (wm.ball_known() && wm.time_since_ball_seen() < p.head_lost_after_s) {
+  // a ball seen lately, or heard from a teammate lately: look where it is believed to be
+  if (wm.ball_known() && wm.time_since_ball_informed() < p.head_lost_after_s) {
     double yaw, pitch;
     AnglesTo(wm, wm.ball_local(), 0.042, &yaw, &pitch);
     PointHead(per, p, yaw, pitch, cmd);

@@ -30,7 +30,7 @@ sim::Command SoccerAgent::Decide(const WorldModel& wm, const sim::Percepts& per)
   }
 
   // lost: turn in place while the head sweeps
-  const bool lost = !wm.ball_known() || wm.time_since_ball_seen() > 3.0;
+  const bool lost = !wm.ball_known() || wm.time_since_ball_informed() > 3.0;
   if (lost) {
     state_ = State::kSearch;
     cmd.walk.omega_rps = 0.8;

@@ -49,6 +49,7 @@ void WorldModel::Reset(const Pose2& start, double time_s) {
   for (auto& t : trackers_) t->Reset();
   time_s_ = time_s;
   last_seen_s_ = -1e9;
+  last_heard_s_ = -1e9;
   players_.clear();
   measurement_.reset();
   heard_.reset();
@@ -100,6 +101,7 @@ void WorldModel::UseHeard(const sim::Percepts& p) {
         track::HeardToMeasurement(*decoded, age_s, self(), config_.rolling_decay_per_s, config_.comm.heard_sigma_m);
     measurement_ = z;
     heard_ = Heard{*decoded, age_s};
+    last_heard_s_ = time_s_;
     for (auto& t : trackers_) t->Update(z);
     return;
   }

@@ -5,6 +5,7 @@
 // other players as last seen.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <string>
@@ -79,6 +80,11 @@ class WorldModel {
   Vec2 ball_local() const;    // torso frame
   Vec2 ball_velocity() const; // field frame
   double time_since_ball_seen() const { return time_s_ - last_seen_s_; }
+  // Since the ball was last seen or last heard through the fallback: a heard
+  // ball is acted on as a seen one is (walked to, looked at).
+  double time_since_ball_informed() const { return time_s_ - std::max(last_seen_s_, last_heard_s_); }
+  // The ball belief comes from a teammate's message, not the own camera.
+  bool ball_from_hearing() const { return last_heard_s_ > last_seen_s_; }
   // every tracker
   int num_trackers() const { return static_cast<int>(trackers_.size()); }
   const track::BallTracker& tracker(int k) const { return *trackers_[k]; }
@@ -112,6 +118,7 @@ class WorldModel {
   int control_ = 0;
   double time_s_ = 0;
   double last_seen_s_ = -1e9;
+  double last_heard_s_ = -1e9;  // a heard ball last fed to the trackers
   std::int64_t cycle_ = 0;
   sim::CameraPose camera_;
   Frame2 self_frame_;

@@ -29,10 +29,12 @@ void SummarizeCell(CellResult& cell) {
   ps = {};
   cell.ended_out = cell.ended_taken = cell.ended_time = 0;
   cell.decisions = cell.pass_decisions = cell.kick_misses = cell.falls = 0;
+  cell.heard_ball_cycles = 0;
   double skill = 0, speed = 0, dist = 0, err = 0, unseen = 0;
   for (const auto& e : cell.episodes) {
     err += e.keeper_ball_error_m;
     unseen += e.keeper_ball_unseen;
+    cell.heard_ball_cycles += e.heard_ball_cycles;
     d.push_back(e.duration_s);
     cell.ended_out += e.reason == keepaway::EndReason::kOut;
     cell.ended_taken += e.reason == keepaway::EndReason::kTaken;

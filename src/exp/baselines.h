@@ -44,6 +44,7 @@ struct CellResult {
   long long decisions = 0, pass_decisions = 0, kick_misses = 0, falls = 0;
   double keeper_ball_error_m = 0;  // mean over episodes of the keepers' mean ball-belief error
   double keeper_ball_unseen = 0;   // mean over episodes of the fraction of keeper cycles without a fresh sighting
+  long long heard_ball_cycles = 0; // player cycles acting on a ball heard from a teammate, over the cell's episodes
   PassSummary passes;
 };
 

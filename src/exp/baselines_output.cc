@@ -53,6 +53,7 @@ nlohmann::json BaselinesSummaryJson(const BaselinesResult& r, const std::vector<
     cell["passes"] = PassJson(c.passes);
     cell["keeper_ball_error_m"] = c.keeper_ball_error_m;
     cell["keeper_ball_unseen_fraction"] = c.keeper_ball_unseen;
+    cell["heard_ball_cycles"] = c.heard_ball_cycles;
     cell["log"] = CellFile(c);
   }
   for (const auto& b : r.options.behaviors) {

@@ -121,6 +121,8 @@ Result<KeepawayEpisodeOutcome> RunKeepawayEpisode(const Config& c, const Keepawa
       const sim::Command cmd =
           i < nk ? keepers[i].Act(*wms[i], per[i], decisions) : takers[i - nk].Act(*wms[i], per[i]);
       sim.Act(i, cmd);
+      // players acting on a ball heard from a teammate (the paper's fallback)
+      if (wms[i]->ball_known() && wms[i]->ball_from_hearing()) ++out.heard_ball_cycles;
       // how well the keepers know the ball (evaluation only: the agents never see this)
       if (i < nk && wms[i]->ball_known()) {
         err_sum += Distance(wms[i]->ball(), XY(sim.truth().ball.pos));

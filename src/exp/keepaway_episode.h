@@ -49,6 +49,7 @@ struct KeepawayEpisodeOutcome {
   long long kicks = 0, kick_misses = 0, falls = 0;
   double keeper_ball_error_m = 0;   // mean over keeper cycles of |believed - true ball| (keepers with an estimate)
   double keeper_ball_unseen = 0;    // fraction of keeper cycles with the ball unseen for more than one camera period
+  long long heard_ball_cycles = 0;  // player cycles (keepers and takers) whose ball belief came from a teammate's message
   std::vector<PassRecord> passes;
 };
 

@@ -145,6 +145,10 @@ class LiveSession {
 
   // Messages after this holds are left unhandled: the session is over.
   void set_done(std::function<bool()> done) { done_ = std::move(done); }
+  // Called after each message of the first agent is answered: what must
+  // happen at a game time (the trainer's kick-off and balls) happens at
+  // that message, however many messages one read brought.
+  void set_on_clock(std::function<Status()> f) { on_clock_ = std::move(f); }
 
   std::vector<std::unique_ptr<AgentLink>>& agents() { return agents_; }
   const simspark::MonitorScene& scene() const { return scene_; }
@@ -210,6 +214,7 @@ class LiveSession {
       if (server_.sync) reply += simspark::SyncMessage();
       KA_RETURN_IF_ERROR(SendAgent(a, reply));
       ++a.replies;
+      if (on_clock_ && &a == agents_.front().get()) KA_RETURN_IF_ERROR(on_clock_());
     }
   }
 
@@ -269,6 +274,7 @@ class LiveSession {
   long long monitor_messages_ = 0, monitor_errors_ = 0, full_state_requests_ = 0;
   int skipped_since_request_ = 0;
   std::function<bool()> done_;
+  std::function<Status()> on_clock_;
 };
 
 Status PrepareRecordDir(const SimsparkServerOptions& s) {
@@ -395,21 +401,16 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const simspark
     const auto& gs = first.last().game_state;
     return game_t0 && gs && gs->game_time_s >= *game_t0 + st.duration_s;
   });
-  for (;;) {
-    KA_RETURN_IF_ERROR(s.Pump());
+  // the trainer, at the first agent's messages
+  s.set_on_clock([&]() -> Status {
     const bool all_made = static_cast<int>(s.agents().size()) == opt.agents;
-    if (!all_made && s.LastAgentSettled(kSettleCyclesPerAgent)) {
-      const int i = static_cast<int>(s.agents().size());
-      KA_RETURN_IF_ERROR(s.AddAgent(i + 1, beam(i)));
-    }
-    // every agent running (beamed and replying)
     bool all_running = all_made;
     for (auto& a : s.agents()) all_running = all_running && a->stage == 3;
     const double now = first.last().now_s.value_or(0);
     if (all_running && settle_until < 0) settle_until = now + opt.settle_s;
-    // kick-off, so that the game clock runs, then play on
     const auto& gs = first.last().game_state;
     const double game_t = gs ? gs->game_time_s : 0;
+    // kick-off, so that the game clock runs, then play on
     if (!kicked_off && settle_until >= 0 && now >= settle_until) {
       KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerKickOff(simspark::Side::kLeft)));
       KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)));
@@ -418,7 +419,7 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const simspark
       next_ball = game_t;
     }
     // a new ball every interval, relative to the first robot's true pose
-    if (kicked_off && game_t > 0 && game_t >= next_ball) {
+    if (kicked_off && game_t > 0 && game_t >= next_ball && game_t < *game_t0 + st.duration_s) {
       Pose2 base{{st.robot_x_m, st.robot_y_m}, 0};
       if (auto r = s.scene().Robot(simspark::Side::kLeft, 1)) base = r->pose;
       const double d = rng.Uniform(st.min_distance_m, st.max_distance_m),
@@ -430,7 +431,17 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const simspark
       ++rolled;
       next_ball = game_t + st.interval_s;
     }
-    if (game_t0 && game_t >= *game_t0 + st.duration_s) break;
+    return Status::Ok();
+  });
+  for (;;) {
+    KA_RETURN_IF_ERROR(s.Pump());
+    // the next robot, once the last one stands where it was beamed
+    if (static_cast<int>(s.agents().size()) < opt.agents && s.LastAgentSettled(kSettleCyclesPerAgent)) {
+      const int i = static_cast<int>(s.agents().size());
+      KA_RETURN_IF_ERROR(s.AddAgent(i + 1, beam(i)));
+    }
+    const auto& gs = first.last().game_state;
+    if (game_t0 && gs && gs->game_time_s >= *game_t0 + st.duration_s) break;
     if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the game clock in time");
   }
   s.CatchUpMonitor(*game_t0 + st.duration_s, 2.0);

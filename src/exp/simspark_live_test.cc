@@ -85,7 +85,7 @@ TEST(SimsparkLive, AgentRunsTheRecordedSession) {
   FakeServer agent_srv, monitor_srv;
   ASSERT_TRUE(agent_srv.ok() && monitor_srv.ok());
   agent_srv.Serve(Chunks(f.agent_lines, 1), 20000);  // held until the agent closes; long for a loaded machine
-  monitor_srv.Serve(Chunks(f.monitor_lines, 2), 3000);
+  monitor_srv.Serve(Chunks(f.monitor_lines, 2), 20000);
   SimsparkAgentOptions o = AgentOptions(agent_srv.port(), monitor_srv.port());
   o.server.record_dir = TempDir("agent");
   auto r = RunSimsparkAgent(Config{}, {}, {}, o);
@@ -188,7 +188,7 @@ TEST(SimsparkLive, OversizedLengthPrefix) {
   Fixture f;
   f.agent_lines.resize(10);
   FakeServer agent_srv;
-  agent_srv.Serve(Chunks(f.agent_lines, 5, std::string("\xff\xff\xff\xff", 4)), 1000);
+  agent_srv.Serve(Chunks(f.agent_lines, 5, std::string("\xff\xff\xff\xff", 4)), 20000);
   auto r = RunSimsparkAgent(Config{}, {}, {}, AgentOptions(agent_srv.port(), 0));
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("length prefix of 4294967295 bytes exceeds the limit"), std::string::npos)
@@ -229,7 +229,7 @@ TEST(SimsparkLive, ForgettingSyncIsNamed) {
   Fixture f;
   f.agent_lines.resize(2);
   FakeServer agent_srv;
-  agent_srv.Serve(Chunks(f.agent_lines, 12), 1500);
+  agent_srv.Serve(Chunks(f.agent_lines, 12), 20000);
   SimsparkAgentOptions o = AgentOptions(agent_srv.port(), 0);
   o.server.timeout_s = 0.3;
   auto r = RunSimsparkAgent(Config{}, {}, {}, o);
@@ -249,7 +249,7 @@ TEST(SimsparkLive, AMonitorOutOfStepAsksForTheFullState) {
   for (std::size_t i = 28; i < f.monitor_lines.size(); ++i) mon.push_back(f.monitor_lines[i]);
   FakeServer agent_srv, monitor_srv;
   agent_srv.Serve(Chunks(f.agent_lines, 13), 20000);
-  monitor_srv.Serve(Chunks(mon, 14), 3000);
+  monitor_srv.Serve(Chunks(mon, 14), 20000);
   SimsparkAgentOptions o = AgentOptions(agent_srv.port(), monitor_srv.port());
   auto r = RunSimsparkAgent(Config{}, {}, {}, o);
   ASSERT_TRUE(r.ok()) << r.status().message();
@@ -264,7 +264,7 @@ TEST(SimsparkLive, SilentServerTimesOut) {
   Fixture f;
   f.agent_lines.resize(5);
   FakeServer agent_srv;
-  agent_srv.Serve(Chunks(f.agent_lines, 7), 1500);
+  agent_srv.Serve(Chunks(f.agent_lines, 7), 20000);
   SimsparkAgentOptions o = AgentOptions(agent_srv.port(), 0);
   o.server.timeout_s = 0.2;
   auto r = RunSimsparkAgent(Config{}, {}, {}, o);
@@ -276,7 +276,7 @@ TEST(SimsparkLive, TrackRollsBallsThroughTheMonitorAndScores) {
   Fixture f;
   FakeServer agent_srv, monitor_srv;
   agent_srv.Serve(Chunks(f.agent_lines, 8), 20000);
-  monitor_srv.Serve(Chunks(f.monitor_lines, 9), 3000);
+  monitor_srv.Serve(Chunks(f.monitor_lines, 9), 20000);
   Config config;
   config.standing.duration_s = 4.0;
   config.standing.interval_s = 1.0;
@@ -308,7 +308,7 @@ TEST(SimsparkLive, TrackBallsAreSeeded) {
     Fixture f;
     FakeServer agent_srv, monitor_srv;
     agent_srv.Serve(Chunks(f.agent_lines, 10), 20000);
-    monitor_srv.Serve(Chunks(f.monitor_lines, 11), 3000);
+    monitor_srv.Serve(Chunks(f.monitor_lines, 11), 20000);
     Config config;
     config.standing.duration_s = 3.0;
     SimsparkTrackOptions t;
@@ -330,7 +330,7 @@ TEST(SimsparkLive, TrackPlacesBallsWithinTheConfiguredBearing) {
   Fixture f;
   FakeServer agent_srv, monitor_srv;
   agent_srv.Serve(Chunks(f.agent_lines, 15), 20000);
-  monitor_srv.Serve(Chunks(f.monitor_lines, 16), 3000);
+  monitor_srv.Serve(Chunks(f.monitor_lines, 16), 20000);
   Config config;
   config.standing.duration_s = 4.0;
   config.standing.interval_s = 1.0;

@@ -177,7 +177,7 @@ sim::Command KeeperAgent::Act(const agent::WorldModel& wm, const sim::Percepts& 
   if (per.cycle % (2 * p_.keepers) == 2 * index_) cmd.say = wm.SayMessage();
 
   // a lost ball: turn in place while the head sweeps
-  if (!wm.ball_known() || wm.time_since_ball_seen() > kLostBallS) {
+  if (!wm.ball_known() || wm.time_since_ball_informed() > kLostBallS) {
     action_ = Action::kNone;
     role_ = KeeperRole::kSearch;
     head_.Control(wm, per, false, &cmd);
@@ -255,7 +255,7 @@ sim::Command KeeperAgent::Act(const agent::WorldModel& wm, const sim::Percepts& 
 
 sim::Command TakerAgent::Act(const agent::WorldModel& wm, const sim::Percepts& per) {
   sim::Command cmd;
-  const bool lost = !wm.ball_known() || wm.time_since_ball_seen() > kLostBallS;
+  const bool lost = !wm.ball_known() || wm.time_since_ball_informed() > kLostBallS;
   head_.Control(wm, per, !lost && Norm(wm.ball_local()) > 1.0, &cmd);
   if (per.fallen) return cmd;
   // search, or straight for the ball

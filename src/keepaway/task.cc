@@ -45,7 +45,7 @@ void Describe(KeepawayParams& p, ParamRegistry& r) {
   r.Add("ball_offset_m", &p.ball_offset_m, "m", "ball start distance from keeper 1 towards the centre", "ours", dist);
   r.Add("ball_jitter_m", &p.ball_jitter_m, "m", "uniform jitter of the ball start per axis", "ours", dist);
   r.Add("touch_distance_m", &p.touch_distance_m, "m", "ball centre this near a taker's centre is a touch: the episode ends", "ours: body 0.10 + ball 0.042 + contact (rcssserver3d ends on a taker touch)", dist);
-  r.Add("control_distance_m", &p.control_distance_m, "m", "ball this near a taker counts towards its control", "ours: the foot's reach, kick zone 0.24 m + ball radius 0.042 m (robot.kick_zone_max_x_m, ball.radius_m)", dist);
+  r.Add("control_distance_m", &p.control_distance_m, "m", "ball this near a taker counts towards its control", "ours: the foot's reach, kick zone 0.24 m + ball radius 0.042 m (robot.kick_zone_max_x_m, ball.radius_m); changed from 0.35 after looking at always-hold episodes (docs/keepaway.md)", dist);
   r.Add("control_time_s", &p.control_time_s, "s", "taker control time that ends the episode", "ours (2D keepaway: 4 cycles of 100 ms)", {0, 100});
   r.Add("max_episode_s", &p.max_episode_s, "s", "an episode is cut (truncated) here", "ours", {1, 1e6});
   r.Add("hold_duration_s", &p.hold_duration_s, "s", "duration of HOLD-BALL", "the paper: 200 ms", {0.02, 100});

@@ -32,7 +32,7 @@ struct KeepawayParams {
   double ball_jitter_m = 0.1;       // m, uniform jitter of the ball start per axis, ours
   // end of an episode (keepaway-facts.md 1.2: out of the region, or a take)
   double touch_distance_m = 0.16;   // m, ball centre within this of a taker's centre is a touch (body 0.10 + ball 0.042 + contact), ours; ends at once as in rcssserver3d keepaway
-  double control_distance_m = 0.28; // m, ball centre within this of a taker's centre counts towards control, ours: the foot's reach, kick zone 0.24 m + ball radius 0.042 m
+  double control_distance_m = 0.28; // m, ball centre within this of a taker's centre counts towards control, ours: the foot's reach, kick zone 0.24 m + ball radius 0.042 m; changed from 0.35 after looking at always-hold episodes (docs/keepaway.md)
   double control_time_s = 0.4;      // s, accumulated taker control time that ends the episode, ours (2D: 4 cycles of 100 ms)
   double max_episode_s = 600.0;     // s, an episode is cut here (truncated, not a taker's win), ours
   // the SMDP

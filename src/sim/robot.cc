@@ -31,7 +31,7 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("sway_roll_rad", &p.sway_roll_rad, "rad", "torso roll amplitude at full walk speed", "ours (~2 deg)", {0, 0.5});
   r.Add("sway_pitch_rad", &p.sway_pitch_rad, "rad", "torso pitch amplitude at full walk speed", "ours (~1.1 deg)", {0, 0.5});
   r.Add("sway_yaw_rad", &p.sway_yaw_rad, "rad", "torso yaw amplitude at full walk speed", "ours (~2 deg)", {0, 0.5});
-  r.Add("imu_error_standing_rad", &p.imu_error_standing_rad, "rad", "sd of the slow torso-orientation estimate error standing", "ours (~0.03 deg): SimSpark GYR/ACC are noise-free", {0, 0.5});
+  r.Add("imu_error_standing_rad", &p.imu_error_standing_rad, "rad", "sd of the slow torso-orientation estimate error standing", "ours (~0.03 deg): SimSpark GYR/ACC are noise-free; changed from 0.0035 after the standing naive error came out 60 % high (docs/table1.md)", {0, 0.5});
   r.Add("imu_drift_walking_rad", &p.imu_drift_walking_rad, "rad", "sd of the slow IMU error added at full walk speed", "ours (~0.2 deg)", {0, 0.5});
   r.Add("imu_error_tau_s", &p.imu_error_tau_s, "s", "correlation time of the slow IMU error", "ours", {0.01, 100});
   r.Add("imu_error_walking_rad", &p.imu_error_walking_rad, "rad", "amplitude at full walk speed of the IMU error that follows the gait", "ours (~1.5 deg): step accelerations corrupt the gravity reference", {0, 0.5});
@@ -56,10 +56,10 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("collision_fall_speed_mps", &p.collision_fall_speed_mps, "m/s", "relative speed above which robots may topple on contact", "ours", pos);
   r.Add("collision_fall_probability", &p.collision_fall_probability, "1", "chance each robot topples when such a contact starts", "ours", unit);
   r.Add("push_fall_rate_per_s", &p.push_fall_rate_per_s, "1/s", "fall rate of each robot while a push goes on",
-        "ours: 2011 walks did not withstand sustained pushing", {0, 1000});
+        "ours, not measured: 2011 walks did not withstand sustained pushing; always-hold runs 16 / 31 / 92 s at 0.3 / 1 / 3 (docs/keepaway.md)", {0, 1000});
   r.Add("getup_time_s", &p.getup_time_s, "s", "time lying plus getting up", "ours: several seconds in 2011", {0, 60});
   r.Add("contact_friction", &p.contact_friction, "1", "share of two touching robots' sliding past each other that the contact stops (1: they stick)",
-        "SimSpark: every contact has friction mu = dInfinity (simspark-facts.md)", unit);
+        "SimSpark: every contact has friction mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)", unit);
 }
 
 bool MotionBusy(const RobotState& s) { return s.kick_timer >= 0 || s.fallen_timer >= 0; }

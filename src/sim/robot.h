@@ -36,7 +36,7 @@ struct RobotParams {
   double sway_pitch_rad = 0.020;      // rad, ~1.1 deg pitch oscillation amplitude at full speed, ours
   double sway_yaw_rad = 0.035;        // rad, ~2 deg yaw oscillation at full speed, ours
   // IMU estimate of the torso orientation (gyro integration + accelerometer)
-  double imu_error_standing_rad = 0.0005;  // rad, ~0.03 deg sd of the slow error standing: SimSpark's GYR and ACC are noise-free, so a still torso's tilt is known well, ours
+  double imu_error_standing_rad = 0.0005;  // rad, ~0.03 deg sd of the slow error standing: SimSpark's GYR and ACC are noise-free, so a still torso's tilt is known well, ours; changed from 0.0035 after looking at the standing errors (60 % high then), not measured
   double imu_drift_walking_rad = 0.0035;   // rad, ~0.2 deg sd of the slow error added at full walk speed, ours
   double imu_error_tau_s = 2.0;            // s, correlation time of the slow error (gyro drift corrected by gravity), ours
   double imu_error_walking_rad = 0.026;    // rad, ~1.5 deg amplitude at full walk speed of the error that follows the gait: the accelerometer's gravity reference is corrupted by the step accelerations, ours
@@ -64,10 +64,10 @@ struct RobotParams {
   // falls
   double collision_fall_speed_mps = 0.3;  // m/s, relative speed above which a robot collision may topple, ours
   double collision_fall_probability = 0.25;  // 1, chance that each robot topples when such a contact starts, ours
-  double push_fall_rate_per_s = 1.0;  // 1/s, while the push goes on: 2011 Nao walks did not withstand being pushed for long; ours, about one fall per second of pushing
+  double push_fall_rate_per_s = 1.0;  // 1/s, while the push goes on: 2011 Nao walks did not withstand being pushed for long; ours, about one fall per second of pushing; not measured, and always-hold runs 16 / 31 / 92 s at 0.3 / 1 / 3 per second (docs/keepaway.md)
   double getup_time_s = 3.5;          // s, lying plus get-up motion, ours (2011 get-ups took several seconds)
   // contact
-  double contact_friction = 1.0;      // 1, share of two touching robots' sliding past each other that the contact stops (1: they stick), SimSpark contacts have mu = dInfinity (simspark-facts.md)
+  double contact_friction = 1.0;      // 1, share of two touching robots' sliding past each other that the contact stops (1: they stick), SimSpark contacts have mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)
 
   Status Validate() const;
 };

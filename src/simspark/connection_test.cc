@@ -93,7 +93,7 @@ TEST(Connection, OversizedLengthPrefix) {
 
 TEST(Connection, TimeoutWhenTheServerIsSilent) {
   FakeServer server;
-  server.Serve({}, 400);
+  server.Serve({}, 20000);  // until the client gives up
   auto c = Connection::Open("127.0.0.1", server.port(), 2.0, "agent port");
   ASSERT_TRUE(c.ok());
   auto m = c->Receive(0.05);
