@@ -44,7 +44,7 @@ WorldModel::WorldModel(const Config& config, std::vector<std::unique_ptr<track::
 
 void WorldModel::Reset(const Pose2& start, double time_s) {
   camera_ = sim::ComputeCameraPose(config_.camera, {}, 0, 0);
-  localizer_.Reset(start, 0.05, 0.05);
+  localizer_.Reset(start, config_.start_sd_xy_m, config_.start_sd_theta_rad);
   self_frame_ = Frame2(localizer_.pose());
   for (auto& t : trackers_) t->Reset();
   time_s_ = time_s;

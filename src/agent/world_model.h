@@ -58,6 +58,10 @@ class WorldModel {
     track::CommParams comm;        // the paper's fallback: a heard ball replaces the percept after 3000 ms unseen
     double rolling_decay_per_s = 1.0616;  // 1/s, to roll a heard ball forward to now (simspark-measured.md)
     bool localize = true;          // false: the pose stays at the beam (a standing robot that knows where it was beamed)
+    // the sd of the start pose belief: a beam lands uniformly within +-w of
+    // its command, sd w / sqrt(3) (robot.beam_noise_*, known to the agent as SimSpark's rule)
+    double start_sd_xy_m = 0.05;
+    double start_sd_theta_rad = 0.05;
   };
 
   // `trackers` all see the same measurements; `control` indexes the one the

@@ -1,5 +1,8 @@
 #include "exp/config.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <toml++/toml.h>
 
 #include "core/io.h"
@@ -98,6 +101,9 @@ agent::WorldModel::Config MakeWorldModelConfig(const Config& c) {
   w.cycle_s = c.sim.timing.cycle_s;
   w.comm = c.track.comm;
   w.rolling_decay_per_s = c.sim.ball.rolling_decay_per_s;
+  // a uniform beam error of +-w has sd w / sqrt(3); a floor keeps the filter from certainty
+  w.start_sd_xy_m = std::max(0.01, c.sim.robot.beam_noise_xy_m / std::sqrt(3.0));
+  w.start_sd_theta_rad = std::max(0.01, c.sim.robot.beam_noise_rad / std::sqrt(3.0));
   return w;
 }
 

@@ -78,7 +78,7 @@ Result<KeepawayEpisodeOutcome> RunKeepawayEpisode(const Config& c, const Keepawa
   std::vector<Pose2> poses = start.keepers;
   poses.insert(poses.end(), start.takers.begin(), start.takers.end());
   for (int i = 0; i < n; ++i)
-    sim.AddRobot(i < nk ? sim::Team::kLeft : sim::Team::kRight, i < nk ? i + 1 : i - nk + 1, poses[i]);
+    sim.BeamRobot(i < nk ? sim::Team::kLeft : sim::Team::kRight, i < nk ? i + 1 : i - nk + 1, poses[i]);
   sim.PlaceBall({start.ball.x, start.ball.y, c.sim.ball.rest_height_m});
 
   // one world model per player, each with its own tracker
@@ -90,7 +90,7 @@ Result<KeepawayEpisodeOutcome> RunKeepawayEpisode(const Config& c, const Keepawa
     std::vector<std::unique_ptr<track::BallTracker>> ts;
     ts.push_back(std::move(t).value());
     wms.push_back(std::make_unique<agent::WorldModel>(wmc, std::move(ts), 0));
-    wms.back()->Reset(poses[i], 0);
+    wms.back()->Reset(poses[i], 0);  // the agent believes the commanded beam; the server's noise is unknown to it
   }
   std::vector<keepaway::KeeperAgent> keepers;
   std::vector<keepaway::TakerAgent> takers;

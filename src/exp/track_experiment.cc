@@ -113,7 +113,11 @@ Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::str
   } else {
     start = {{c.standing.robot_x_m, c.standing.robot_y_m}, 0};
   }
-  sim.AddRobot(sim::Team::kLeft, 1, start);
+  // the soccer robot is beamed as SimSpark beams, with noise its belief does
+  // not know; the standing one is scored, as on the real server, where the
+  // monitor's true pose places its estimates, so it stands exactly at its beam
+  if (soccer) sim.BeamRobot(sim::Team::kLeft, 1, start);
+  else sim.AddRobot(sim::Team::kLeft, 1, start);
 
   auto trackers = MakeTrackers(c, names);
   if (!trackers.ok()) return trackers.status();

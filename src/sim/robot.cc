@@ -57,6 +57,10 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("collision_fall_probability", &p.collision_fall_probability, "1", "chance each robot topples when such a contact starts", "ours", unit);
   r.Add("push_fall_rate_per_s", &p.push_fall_rate_per_s, "1/s", "fall rate of each robot while a push goes on",
         "ours, not measured: 2011 walks did not withstand sustained pushing; always-hold runs 16 / 31 / 92 s at 0.3 / 1 / 3 (docs/keepaway.md)", {0, 1000});
+  r.Add("beam_noise_xy_m", &p.beam_noise_xy_m, "m", "a beam lands uniformly within +- this of the commanded x and y",
+        "simspark-measured.md: +-0.05 m", {0, 1});
+  r.Add("beam_noise_rad", &p.beam_noise_rad, "rad", "a beam lands uniformly within +- this of the commanded heading",
+        "simspark-measured.md: +-10 deg", {0, 3.1416});
   r.Add("getup_time_s", &p.getup_time_s, "s", "time lying plus getting up", "ours: several seconds in 2011", {0, 60});
   r.Add("contact_friction", &p.contact_friction, "1", "share of two touching robots' sliding past each other that the contact stops (1: they stick)",
         "SimSpark: every contact has friction mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)", unit);

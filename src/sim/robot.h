@@ -65,6 +65,8 @@ struct RobotParams {
   double collision_fall_speed_mps = 0.3;  // m/s, relative speed above which a robot collision may topple, ours
   double collision_fall_probability = 0.25;  // 1, chance that each robot topples when such a contact starts, ours
   double push_fall_rate_per_s = 1.0;  // 1/s, while the push goes on: 2011 Nao walks did not withstand being pushed for long; ours, about one fall per second of pushing; not measured, and always-hold runs 16 / 31 / 92 s at 0.3 / 1 / 3 per second (docs/keepaway.md)
+  double beam_noise_xy_m = 0.05;      // m, a beam lands uniformly within +-this of the commanded x and y (simspark-measured.md)
+  double beam_noise_rad = 0.17453;    // rad, and within +-10 degrees of the commanded heading (simspark-measured.md)
   double getup_time_s = 3.5;          // s, lying plus get-up motion, ours (2011 get-ups took several seconds)
   // contact
   double contact_friction = 1.0;      // 1, share of two touching robots' sliding past each other that the contact stops (1: they stick), SimSpark contacts have mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)

@@ -56,7 +56,11 @@ Simulator::Simulator(const SimParams& params, std::uint64_t seed)
   world_.ball.pos = {0, 0, params_.ball.rest_height_m};
 }
 
-int Simulator::AddRobot(Team team, int unum, const Pose2& pose) {
+int Simulator::AddRobot(Team team, int unum, const Pose2& pose) { return AddRobotAt(team, unum, pose, false); }
+
+int Simulator::BeamRobot(Team team, int unum, const Pose2& commanded) { return AddRobotAt(team, unum, commanded, true); }
+
+int Simulator::AddRobotAt(Team team, int unum, const Pose2& pose, bool beam) {
   const int i = num_robots();
   const Rng root(physics_rng_.seed());
   RobotTruth r;
@@ -67,6 +71,12 @@ int Simulator::AddRobot(Team team, int unum, const Pose2& pose) {
   Rng setup = root.Split(stream::kSetupBase + static_cast<std::uint64_t>(i));
   r.calibration = DrawCalibrationOffset(params_.vision, setup);
   r.vision_phase = static_cast<int>(setup.UniformInt(static_cast<std::uint64_t>(params_.vision.interval_cycles)));
+  if (beam) {
+    const RobotParams& rp = params_.robot;
+    r.state.pose.p.x += setup.Uniform(-rp.beam_noise_xy_m, rp.beam_noise_xy_m);
+    r.state.pose.p.y += setup.Uniform(-rp.beam_noise_xy_m, rp.beam_noise_xy_m);
+    r.state.pose.theta = NormalizeAngle(r.state.pose.theta + setup.Uniform(-rp.beam_noise_rad, rp.beam_noise_rad));
+  }
   world_.robots.push_back(r);
   robot_rngs_.push_back(root.Split(stream::kRobotBase + static_cast<std::uint64_t>(i)));
   vision_rngs_.push_back(root.Split(stream::kVisionBase + static_cast<std::uint64_t>(i)));

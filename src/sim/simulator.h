@@ -72,8 +72,11 @@ class Simulator {
  public:
   Simulator(const SimParams& params, std::uint64_t seed);
 
-  // Adds a robot standing at `pose`; returns its index.
+  // Adds a robot standing exactly at `pose`; returns its index.
   int AddRobot(Team team, int unum, const Pose2& pose);
+  // Adds a robot as SimSpark's beam does: standing within the beam noise of
+  // `commanded` (robot.beam_noise_*, uniform; the robot's own random stream).
+  int BeamRobot(Team team, int unum, const Pose2& commanded);
   // Puts the ball at `pos` with velocity `vel` (as the trainer's command;
   // a nonzero velocity starts it sliding).
   void PlaceBall(Vec3 pos, Vec3 vel = {});
@@ -95,6 +98,7 @@ class Simulator {
   struct Pending {
     std::vector<Command> queue;  // commands waiting for their cycle, oldest first
   };
+  int AddRobotAt(Team team, int unum, const Pose2& pose, bool beam);
   void ResolveKick(int i);
   void ResolveCollisions();
   void DeliverSay(int speaker, const std::string& text);

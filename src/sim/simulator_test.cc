@@ -1,5 +1,6 @@
 #include "sim/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 
@@ -33,6 +34,31 @@ TEST(Simulator, VisionEveryThirdCycleAtTheRobotsPhase) {
   }
   ASSERT_EQ(frames.size(), 10u);
   for (std::size_t k = 1; k < frames.size(); ++k) EXPECT_EQ(frames[k] - frames[k - 1], 3);
+}
+
+// A beam lands as SimSpark's does: uniformly within +-0.05 m and +-10 degrees
+// of the command (simspark-measured.md), each robot its own draw.
+TEST(Simulator, ABeamLandsNearItsCommandWithSimSparksNoise) {
+  Simulator sim(SimParams{}, 5);
+  const Pose2 cmd{{-2, 1}, 0.5};
+  double max_dx = 0, max_dtheta = 0, sum_dx = 0;
+  for (int i = 0; i < 400; ++i) {
+    const int r = sim.BeamRobot(Team::kLeft, 1 + i % 11, cmd);
+    const Pose2& p = sim.truth().robots[static_cast<std::size_t>(r)].state.pose;
+    const double dx = p.p.x - cmd.p.x, dy = p.p.y - cmd.p.y, dt = NormalizeAngle(p.theta - cmd.theta);
+    EXPECT_LE(std::abs(dx), 0.05);
+    EXPECT_LE(std::abs(dy), 0.05);
+    EXPECT_LE(std::abs(dt), 10 * kDegToRad + 1e-12);
+    max_dx = std::max(max_dx, std::abs(dx));
+    max_dtheta = std::max(max_dtheta, std::abs(dt));
+    sum_dx += dx;
+  }
+  EXPECT_GT(max_dx, 0.045);               // the whole width is used
+  EXPECT_GT(max_dtheta, 9 * kDegToRad);
+  EXPECT_NEAR(sum_dx / 400, 0.0, 0.006);  // centred on the command
+  // AddRobot stands exactly where it is told
+  const int exact = sim.AddRobot(Team::kRight, 1, cmd);
+  EXPECT_EQ(sim.truth().robots[static_cast<std::size_t>(exact)].state.pose.p.x, cmd.p.x);
 }
 
 TEST(Simulator, ActionActsWithSimSparksLatency) {
