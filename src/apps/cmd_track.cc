@@ -17,6 +17,9 @@ void RegisterTrack(CLI::App& app, Context& ctx) {
   AddCommonOptions(cmd, &opts);
   cmd->add_option("--runs", to.runs, "number of runs (the paper: 15)")->capture_default_str()->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", to.seed, "root random seed")->capture_default_str();
+  to.seeds = 5;
+  cmd->add_option("--seeds", to.seeds, "root seeds seed..seed+K-1, each with --runs runs; Table I's spread is over them")
+      ->capture_default_str()->check(CLI::Range(1, 10000));
   cmd->add_option("--threads", to.threads, "worker threads (results do not depend on it)")->capture_default_str()->check(CLI::Range(1, 256));
   cmd->add_option("--scenario", to.scenario, "soccer (the paper's) or standing (the real-server measurement)")
       ->capture_default_str()->check(CLI::IsMember({"soccer", "standing"}));

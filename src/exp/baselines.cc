@@ -17,6 +17,13 @@ const std::vector<PaperTable2>& PaperTable2Rows() {
 
 double ImprovementPct(double naive_s, double ekf_s) { return naive_s > 0 ? 100.0 * (ekf_s - naive_s) / naive_s : 0.0; }
 
+PairedChange PairedImprovement(const CellResult& naive, const CellResult& other) {
+  std::vector<double> a, b;
+  for (const auto& e : naive.episodes) a.push_back(e.duration_s);
+  for (const auto& e : other.episodes) b.push_back(e.duration_s);
+  return PairedRelativeChange(a, b);
+}
+
 const CellResult* BaselinesResult::Find(const std::string& behavior, const std::string& tracker) const {
   for (const auto& c : cells)
     if (c.behavior == behavior && c.tracker == tracker) return &c;

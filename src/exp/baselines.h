@@ -68,6 +68,9 @@ Result<BaselinesResult> RunBaselines(const Config& config, const BaselinesOption
 // Fills the summaries of a cell from its episodes.
 void SummarizeCell(CellResult& cell);
 double ImprovementPct(double naive_s, double ekf_s);
+// The EKF cell's change over the naive cell, paired episode by episode
+// (both cells play the same episode starts), with its 95 % CI.
+PairedChange PairedImprovement(const CellResult& naive, const CellResult& other);
 
 nlohmann::json BaselinesSummaryJson(const BaselinesResult& r, const std::vector<std::string>& overrides);
 // The printed table: ours beside the paper's, end reasons, passes, speed.

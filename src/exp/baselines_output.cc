@@ -59,7 +59,12 @@ nlohmann::json BaselinesSummaryJson(const BaselinesResult& r, const std::vector<
   for (const auto& b : r.options.behaviors) {
     const CellResult* naive = r.Find(b, "naive");
     const CellResult* ekf = r.Find(b, "ekf");
-    if (naive && ekf) j["table2"][b]["improvement_pct"] = ImprovementPct(naive->duration.mean, ekf->duration.mean);
+    if (naive && ekf) {
+      j["table2"][b]["improvement_pct"] = ImprovementPct(naive->duration.mean, ekf->duration.mean);
+      // paired by episode: both cells play the same starts
+      const PairedChange pc = PairedImprovement(*naive, *ekf);
+      j["table2"][b]["improvement_ci95_pct"] = pc.n > 1 ? nlohmann::json(pc.ci95_pct) : nlohmann::json(nullptr);
+    }
     // trackers beyond the paper's two, against naive
     for (const auto& t : r.options.trackers) {
       const CellResult* c = r.Find(b, t);
@@ -78,7 +83,7 @@ std::string FormatBaselinesTable(const BaselinesResult& r) {
   std::snprintf(buf, sizeof buf, "Table II (%d vs %d, %d episodes per cell): mean episode length in seconds (95 %% CI)\n",
                 r.keepers, r.takers, r.options.episodes);
   out += buf;
-  out += "behavior      naive              ekf                improvement |  paper: naive   ekf    improvement\n";
+  out += "behavior      naive              ekf                improvement (paired CI) |  paper: naive   ekf    improvement\n";
   for (const auto& b : r.options.behaviors) {
     const CellResult* naive = r.Find(b, "naive");
     const CellResult* ekf = r.Find(b, "ekf");
@@ -86,9 +91,10 @@ std::string FormatBaselinesTable(const BaselinesResult& r) {
     const PaperTable2* paper = nullptr;
     for (const auto& p : PaperTable2Rows())
       if (p.behavior == b) paper = &p;
-    std::snprintf(buf, sizeof buf, "%-12s %6.2f +- %-6.2f   %6.2f +- %-6.2f   %+7.1f %%   |", b.c_str(), naive->duration.mean,
-                  naive->duration.ci95, ekf->duration.mean, ekf->duration.ci95,
-                  ImprovementPct(naive->duration.mean, ekf->duration.mean));
+    const PairedChange pc = PairedImprovement(*naive, *ekf);
+    std::snprintf(buf, sizeof buf, "%-12s %6.2f +- %-6.2f   %6.2f +- %-6.2f   %+6.1f +- %4.1f %% |", b.c_str(),
+                  naive->duration.mean, naive->duration.ci95, ekf->duration.mean, ekf->duration.ci95,
+                  ImprovementPct(naive->duration.mean, ekf->duration.mean), pc.ci95_pct);
     out += buf;
     if (paper) {
       std::snprintf(buf, sizeof buf, "         %6.2f  %6.2f  %+6.1f %%", paper->naive_s, paper->ekf_s, paper->improvement_pct);

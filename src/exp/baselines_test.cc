@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "core/io.h"
+#include "exp/golden_for_test.h"
 
 namespace ka::exp {
 namespace {
@@ -16,6 +17,22 @@ BaselinesOptions Small(int threads) {
   o.seed = 4;
   o.threads = threads;
   return o;
+}
+
+// Table II's golden run: every episode of every cell, bit for bit.
+TEST(Baselines, GoldenSmallRun) {
+  const Config c;
+  BaselinesOptions o = Small(2);
+  o.episodes = 4;
+  auto r = RunBaselines(c, o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  nlohmann::json got;
+  for (const auto& cell : r->cells) {
+    nlohmann::json& j = got[cell.behavior + "/" + cell.tracker];
+    j["mean_s"] = cell.duration.mean;
+    for (const auto& e : cell.episodes) j["episodes"].push_back({e.duration_s, static_cast<int>(e.reason), e.decisions, e.kicks, e.falls});
+  }
+  testing::ExpectGolden("baselines_small.json", got);
 }
 
 TEST(Baselines, ThreadCountDoesNotChangeTheResults) {

@@ -453,6 +453,7 @@ Result<LearnResult> RunLearn(const Config& c, const LearnOptions& o, const Basel
     tc.final_level = Summarize(last);
     tc.start_level = Summarize(first);
     tc.final_seeds = Summarize(finals);
+    tc.final_per_seed = finals;
     if (res.complete && c.learn.eval_episodes > 0) tc.greedy = Summarize(greedy_means);
     res.curves.push_back(std::move(tc));
   }

@@ -109,6 +109,7 @@ struct TrackerCurve {
   Curve curve;
   MeanCi final_level;             // the last `window` episodes of every seed, pooled
   MeanCi final_seeds;             // the seeds' final moving averages
+  std::vector<double> final_per_seed;  // each seed's final moving average
   MeanCi start_level;             // the first `window` episodes of every seed, pooled
   MeanCi greedy;                  // the final policies, learning and exploration off
 };

@@ -59,7 +59,12 @@ nlohmann::json LearnSummaryJson(const LearnResult& r, const std::vector<std::str
     cj["final_ci95_s"] = c.final_level.ci95;
     cj["final_n"] = c.final_level.n;
     cj["final_seed_mean_s"] = c.final_seeds.mean;
-    cj["final_seed_ci95_s"] = c.final_seeds.ci95;
+    cj["final_seed_ci95_s"] = c.final_seeds.n > 1 ? nlohmann::json(c.final_seeds.ci95) : nlohmann::json(nullptr);
+    cj["final_per_seed_s"] = c.final_per_seed;
+    if (!c.final_per_seed.empty()) {
+      cj["final_seed_min_s"] = *std::min_element(c.final_per_seed.begin(), c.final_per_seed.end());
+      cj["final_seed_max_s"] = *std::max_element(c.final_per_seed.begin(), c.final_per_seed.end());
+    }
     cj["start_mean_s"] = c.start_level.mean;
     cj["start_ci95_s"] = c.start_level.ci95;
     if (c.greedy.n > 0) cj["greedy"] = {{"mean_s", c.greedy.mean}, {"ci95_s", c.greedy.ci95}, {"seeds", c.greedy.n}};

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/io.h"
+#include "exp/golden_for_test.h"
 #include "keepaway/state.h"
 #include "rl/serialize.h"
 
@@ -112,6 +113,23 @@ TEST(LearnTest, RunsReachTheHoursAndSameSeedGivesSameBitsWhateverTheThreads) {
   auto other = RunLearn(c, o);
   ASSERT_TRUE(other.ok());
   EXPECT_NE(other->runs[0]->history()[0].duration_s, one->runs[0]->history()[0].duration_s);
+}
+
+// Figure 5's golden run: a few simulated minutes of learning, every
+// episode's length and the final levels, bit for bit.
+TEST(LearnTest, GoldenSmallRun) {
+  auto r = RunLearn(SmallConfig(), Small());
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  nlohmann::json got;
+  for (const auto& c : r->curves) {
+    got[c.tracker]["final_mean_s"] = c.final_level.mean;
+    got[c.tracker]["final_per_seed_s"] = c.final_per_seed;
+  }
+  for (const auto& run : r->runs) {
+    nlohmann::json& d = got["episodes"][run->tracker() + "/" + std::to_string(run->seed_index())];
+    for (const EpisodePoint& e : run->history()) d.push_back(e.duration_s);
+  }
+  testing::ExpectGolden("learn_small.json", got);
 }
 
 TEST(LearnTest, ResumedFromACheckpointEqualsARunStraightThrough) {

@@ -1,5 +1,6 @@
 #include "exp/reproduce.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -67,12 +68,17 @@ Result<LearnResult> Learn(const Config& c, const ReproduceOptions& o, const std:
 
 // The Figure 5 table rows of one learning result.
 std::string CurveRows(const LearnResult& r) {
-  std::string s = "| tracker | start (first window) | final (last window, 95 % CI) | greedy final policy | random | "
-                  "always-hold | hand-coded | beats hand-coded | beats always-hold |\n|---|---|---|---|---|---|---|---|---|\n";
+  std::string s = "| tracker | start (first window) | final (last window, 95 % CI) | final, seeds lowest to highest | "
+                  "greedy final policy | random | always-hold | hand-coded | beats hand-coded | beats always-hold |\n"
+                  "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : r.curves) {
     const double hc = Level(r.baselines, "hand-coded", c.tracker), ah = Level(r.baselines, "always-hold", c.tracker);
+    std::string seeds = "-";
+    if (!c.final_per_seed.empty())
+      seeds = Fmt("%.2f", *std::min_element(c.final_per_seed.begin(), c.final_per_seed.end())) + " to " +
+              Fmt("%.2f", *std::max_element(c.final_per_seed.begin(), c.final_per_seed.end()));
     s += "| " + c.tracker + " | " + Fmt("%.2f", c.start_level.mean) + " | " + Fmt("%.2f", c.final_level.mean) +
-         " ± " + Fmt("%.2f", c.final_level.ci95) + " | " + Fmt("%.2f", c.greedy.mean) + " | " +
+         " ± " + Fmt("%.2f", c.final_level.ci95) + " | " + seeds + " | " + Fmt("%.2f", c.greedy.mean) + " | " +
          Fmt("%.2f", Level(r.baselines, "random", c.tracker)) + " | " + Fmt("%.2f", ah) + " | " + Fmt("%.2f", hc) +
          " | " + (c.final_level.mean > hc ? "yes" : "no") + " | " + (c.final_level.mean > ah ? "yes" : "no") + " |\n";
   }
@@ -85,6 +91,7 @@ ReproducePlan MakePlan(bool quick) {
   ReproducePlan p;
   if (quick) {
     p.track_runs = 5;
+    p.track_seeds = 2;
     p.baseline_episodes = 40;
     p.learn_hours = 1;
     p.learn_seeds = 2;
@@ -112,9 +119,10 @@ Status RunReproduce(const Config& c, const std::vector<std::string>& overrides, 
   };
 
   // Table I and Figures 1-2
-  say("track: " + std::to_string(plan.track_runs) + " runs");
+  say("track: " + std::to_string(plan.track_runs) + " runs x " + std::to_string(plan.track_seeds) + " seeds");
   TrackOptions to;
   to.runs = plan.track_runs;
+  to.seeds = plan.track_seeds;
   to.seed = o.seed;
   to.threads = o.threads;
   auto track = RunTrackExperiment(c, to);
@@ -179,7 +187,7 @@ Status RunReproduce(const Config& c, const std::vector<std::string>& overrides, 
         Fmt("%g", plan.extra_hours) + " h x " + std::to_string(plan.extra_seeds) +
         " seeds. These sizes keep the full version under 15 minutes on 2 cores (docs/reproduce.md).\n\n";
   md += "Rerun: `keepaway3d reproduce --out out" + std::string(o.quick ? " --quick" : "") + " --seed " +
-        std::to_string(o.seed) + "`; each part alone: `keepaway3d track --runs " + std::to_string(plan.track_runs) +
+        std::to_string(o.seed) + "`; each part alone: `keepaway3d track --runs " + std::to_string(plan.track_runs) + " --seeds " + std::to_string(plan.track_seeds) +
         "`, `keepaway3d baselines --episodes " + std::to_string(plan.baseline_episodes) + "`, `keepaway3d learn --hours " +
         Fmt("%g", plan.learn_hours) + " --seeds " + std::to_string(plan.learn_seeds) + " --baseline-episodes " +
         std::to_string(plan.baseline_episodes) + "` (all with `--seed " + std::to_string(o.seed) + "`).\n\n";
@@ -187,13 +195,21 @@ Status RunReproduce(const Config& c, const std::vector<std::string>& overrides, 
   // Table I
   const TrackerSummary* naive = FindTracker(*track, "naive");
   const TrackerSummary* ekf = FindTracker(*track, "ekf");
-  md += "## Table I: ball localization error (m)\n\n| axis | ours naive | ours EKF | ours improvement | paper naive | "
-        "paper EKF | paper improvement |\n|---|---|---|---|---|---|---|\n";
+  md += "## Table I: ball localization error (m)\n\nPooled over " + std::to_string(plan.track_seeds) + " seeds x " +
+        std::to_string(plan.track_runs) + " runs; the improvement's spread is over the seeds (mean +- 95 % CI, lowest "
+        "and highest seed).\n\n| axis | ours naive | ours EKF | ours improvement | over seeds | paper naive | "
+        "paper EKF | paper improvement |\n|---|---|---|---|---|---|---|---|\n";
   if (naive && ekf) {
+    const nlohmann::json tj = TrackSummaryJson(*track, {});
     auto row = [&](const char* axis, double n, double e, double pn, double pe, double pi) {
+      const nlohmann::json& sp = tj["table1"][axis]["improvement_pct_over_seeds"];
+      std::string spread = "-";
+      if (sp.contains("mean") && sp["ci95"].is_number())
+        spread = Fmt("%.1f", sp["mean"].get<double>()) + " ± " + Fmt("%.1f %%", sp["ci95"].get<double>()) + " (" +
+                 Fmt("%.0f", sp["min"].get<double>()) + " to " + Fmt("%.0f %%", sp["max"].get<double>()) + ")";
       md += std::string("| ") + axis + " | " + Fmt("%.3f", n) + " | " + Fmt("%.3f", e) + " | " +
-            Fmt("%.1f %%", n > 0 ? 100 * (n - e) / n : 0) + " | " + Fmt("%.3f", pn) + " | " + Fmt("%.3f", pe) + " | " +
-            Fmt("%.1f %%", pi) + " |\n";
+            Fmt("%.1f %%", n > 0 ? 100 * (n - e) / n : 0) + " | " + spread + " | " + Fmt("%.3f", pn) + " | " +
+            Fmt("%.3f", pe) + " | " + Fmt("%.1f %%", pi) + " |\n";
     };
     row("x", naive->mae_x_m, ekf->mae_x_m, PaperTable1::kNaiveX, PaperTable1::kEkfX, PaperTable1::kImprX);
     row("y", naive->mae_y_m, ekf->mae_y_m, PaperTable1::kNaiveY, PaperTable1::kEkfY, PaperTable1::kImprY);
@@ -202,15 +218,17 @@ Status RunReproduce(const Config& c, const std::vector<std::string>& overrides, 
         "Every tracker: track/summary.json. Why our errors differ from the paper's: docs/table1.md.\n\n";
 
   // Table II
-  md += "## Table II: mean episode length (s)\n\n| behavior | ours naive | ours EKF | ours improvement | paper naive | "
-        "paper EKF | paper improvement |\n|---|---|---|---|---|---|---|\n";
+  md += "## Table II: mean episode length (s)\n\nMeans ± 95 % CI over the episodes; the improvement's CI pairs the "
+        "naive and EKF cells episode by episode (both play the same starts).\n\n| behavior | ours naive | ours EKF | "
+        "ours improvement | paper naive | paper EKF | paper improvement |\n|---|---|---|---|---|---|---|\n";
   for (const auto& p : PaperTable2Rows()) {
     const CellResult* n = base->Find(p.behavior, "naive");
     const CellResult* e = base->Find(p.behavior, "ekf");
     if (!n || !e) continue;
     md += "| " + p.behavior + " | " + Fmt("%.2f", n->duration.mean) + " ± " + Fmt("%.2f", n->duration.ci95) + " | " +
           Fmt("%.2f", e->duration.mean) + " ± " + Fmt("%.2f", e->duration.ci95) + " | " +
-          Fmt("%+.1f %%", ImprovementPct(n->duration.mean, e->duration.mean)) + " | " + Fmt("%.2f", p.naive_s) + " | " +
+          Fmt("%+.1f", ImprovementPct(n->duration.mean, e->duration.mean)) + " ± " +
+          Fmt("%.1f %%", PairedImprovement(*n, *e).ci95_pct) + " | " + Fmt("%.2f", p.naive_s) + " | " +
           Fmt("%.2f", p.ekf_s) + " | " + Fmt("%+.1f %%", p.improvement_pct) + " |\n";
   }
   md += "\nHistogram: [baselines/durations_histogram.png](baselines/durations_histogram.png); why our levels differ: "

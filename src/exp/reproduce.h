@@ -26,6 +26,7 @@ struct ReproduceOptions {
 // The sizes of each part, by version (docs/reproduce.md explains the choice).
 struct ReproducePlan {
   int track_runs = 15;
+  int track_seeds = 5;       // Table I over root seeds seed .. seed+4, 15 runs each
   int baseline_episodes = 300;
   double learn_hours = 10;
   int learn_seeds = 3;

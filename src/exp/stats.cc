@@ -1,5 +1,6 @@
 #include "exp/stats.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ka::exp {
@@ -28,6 +29,38 @@ MeanCi Summarize(std::span<const double> xs) {
     r.ci95 = StudentT95(r.n - 1) * r.sd / std::sqrt(static_cast<double>(r.n));
   }
   return r;
+}
+
+Spread SpreadOf(std::span<const double> xs) {
+  Spread s;
+  s.mean_ci = Summarize(xs);
+  if (xs.empty()) return s;
+  s.min = s.max = xs[0];
+  for (double x : xs) {
+    s.min = std::min(s.min, x);
+    s.max = std::max(s.max, x);
+  }
+  return s;
+}
+
+PairedChange PairedRelativeChange(std::span<const double> a, std::span<const double> b) {
+  PairedChange c;
+  const std::size_t n = std::min(a.size(), b.size());
+  c.n = static_cast<long long>(n);
+  if (n == 0) return c;
+  double sa = 0, sb = 0;
+  for (std::size_t i = 0; i < n; ++i) sa += a[i], sb += b[i];
+  const double ma = sa / static_cast<double>(n), mb = sb / static_cast<double>(n);
+  if (!(ma > 0)) return c;
+  const double r = mb / ma;
+  c.pct = 100.0 * (r - 1.0);
+  if (n > 1) {
+    double ss = 0;
+    for (std::size_t i = 0; i < n; ++i) ss += (b[i] - r * a[i]) * (b[i] - r * a[i]);
+    const double sd = std::sqrt(ss / static_cast<double>(n - 1));
+    c.ci95_pct = 100.0 * StudentT95(c.n - 1) * sd / (std::sqrt(static_cast<double>(n)) * ma);
+  }
+  return c;
 }
 
 }  // namespace ka::exp

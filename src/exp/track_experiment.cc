@@ -94,9 +94,11 @@ struct RunSetup {
   Vec3 ball;
 };
 
-Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::string>& names, int control, int run,
+Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::string>& names, int control, int index,
               RunOutcome* out) {
-  const Rng root = Rng(o.seed).Split(static_cast<std::uint64_t>(run));
+  // run r of seed s: the stream of root seed o.seed + s, split by r
+  const int run = index % o.runs;
+  const Rng root = Rng(o.seed + static_cast<std::uint64_t>(index / o.runs)).Split(static_cast<std::uint64_t>(run));
   Rng scen = root.Split(kStreamScenario);
   sim::Simulator sim(c.sim, root.Split(kStreamWorld).NextU64());
   const bool soccer = o.scenario == "soccer";
@@ -173,10 +175,10 @@ Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::str
     // a placement is not a thing a tracker meets in a game: its first cycles are not scored
     const bool settling = !soccer && truth.time_s < placed_at_s + c.standing.exclude_after_placement_s - 1e-9;
     if (scoring && !settling) {
-      Score(*out, wm, truth.ball.pos, truth.robots[0].state.pose, in_view, run == 0, per.time_s);
+      Score(*out, wm, truth.ball.pos, truth.robots[0].state.pose, in_view, index == 0, per.time_s);
       ++out->cycles;
     }
-    if (o.keep_log) LogRow(log, run, per, truth.ball.pos, truth.robots[0].state.pose, wm, in_view);
+    if (o.keep_log) LogRow(log, index, per, truth.ball.pos, truth.robots[0].state.pose, wm, in_view);
     // act
     sim::Command cmd;
     if (soccer) cmd = soccer_agent.Decide(wm, per);
@@ -249,23 +251,28 @@ std::string TrackLogHeader(const std::vector<std::string>& trackers) {
   return h + "\n";
 }
 
-void Summarize(TrackResult& res) {
-  const int nt = static_cast<int>(res.trackers.size());
-  res.summary.clear();
-  res.sim_seconds = 0;
-  for (const auto& r : res.runs) res.sim_seconds += r.sim_seconds;
+namespace {
+
+// The summary of every tracker over runs [first, last).
+std::vector<TrackerSummary> SummarizeRuns(const std::vector<std::string>& trackers,
+                                          std::vector<RunOutcome>::const_iterator first,
+                                          std::vector<RunOutcome>::const_iterator last) {
+  const int nt = static_cast<int>(trackers.size());
+  std::vector<TrackerSummary> out;
   for (int k = 0; k < nt; ++k) {
     ErrorSums e;
     TrackerSummary s;
-    s.name = res.trackers[k];
-    for (const auto& r : res.runs) {
-      e.Add(r.errors[k]);
-      if (k < static_cast<int>(r.resets.size())) {
-        s.divergence_resets += r.resets[k];
-        s.jump_resets += r.jumps[k];
-        s.rejected += r.rejected[k];
+    s.name = trackers[k];
+    for (auto r = first; r != last; ++r) {
+      e.Add(r->errors[k]);
+      if (k < static_cast<int>(r->resets.size())) {
+        s.divergence_resets += r->resets[k];
+        s.jump_resets += r->jumps[k];
+        s.rejected += r->rejected[k];
       }
     }
+    s.cycles = e.n;
+    s.inview_cycles = e.in_n;
     const double n = std::max<double>(1, static_cast<double>(e.n));
     const double in = std::max<double>(1, static_cast<double>(e.in_n));
     s.mae_x_m = e.abs_x / n;
@@ -273,19 +280,29 @@ void Summarize(TrackResult& res) {
     s.rmse_m = std::sqrt(e.sq / n);
     s.inview_mae_x_m = e.in_abs_x / in;
     s.inview_mae_y_m = e.in_abs_y / in;
-    const double out = std::max<double>(1, static_cast<double>(e.n - e.in_n));
-    s.outview_mae_x_m = (e.abs_x - e.in_abs_x) / out;
-    s.outview_mae_y_m = (e.abs_y - e.in_abs_y) / out;
+    const double out_n = std::max<double>(1, static_cast<double>(e.n - e.in_n));
+    s.outview_mae_x_m = (e.abs_x - e.in_abs_x) / out_n;
+    s.outview_mae_y_m = (e.abs_y - e.in_abs_y) / out_n;
     s.inview_fraction = static_cast<double>(e.in_n) / n;
     s.outview_sq_share = e.sq > 0 ? (e.sq - e.in_sq) / e.sq : 0.0;
     s.ego_mae_x_m = e.ego_abs_x / n;
     s.ego_mae_y_m = e.ego_abs_y / n;
-    res.summary.push_back(s);
+    out.push_back(s);
   }
+  return out;
+}
+
+}  // namespace
+
+void Summarize(TrackResult& res) {
+  res.sim_seconds = 0;
+  for (const auto& r : res.runs) res.sim_seconds += r.sim_seconds;
+  res.summary = SummarizeRuns(res.trackers, res.runs.begin(), res.runs.end());
 }
 
 Result<TrackResult> RunTrackExperiment(const Config& c, const TrackOptions& o) {
   if (o.runs < 1) return Status::Error("--runs must be at least 1");
+  if (o.seeds < 1) return Status::Error("--seeds must be at least 1");
   if (o.threads < 1) return Status::Error("--threads must be at least 1");
   if (o.scenario != "soccer" && o.scenario != "standing")
     return Status::Error("unknown scenario '" + o.scenario + "' (soccer, standing)");
@@ -299,12 +316,24 @@ Result<TrackResult> RunTrackExperiment(const Config& c, const TrackOptions& o) {
   KA_RETURN_IF_ERROR(c.Validate());
 
   const auto t0 = std::chrono::steady_clock::now();
-  res.runs.resize(static_cast<std::size_t>(o.runs));
-  std::vector<Status> status(static_cast<std::size_t>(o.runs));
-  ParallelFor(o.runs, o.threads, [&](int i) { status[i] = RunOne(c, o, res.trackers, control, i, &res.runs[i]); });
+  const int total = o.runs * o.seeds;
+  res.runs.resize(static_cast<std::size_t>(total));
+  std::vector<Status> status(static_cast<std::size_t>(total));
+  ParallelFor(total, o.threads, [&](int i) { status[i] = RunOne(c, o, res.trackers, control, i, &res.runs[i]); });
   for (const auto& s : status) KA_RETURN_IF_ERROR(s);
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Summarize(res);
+  // each seed's numbers on its own, for the spread
+  res.per_seed.assign(res.trackers.size(), {});
+  for (int sd = 0; sd < o.seeds; ++sd) {
+    const auto one = SummarizeRuns(res.trackers, res.runs.begin() + sd * o.runs, res.runs.begin() + (sd + 1) * o.runs);
+    for (std::size_t k = 0; k < one.size(); ++k) {
+      res.per_seed[k].mae_x_m.push_back(one[k].mae_x_m);
+      res.per_seed[k].mae_y_m.push_back(one[k].mae_y_m);
+      res.per_seed[k].inview_mae_x_m.push_back(one[k].inview_mae_x_m);
+      res.per_seed[k].inview_mae_y_m.push_back(one[k].inview_mae_y_m);
+    }
+  }
   return res;
 }
 

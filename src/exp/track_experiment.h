@@ -16,6 +16,7 @@ namespace ka::exp {
 struct TrackOptions {
   int runs = 15;                  // the paper: 15 test runs
   std::uint64_t seed = 1;
+  int seeds = 1;                  // root seeds seed, seed+1, ..., each with `runs` runs (the command's default: 5)
   int threads = 1;
   std::string scenario = "soccer";  // or "standing"
   std::string control_tracker = "ekf";  // the estimate the skills act on (the paper's agent used its EKF)
@@ -42,6 +43,7 @@ inline void ScoreEstimate(ErrorSums& e, const Pose2& self, Vec2 local, Vec2 trut
 
 struct TrackerSummary {
   std::string name;
+  long long cycles = 0, inview_cycles = 0;  // scored; 0: the errors below mean nothing (null in summary.json)
   double mae_x_m = 0, mae_y_m = 0, rmse_m = 0;
   double inview_mae_x_m = 0, inview_mae_y_m = 0;
   double outview_mae_x_m = 0, outview_mae_y_m = 0;  // the cycles without the ball in view
@@ -69,11 +71,17 @@ struct RunOutcome {
   Series series;                       // filled for run 0
 };
 
+// The spread of one tracker's numbers over the root seeds.
+struct SeedSpread {
+  std::vector<double> mae_x_m, mae_y_m, inview_mae_x_m, inview_mae_y_m;  // per seed
+};
+
 struct TrackResult {
   TrackOptions options;
   std::vector<std::string> trackers;
-  std::vector<RunOutcome> runs;
-  std::vector<TrackerSummary> summary;
+  std::vector<RunOutcome> runs;        // seed-major: runs of seed 0, then of seed 1, ...
+  std::vector<TrackerSummary> summary; // pooled over every run
+  std::vector<SeedSpread> per_seed;    // per tracker, when the runs come from seeds
   double sim_seconds = 0;
   double wall_seconds = 0;
   std::string replayed_from;           // set by replay

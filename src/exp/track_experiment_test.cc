@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io.h"
+#include "exp/golden_for_test.h"
 #include "exp/track_output.h"
 
 namespace ka::exp {
@@ -132,8 +133,7 @@ TEST(TrackExperiment, TheEkfBeatsNaiveOnAWalkingRobot) {
   EXPECT_GT(get("naive").mae_x_m, 0.01);
 }
 
-// A small golden run: the numbers every tracker gives on seed 7. Set
-// KA_REGENERATE_GOLDEN=1 to rewrite the file after an intended change.
+// A small golden run: the numbers every tracker gives on seed 7, bit for bit.
 TEST(TrackExperiment, GoldenSmallRun) {
   Config c;
   TrackOptions o = Small(2);
@@ -144,26 +144,7 @@ TEST(TrackExperiment, GoldenSmallRun) {
   for (const auto& s : r->summary)
     got[s.name] = {s.mae_x_m, s.mae_y_m, s.rmse_m, s.inview_mae_x_m, s.inview_mae_y_m};
   got["sim_seconds"] = r->sim_seconds;
-  const std::string path = std::string(KA_TESTDATA_DIR) + "/golden/track_small.json";
-  if (std::getenv("KA_REGENERATE_GOLDEN")) {
-    ASSERT_TRUE(WriteFileAtomic(path, got.dump(1) + "\n").ok());
-    GTEST_SKIP() << "regenerated " << path;
-  }
-  auto text = ReadFile(path);
-  ASSERT_TRUE(text.ok()) << text.status().message();
-  const nlohmann::json want = nlohmann::json::parse(*text);
-  for (auto it = want.begin(); it != want.end(); ++it) {
-    ASSERT_TRUE(got.contains(it.key())) << "missing " << it.key();
-    const auto& w = it.value();
-    const auto& g = got[it.key()];
-    if (w.is_number()) {
-      EXPECT_NEAR(g.get<double>(), w.get<double>(), 1e-9 * std::abs(w.get<double>())) << it.key();
-      continue;
-    }
-    for (std::size_t i = 0; i < w.size(); ++i)
-      EXPECT_NEAR(g[i].get<double>(), w[i].get<double>(), 1e-9 * std::abs(w[i].get<double>()))
-          << "first mismatch: " << it.key() << " column " << i;
-  }
+  testing::ExpectGolden("track_small.json", got);
 }
 
 }  // namespace

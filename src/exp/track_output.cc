@@ -7,6 +7,7 @@
 #include "core/io.h"
 #include "core/version.h"
 #include "exp/plot.h"
+#include "exp/stats.h"
 
 namespace ka::exp {
 
@@ -19,6 +20,26 @@ const TrackerSummary* Find(const TrackResult& r, const std::string& name) {
 }
 
 double Improvement(double naive, double ours) { return naive > 0 ? 100.0 * (naive - ours) / naive : 0.0; }
+
+int IndexOf(const TrackResult& r, const std::string& name) {
+  for (std::size_t k = 0; k < r.trackers.size(); ++k)
+    if (r.trackers[k] == name) return static_cast<int>(k);
+  return -1;
+}
+
+// A value that means nothing without data: null.
+nlohmann::json OrNull(bool has_data, double v) { return has_data ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+// The per-seed improvements of the EKF over naive on one axis.
+std::vector<double> SeedImprovements(const TrackResult& r, bool x_axis) {
+  std::vector<double> out;
+  const int n = IndexOf(r, "naive"), e = IndexOf(r, "ekf");
+  if (n < 0 || e < 0 || r.per_seed.empty()) return out;
+  const auto& a = x_axis ? r.per_seed[n].mae_x_m : r.per_seed[n].mae_y_m;
+  const auto& b = x_axis ? r.per_seed[e].mae_x_m : r.per_seed[e].mae_y_m;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) out.push_back(Improvement(a[i], b[i]));
+  return out;
+}
 
 // The index of the largest naive error in the series, to centre the zoomed panel on.
 double ZoomCentre(const Series& s, int naive, bool x_axis) {
@@ -43,15 +64,29 @@ nlohmann::json RunMetadata(const std::string& command, std::uint64_t seed, const
   return j;
 }
 
+nlohmann::json SpreadJson(const std::vector<double>& per_seed) {
+  const Spread s = SpreadOf(per_seed);
+  nlohmann::json j = {{"per_seed", per_seed}, {"n", s.mean_ci.n}};
+  if (per_seed.empty()) return j;
+  j["mean"] = s.mean_ci.mean;
+  j["min"] = s.min;
+  j["max"] = s.max;
+  j["sd"] = OrNull(per_seed.size() > 1, s.mean_ci.sd);
+  j["ci95"] = OrNull(per_seed.size() > 1, s.mean_ci.ci95);
+  return j;
+}
+
 nlohmann::json TrackSummaryJson(const TrackResult& r, const std::vector<std::string>& overrides) {
   nlohmann::json j = RunMetadata(r.replayed_from.empty() ? "track" : "track --replay", r.options.seed, overrides);
   j["runs"] = r.runs.size();
+  j["seeds"] = r.replayed_from.empty() ? r.options.seeds : 1;
+  j["runs_per_seed"] = r.replayed_from.empty() ? r.options.runs : static_cast<int>(r.runs.size());
   j["scenario"] = r.replayed_from.empty() ? r.options.scenario : "replay";
   if (!r.replayed_from.empty()) j["replayed_from"] = r.replayed_from;
   j["control_tracker"] = r.options.control_tracker;
   j["sim_seconds"] = r.sim_seconds;
   j["wall_seconds"] = r.wall_seconds;
-  j["speed_x_realtime"] = r.wall_seconds > 0 ? r.sim_seconds / r.wall_seconds : 0.0;
+  j["speed_x_realtime"] = OrNull(r.wall_seconds > 0, r.sim_seconds / std::max(r.wall_seconds, 1e-300));
   const TrackerSummary* naive = Find(r, "naive");
   const TrackerSummary* ekf = Find(r, "ekf");
   if (naive && ekf) {
@@ -59,24 +94,40 @@ nlohmann::json TrackSummaryJson(const TrackResult& r, const std::vector<std::str
                         {"improvement_pct", Improvement(naive->mae_x_m, ekf->mae_x_m)}};
     j["table1"]["y"] = {{"naive_m", naive->mae_y_m}, {"ekf_m", ekf->mae_y_m},
                         {"improvement_pct", Improvement(naive->mae_y_m, ekf->mae_y_m)}};
+    // the spread of the improvement over the root seeds
+    if (!r.per_seed.empty()) {
+      j["table1"]["x"]["improvement_pct_over_seeds"] = SpreadJson(SeedImprovements(r, true));
+      j["table1"]["y"]["improvement_pct_over_seeds"] = SpreadJson(SeedImprovements(r, false));
+    }
   }
   j["paper"]["table1"]["x"] = {{"naive_m", PaperTable1::kNaiveX}, {"ekf_m", PaperTable1::kEkfX}, {"improvement_pct", PaperTable1::kImprX}};
   j["paper"]["table1"]["y"] = {{"naive_m", PaperTable1::kNaiveY}, {"ekf_m", PaperTable1::kEkfY}, {"improvement_pct", PaperTable1::kImprY}};
-  for (const auto& s : r.summary) {
-    j["trackers"][s.name] = {{"mae_x_m", s.mae_x_m},
-                             {"mae_y_m", s.mae_y_m},
-                             {"rmse_m", s.rmse_m},
-                             {"inview_mae_x_m", s.inview_mae_x_m},
-                             {"inview_mae_y_m", s.inview_mae_y_m},
-                             {"outview_mae_x_m", s.outview_mae_x_m},
-                             {"outview_mae_y_m", s.outview_mae_y_m},
-                             {"inview_fraction", s.inview_fraction},
-                             {"outview_sq_error_share", s.outview_sq_share},
-                             {"ego_mae_x_m", s.ego_mae_x_m},
-                             {"ego_mae_y_m", s.ego_mae_y_m},
-                             {"divergence_resets", s.divergence_resets},
-                             {"jump_resets", s.jump_resets},
-                             {"gated_measurements", s.rejected}};
+  for (std::size_t k = 0; k < r.summary.size(); ++k) {
+    const TrackerSummary& s = r.summary[k];
+    const bool any = s.cycles > 0, in = s.inview_cycles > 0, out = s.cycles > s.inview_cycles;
+    nlohmann::json t = {{"cycles", s.cycles},
+                        {"mae_x_m", OrNull(any, s.mae_x_m)},
+                        {"mae_y_m", OrNull(any, s.mae_y_m)},
+                        {"rmse_m", OrNull(any, s.rmse_m)},
+                        {"inview_mae_x_m", OrNull(in, s.inview_mae_x_m)},
+                        {"inview_mae_y_m", OrNull(in, s.inview_mae_y_m)},
+                        {"outview_mae_x_m", OrNull(out, s.outview_mae_x_m)},
+                        {"outview_mae_y_m", OrNull(out, s.outview_mae_y_m)},
+                        {"inview_fraction", OrNull(any, s.inview_fraction)},
+                        {"outview_sq_error_share", OrNull(any, s.outview_sq_share)},
+                        {"ego_mae_x_m", OrNull(any, s.ego_mae_x_m)},
+                        {"ego_mae_y_m", OrNull(any, s.ego_mae_y_m)},
+                        {"divergence_resets", s.divergence_resets},
+                        {"jump_resets", s.jump_resets},
+                        {"gated_measurements", s.rejected}};
+    if (k < r.per_seed.size()) {
+      const SeedSpread& p = r.per_seed[k];
+      t["over_seeds"] = {{"mae_x_m", SpreadJson(p.mae_x_m)},
+                         {"mae_y_m", SpreadJson(p.mae_y_m)},
+                         {"inview_mae_x_m", SpreadJson(p.inview_mae_x_m)},
+                         {"inview_mae_y_m", SpreadJson(p.inview_mae_y_m)}};
+    }
+    j["trackers"][s.name] = t;
   }
   // what happened in the runs
   long long cycles = 0, goals = 0, kicks = 0, falls = 0, frames = 0, with_ball = 0, heard = 0;
@@ -94,10 +145,10 @@ nlohmann::json TrackSummaryJson(const TrackResult& r, const std::vector<std::str
   }
   j["episodes"] = {{"scored_cycles", cycles}, {"goals", goals}, {"kicks", kicks}, {"falls", falls},
                    {"camera_frames", frames},
-                   {"frames_with_ball_fraction", frames > 0 ? static_cast<double>(with_ball) / static_cast<double>(frames) : 0.0},
+                   {"frames_with_ball_fraction", OrNull(frames > 0, static_cast<double>(with_ball) / std::max<double>(1, static_cast<double>(frames)))},
                    {"heard_balls_used", heard},
-                   {"self_localization_mae_x_m", cycles > 0 ? sl_x / static_cast<double>(cycles) : 0.0},
-                   {"self_localization_mae_y_m", cycles > 0 ? sl_y / static_cast<double>(cycles) : 0.0}};
+                   {"self_localization_mae_x_m", OrNull(cycles > 0, sl_x / std::max<double>(1, static_cast<double>(cycles)))},
+                   {"self_localization_mae_y_m", OrNull(cycles > 0, sl_y / std::max<double>(1, static_cast<double>(cycles)))}};
   return j;
 }
 
@@ -119,6 +170,14 @@ std::string FormatTrackTable(const TrackResult& r) {
                   ekf->mae_y_m, Improvement(naive->mae_y_m, ekf->mae_y_m), PaperTable1::kNaiveY, PaperTable1::kEkfY,
                   PaperTable1::kImprY);
     out += buf;
+  }
+  if (r.options.seeds > 1 && r.replayed_from.empty()) {
+    for (bool x : {true, false}) {
+      const Spread sp = SpreadOf(SeedImprovements(r, x));
+      std::snprintf(buf, sizeof buf, "%s improvement over %lld seeds: %.1f +- %.1f %% (95 %% CI; seeds %.1f to %.1f %%)\n",
+                    x ? "x" : "y", sp.mean_ci.n, sp.mean_ci.mean, sp.mean_ci.ci95, sp.min, sp.max);
+      out += buf;
+    }
   }
   out += "\ntracker      mae_x    mae_y    rmse     inview_x inview_y ego_x    ego_y    resets\n";
   for (const auto& s : r.summary) {

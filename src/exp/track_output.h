@@ -18,6 +18,8 @@ struct PaperTable1 {
 };
 
 nlohmann::json TrackSummaryJson(const TrackResult& r, const std::vector<std::string>& overrides);
+// {"per_seed": [...], "n", "mean", "min", "max", "sd", "ci95"} of values over seeds (sd and ci95 null for one).
+nlohmann::json SpreadJson(const std::vector<double>& per_seed);
 // The human table: ours beside the paper's, and every tracker.
 std::string FormatTrackTable(const TrackResult& r);
 // summary.json, errors.csv, series.csv and the figures into `dir`; the
