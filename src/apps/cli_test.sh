@@ -64,6 +64,23 @@ if "$bin" params --config "$tmp/good.toml" | grep -q '^vision.sigma_horizontal_d
 else
   fail=$((fail + 1)); echo "FAIL: params did not apply the TOML file"
 fi
+# learn killed with SIGKILL and resumed with --resume CK alone ends as a straight run does
+learn=(learn --hours 2 --seeds 1 --tracker naive --baseline-episodes 0 --seed 5)
+"$bin" "${learn[@]}" --out "$tmp/straight" >/dev/null 2>&1
+"$bin" "${learn[@]}" --checkpoint "$tmp/ck" --checkpoint-every 0.02 --out "$tmp/killed" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 1500); do [ -s "$tmp/ck" ] && break; sleep 0.02; done
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+if "$bin" learn --resume "$tmp/ck" --baseline-episodes 0 --out "$tmp/resumed" >/dev/null 2>&1 &&
+   cmp -s "$tmp/straight/episodes_naive_seed0.csv" "$tmp/resumed/episodes_naive_seed0.csv" &&
+   cmp -s "$tmp/straight/curve.csv" "$tmp/resumed/curve.csv"; then
+  pass=$((pass + 1))
+else
+  fail=$((fail + 1)); echo "FAIL: a killed learn resumed with --resume alone differs from a straight run"
+fi
+expect_bad "resume with a disagreeing option" learn --resume "$tmp/ck" --hours 3 --out "$tmp/r9"
+expect_bad "resume with a disagreeing override" learn --resume "$tmp/ck" --set sarsa.alpha=0.5 --out "$tmp/r10"
 # docs/parameters.md is the output of `params --markdown`: it must not go stale
 docs="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/docs/parameters.md"
 if [ -f "$docs" ]; then

@@ -15,9 +15,9 @@ namespace ka::apps {
 
 namespace {
 
-std::string Join(const std::vector<std::string>& v) {
+std::string Join(const std::vector<std::string>& v, const char* sep = ";") {
   std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ";") + x;
+  for (const auto& x : v) s += (s.empty() ? "" : sep) + x;
   return s;
 }
 
@@ -53,6 +53,41 @@ int Evaluate(const LoadedConfig& lc, const std::vector<std::string>& files, cons
   return 0;
 }
 
+// Fills the options a --resume did not give from the checkpoint's header, and
+// names the first one given that disagrees with it.
+Status TakeCheckpointOptions(CLI::App* cmd, exp::LearnOptions* lo, CommonOptions* opts) {
+  auto h = exp::ReadLearnCheckpointHeader(lo->resume_path);
+  if (!h.ok()) return h.status();
+  auto given = [cmd](const char* name) { return cmd->get_option(name)->count() > 0; };
+  auto refuse = [&](const std::string& what, const std::string& given_value, const std::string& had) {
+    return Status::Error(lo->resume_path + ": " + what + " " + given_value + " disagrees with the checkpoint's " + had +
+                         " (leave it out to resume with the checkpoint's)");
+  };
+  if (given("--hours") && lo->hours != h->hours)
+    return refuse("--hours", FormatDouble(lo->hours), FormatDouble(h->hours));
+  if (given("--seeds") && lo->seeds != h->seeds)
+    return refuse("--seeds", std::to_string(lo->seeds), std::to_string(h->seeds));
+  if (given("--seed") && lo->seed != h->seed) return refuse("--seed", std::to_string(lo->seed), std::to_string(h->seed));
+  if (given("--learner") && lo->learner != h->learner) return refuse("--learner", lo->learner, h->learner);
+  if (given("--tracker") && lo->trackers != h->trackers)
+    return refuse("--tracker", Join(lo->trackers, " "), Join(h->trackers, " "));
+  lo->hours = h->hours;
+  lo->seeds = h->seeds;
+  lo->seed = h->seed;
+  lo->learner = h->learner;
+  lo->trackers = h->trackers;
+  lo->taker_tracker = h->taker_tracker;
+  if (opts->config_file.empty() && opts->sets.empty()) {
+    opts->sets = h->overrides;
+  } else {
+    auto lc = LoadConfig(*opts);
+    if (!lc.ok()) return lc.status();
+    if (lc->overrides != h->overrides)
+      return refuse("the configuration", "[" + Join(lc->overrides) + "]", "[" + Join(h->overrides) + "]");
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 void RegisterLearn(CLI::App& app, Context& ctx) {
@@ -76,7 +111,15 @@ void RegisterLearn(CLI::App& app, Context& ctx) {
   cmd->add_option("--resume", lo.resume_path, "continue the run saved in a --checkpoint FILE");
   cmd->add_option("--eval", eval_files, "evaluate saved policy FILEs (one per keeper, or one for all) instead of learning");
   cmd->add_option("--episodes", eval_episodes, "episodes of an --eval")->capture_default_str()->check(CLI::Range(1, 10000000));
-  cmd->callback([&ctx] {
+  cmd->callback([&ctx, cmd] {
+    // --resume alone: the checkpoint knows its options; any given beside it must agree
+    if (!lo.resume_path.empty()) {
+      const Status s = TakeCheckpointOptions(cmd, &lo, &opts);
+      if (!s.ok()) {
+        ctx.exit_code = BadInput(s);
+        return;
+      }
+    }
     auto lc = LoadConfig(opts);
     if (!lc.ok()) {
       ctx.exit_code = BadInput(lc.status());
@@ -87,6 +130,7 @@ void RegisterLearn(CLI::App& app, Context& ctx) {
       return;
     }
     lo.fingerprint = Join(lc->overrides);
+    lo.overrides = lc->overrides;
     // progress on a terminal
     if (isatty(2))
       lo.progress = [](double f) {

@@ -23,7 +23,7 @@ namespace {
 // Random streams of a learning run, fixed numbers (docs/figure5.md).
 constexpr std::uint64_t kStreamRuns = 31;     // the runs' episode seeds
 constexpr std::uint64_t kStreamExplore = 32;  // the keepers' exploration
-constexpr std::uint32_t kLearnFormat = 1;     // version of the checkpoint payload below
+constexpr std::uint32_t kLearnFormat = 2;     // version of the checkpoint payload below (2: the overrides listed)
 constexpr std::string_view kLearnMagic = "keepaway3d-learn";
 
 // A learner deciding for one keeper with its own exploration stream (the
@@ -59,32 +59,45 @@ void WriteHeader(rl::ByteWriter& w, const LearnOptions& o) {
   w.I32(static_cast<std::int32_t>(o.trackers.size()));
   for (const auto& t : o.trackers) w.Str(t);
   w.Str(o.fingerprint);
+  w.I32(static_cast<std::int32_t>(o.overrides.size()));
+  for (const auto& v : o.overrides) w.Str(v);
+}
+
+Result<LearnCheckpointHeader> ParseHeader(rl::ByteReader& r, std::string_view name) {
+  const std::string where(name);
+  if (r.Str() != kLearnMagic || !r.ok()) return Status::Error(where + ": not a keepaway3d learn checkpoint");
+  if (const std::uint32_t v = r.U32(); v != kLearnFormat)
+    return Status::Error(where + ": learn checkpoint format " + std::to_string(v) + " is not supported");
+  LearnCheckpointHeader h;
+  h.hours = r.F64();
+  h.seeds = r.I32();
+  h.seed = r.U64();
+  h.learner = r.Str();
+  h.taker_tracker = r.Str();
+  h.trackers.resize(static_cast<std::size_t>(std::clamp(r.I32(), 0, 64)));
+  for (auto& t : h.trackers) t = r.Str();
+  h.fingerprint = r.Str();
+  h.overrides.resize(static_cast<std::size_t>(std::clamp(r.I32(), 0, 100000)));
+  for (auto& v : h.overrides) v = r.Str();
+  if (!r.ok()) return Status::Error(where + ": " + r.error());
+  return h;
 }
 
 // Names the first option that differs from the checkpoint's.
 Status CheckHeader(rl::ByteReader& r, const LearnOptions& o, std::string_view name) {
   const std::string where(name);
-  if (r.Str() != kLearnMagic || !r.ok()) return Status::Error(where + ": not a keepaway3d learn checkpoint");
-  if (const std::uint32_t v = r.U32(); v != kLearnFormat)
-    return Status::Error(where + ": learn checkpoint format " + std::to_string(v) + " is not supported");
-  const double hours = r.F64();
-  const int seeds = r.I32();
-  const std::uint64_t seed = r.U64();
-  const std::string learner = r.Str(), taker = r.Str();
-  std::vector<std::string> trackers(static_cast<std::size_t>(std::clamp(r.I32(), 0, 64)));
-  for (auto& t : trackers) t = r.Str();
-  const std::string fingerprint = r.Str();
-  if (!r.ok()) return Status::Error(where + ": " + r.error());
+  auto h = ParseHeader(r, name);
+  if (!h.ok()) return h.status();
   auto differs = [&](const std::string& what, const std::string& had) {
     return Status::Error(where + ": the checkpoint was written with " + what + " " + had + "; resume with the same options");
   };
-  if (hours != o.hours) return differs("--hours", FormatDouble(hours));
-  if (seeds != o.seeds) return differs("--seeds", std::to_string(seeds));
-  if (seed != o.seed) return differs("--seed", std::to_string(seed));
-  if (learner != o.learner) return differs("--learner", learner);
-  if (taker != o.taker_tracker) return differs("taker tracker", taker);
-  if (trackers != o.trackers) return differs("a different --tracker list", "");
-  if (fingerprint != o.fingerprint) return differs("the configuration overrides", "[" + fingerprint + "]");
+  if (h->hours != o.hours) return differs("--hours", FormatDouble(h->hours));
+  if (h->seeds != o.seeds) return differs("--seeds", std::to_string(h->seeds));
+  if (h->seed != o.seed) return differs("--seed", std::to_string(h->seed));
+  if (h->learner != o.learner) return differs("--learner", h->learner);
+  if (h->taker_tracker != o.taker_tracker) return differs("taker tracker", h->taker_tracker);
+  if (h->trackers != o.trackers) return differs("a different --tracker list", "");
+  if (h->fingerprint != o.fingerprint) return differs("the configuration overrides", "[" + h->fingerprint + "]");
   return Status::Ok();
 }
 
@@ -128,6 +141,15 @@ Status RestoreCheckpoint(const LearnOptions& o, std::vector<std::unique_ptr<Lear
 }
 
 }  // namespace
+
+Result<LearnCheckpointHeader> ReadLearnCheckpointHeader(const std::string& path) {
+  auto file = ReadFile(path);
+  if (!file.ok()) return file.status();
+  auto payload = rl::Unseal(*file, rl::FileKind::kCheckpoint, path);
+  if (!payload.ok()) return payload.status();
+  rl::ByteReader r(*payload);
+  return ParseHeader(r, path);
+}
 
 std::uint64_t RunSeed(std::uint64_t seed, int seed_index) {
   return Rng(seed).Split(kStreamRuns).Split(static_cast<std::uint64_t>(seed_index)).NextU64();

@@ -45,6 +45,7 @@ struct LearnOptions {
   double checkpoint_every_s = 2.0;    // wall seconds between checkpoint writes (at most)
   std::string resume_path;            // empty: a fresh run
   std::string fingerprint;            // the configuration overrides, must match on resume
+  std::vector<std::string> overrides; // the same as a list, kept in the checkpoint so that it can be resumed alone
   // testing: every run stops after this many episodes in this call (-1: no limit)
   long long stop_after_episodes = -1;
   // progress: fraction of the simulated hours done, in [0, 1]
@@ -92,6 +93,16 @@ class LearnRun {
   std::vector<Rng> explore_;
   std::vector<EpisodePoint> history_;
 };
+
+// What a checkpoint was written with: enough to resume it with no other option.
+struct LearnCheckpointHeader {
+  double hours = 0;
+  int seeds = 0;
+  std::uint64_t seed = 0;
+  std::string learner, taker_tracker, fingerprint;
+  std::vector<std::string> trackers, overrides;
+};
+Result<LearnCheckpointHeader> ReadLearnCheckpointHeader(const std::string& path);
 
 // The root seed of run s's episodes.
 std::uint64_t RunSeed(std::uint64_t seed, int seed_index);
