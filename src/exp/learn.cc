@@ -166,7 +166,7 @@ Result<std::unique_ptr<LearnRun>> LearnRun::Create(const Config& c, const LearnO
   // one learner and one exploration stream per keeper
   const Rng explore = Rng(o.seed).Split(kStreamExplore).Split(static_cast<std::uint64_t>(seed_index));
   for (int k = 0; k < nk; ++k) {
-    auto l = rl::MakeLearner(o.learner, c.learn.sarsa, KeepawayTileVariables(c.keepaway), keepaway::NumActions(nk));
+    auto l = rl::MakeLearner(o.learner, c.learn.sarsa, KeepawayTileVariables(c.keepaway, c.learn), keepaway::NumActions(nk));
     if (!l.ok()) return l.status();
     run->learners_.push_back(std::move(l).value());
     run->explore_.push_back(explore.Split(static_cast<std::uint64_t>(k)));

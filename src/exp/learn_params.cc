@@ -10,16 +10,14 @@ namespace ka::exp {
 
 namespace {
 constexpr double kPaperRegionM = 6.0;       // m, the region the widths are for (paper IV-B)
-constexpr double kCentreWidthM = 0.6;       // m, distances to the centre and from K1 to the centre (docs/learning.md)
-constexpr double kK1WidthM = 0.9;           // m, distances from K1 to the others (docs/learning.md)
-constexpr double kTakerWidthM = 1.2;        // m, a receiver's nearest taker (docs/learning.md)
-constexpr double kAngleWidthRad = 10.0 * std::numbers::pi / 180.0;  // rad, 10 degrees (2D framework)
 }  // namespace
 
 Status LearnParams::Validate() const {
   if (window_episodes < 1) return Status::Error("learn.window_episodes must be >= 1");
   if (curve_points < 2) return Status::Error("learn.curve_points must be >= 2");
   if (eval_episodes < 0) return Status::Error("learn.eval_episodes must be >= 0");
+  if (!(tile_centre_m > 0 && tile_k1_m > 0 && tile_taker_m > 0 && tile_angle_deg > 0))
+    return Status::Error("learn.tile_* widths must be positive");
   return sarsa.Validate();
 }
 
@@ -32,18 +30,26 @@ void Describe(LearnParams& p, ParamRegistry& r) {
           {2, 1e6});
     r.Add("eval_episodes", &p.eval_episodes, "episodes",
           "greedy evaluation of each final policy (learning and exploration off)", "ours", {0, 1e7});
+    r.Add("tile_centre_m", &p.tile_centre_m, "m", "tile width of the distances to the centre (6 m region)",
+          "docs/learning.md: the 2D framework's x 0.3", {1e-3, 100});
+    r.Add("tile_k1_m", &p.tile_k1_m, "m", "tile width of the distances from K1 to the others (6 m region)",
+          "docs/learning.md: the 2D framework's x 0.3", {1e-3, 100});
+    r.Add("tile_taker_m", &p.tile_taker_m, "m", "tile width of a receiver's nearest-taker distance (6 m region)",
+          "docs/learning.md: the 2D framework's x 0.3", {1e-3, 100});
+    r.Add("tile_angle_deg", &p.tile_angle_deg, "deg", "tile width of the angles", "the 2D framework (keepaway-facts.md)",
+          {1e-3, 180});
   }
   rl::Describe(p.sarsa, r);
 }
 
-std::vector<rl::TileVariable> KeepawayTileVariables(const keepaway::KeepawayParams& p) {
+std::vector<rl::TileVariable> KeepawayTileVariables(const keepaway::KeepawayParams& p, const LearnParams& lp) {
   // the extents the region allows, and the widths scaled to its size
   const double diag = std::hypot(p.region_length_m, p.region_width_m);
   const double scale = std::max(p.region_length_m, p.region_width_m) / kPaperRegionM;
-  const rl::TileVariable centre{kCentreWidthM * scale, 0.0, 0.5 * diag};
-  const rl::TileVariable k1{kK1WidthM * scale, 0.0, diag};
-  const rl::TileVariable taker{kTakerWidthM * scale, 0.0, diag};
-  const rl::TileVariable angle{kAngleWidthRad, 0.0, std::numbers::pi};
+  const rl::TileVariable centre{lp.tile_centre_m * scale, 0.0, 0.5 * diag};
+  const rl::TileVariable k1{lp.tile_k1_m * scale, 0.0, diag};
+  const rl::TileVariable taker{lp.tile_taker_m * scale, 0.0, diag};
+  const rl::TileVariable angle{lp.tile_angle_deg * std::numbers::pi / 180.0, 0.0, std::numbers::pi};
 
   // one entry per variable, in the layout's order
   const keepaway::StateLayout l{p.keepers, p.takers};

@@ -17,6 +17,12 @@ struct LearnParams {
   int curve_points = 100;      // 1, points of the curve over the run's hours, ours
   int eval_episodes = 100;     // episodes, greedy evaluation of each final policy (learning and exploration off), ours
   rl::SarsaParams sarsa;       // the learner (sarsa.*): alpha 0.125, epsilon 0.01, lambda 0, 32 tilings, paper IV-B
+  // tile widths of the state variables for the paper's 6 m region (the 2D framework's x 0.3, docs/learning.md),
+  // scaled by the region's longer side / 6 m
+  double tile_centre_m = 0.6;  // m, distances to the centre and from K1 to the centre (docs/learning.md)
+  double tile_k1_m = 0.9;      // m, distances from K1 to the other players (docs/learning.md)
+  double tile_taker_m = 1.2;   // m, a receiver's nearest taker (docs/learning.md)
+  double tile_angle_deg = 10;  // deg, the angles (the 2D framework, keepaway-facts.md)
   Status Validate() const;
 };
 // Registers the learn.* fields and the learner's sarsa.* fields.
@@ -26,6 +32,6 @@ void Describe(LearnParams& p, ParamRegistry& r);
 // keepaway/state.h order: docs/learning.md's widths for the paper's 6 m
 // region (the 2D framework's widths x 0.3), scaled by the region's longer
 // side / 6 m; angles 10 degrees over [0, pi].
-std::vector<rl::TileVariable> KeepawayTileVariables(const keepaway::KeepawayParams& p);
+std::vector<rl::TileVariable> KeepawayTileVariables(const keepaway::KeepawayParams& p, const LearnParams& l = {});
 
 }  // namespace ka::exp

@@ -6,12 +6,6 @@
 
 namespace ka::keepaway {
 
-namespace {
-constexpr double kFreshPlayerS = 2.0;   // s, teammates seen this recently count when judging possession and speed, ours
-constexpr double kNeckReachRad = 2.1;   // rad, glance targets the head can point at (skills clamp the neck yaw to 2.0 rad)
-constexpr double kLostBallS = 3.0;      // s, a ball unseen this long is searched for, ours
-}  // namespace
-
 void PlayerMemory::Reset(int num_keepers, int num_takers) {
   keepers.assign(static_cast<std::size_t>(num_keepers), {});
   takers.assign(static_cast<std::size_t>(num_takers), {});
@@ -77,7 +71,7 @@ bool KeeperAgent::InPossession(const Beliefs& b, double now) const {
   // no teammate seen recently is nearer (ties to the lower index)
   for (int k = 0; k < static_cast<int>(memory_.keepers.size()); ++k) {
     const PlayerView& v = memory_.keepers[k];
-    if (k == index_ || !v.known || now - v.time_s > kFreshPlayerS) continue;
+    if (k == index_ || !v.known || now - v.time_s > p_.skill.fresh_player_s) continue;
     const double theirs = Distance(v.pos, ball);
     if (theirs < mine || (theirs == mine && k < index_)) return false;
   }
@@ -89,9 +83,10 @@ bool KeeperAgent::FastestToBall(const Beliefs& b, Vec2 at, double now) const {
   // teammates' headings are not known: their time is the walk alone
   for (int k = 0; k < static_cast<int>(memory_.keepers.size()); ++k) {
     const PlayerView& v = memory_.keepers[k];
-    if (k == index_ || !v.known || now - v.time_s > kFreshPlayerS) continue;
+    if (k == index_ || !v.known || now - v.time_s > p_.skill.fresh_player_s) continue;
     const double theirs = std::sqrt(SquaredNorm(v.pos - at)) / p_.skill.walk_speed_mps;
-    if (theirs < mine - 0.1 || (std::abs(theirs - mine) <= 0.1 && k < index_)) return false;
+    if (theirs < mine - p_.skill.fastest_margin_s || (std::abs(theirs - mine) <= p_.skill.fastest_margin_s && k < index_))
+      return false;
   }
   return true;
 }
@@ -117,7 +112,7 @@ void KeeperAgent::Head(const agent::WorldModel& wm, const sim::Percepts& per, bo
   const double now = wm.time_s();
   // time for a glance: the player seen longest ago, or now and then a landmark
   if (may_glance && !head_.glancing() && now - last_glance_s_ >= p_.skill.glance_interval_s && wm.ball_known() &&
-      wm.time_since_ball_seen() < 0.3) {
+      wm.time_since_ball_seen() < p_.skill.glance_fresh_ball_s) {
     last_glance_s_ = now;
     ++glances_;
     std::optional<Vec2> target;
@@ -127,7 +122,9 @@ void KeeperAgent::Head(const agent::WorldModel& wm, const sim::Percepts& per, bo
       for (const Vec3& l : wm.field().landmarks) {
         const Vec2 local = ToLocal(wm.self(), {l.x, l.y});
         const double off = std::abs(NormalizeAngle(Heading(local) - ball_dir));
-        if (std::abs(Heading(local)) > 1.9 || off < sp_.glance_min_offset_rad || Norm(local) > 12.0) continue;
+        if (std::abs(Heading(local)) > p_.skill.landmark_reach_rad || off < sp_.glance_min_offset_rad ||
+            Norm(local) > wm.config().localizer.max_landmark_distance_m)
+          continue;
         if (off < best) best = off, target = Vec2{l.x, l.y};
       }
     } else {
@@ -135,7 +132,7 @@ void KeeperAgent::Head(const agent::WorldModel& wm, const sim::Percepts& per, bo
       auto consider = [&](const PlayerView& v, int self_skip, int k) {
         if (k == self_skip) return;
         const Vec2 at = v.known ? v.pos : region_.centre();
-        if (std::abs(Heading(ToLocal(wm.self(), at))) > kNeckReachRad) return;
+        if (std::abs(Heading(ToLocal(wm.self(), at))) > p_.skill.glance_reach_rad) return;
         const double t = v.known ? v.time_s : -1e9;
         if (t < oldest) oldest = t, target = at;
       };
@@ -177,11 +174,11 @@ sim::Command KeeperAgent::Act(const agent::WorldModel& wm, const sim::Percepts& 
   if (per.cycle % (2 * p_.keepers) == 2 * index_) cmd.say = wm.SayMessage();
 
   // a lost ball: turn in place while the head sweeps
-  if (!wm.ball_known() || wm.time_since_ball_informed() > kLostBallS) {
+  if (!wm.ball_known() || wm.time_since_ball_informed() > p_.skill.lost_ball_s) {
     action_ = Action::kNone;
     role_ = KeeperRole::kSearch;
     head_.Control(wm, per, false, &cmd);
-    if (!per.fallen) cmd.walk.omega_rps = 0.8;
+    if (!per.fallen) cmd.walk.omega_rps = p_.skill.search_turn_rps;
     return cmd;
   }
   const Beliefs b = TakeBeliefs(wm);
@@ -191,7 +188,7 @@ sim::Command KeeperAgent::Act(const agent::WorldModel& wm, const sim::Percepts& 
   // the running action: a pass ends when its kick motion is over, a hold after its duration
   if (action_ == Action::kPass && kick_sent_) {
     if (per.motion_busy) kick_busy_seen_ = true;
-    if ((kick_busy_seen_ && !per.motion_busy) || (!kick_busy_seen_ && now - kick_sent_s_ > 0.2)) {
+    if ((kick_busy_seen_ && !per.motion_busy) || (!kick_busy_seen_ && now - kick_sent_s_ > p_.skill.kick_start_timeout_s)) {
       action_ = Action::kNone;
       recover_until_s_ = now + p_.skill.pass_recover_s;
     }
@@ -241,7 +238,7 @@ sim::Command KeeperAgent::Act(const agent::WorldModel& wm, const sim::Percepts& 
     }
   } else if (const Vec2 at = InterceptPoint(b, p_.skill); now >= recover_until_s_ && FastestToBall(b, at, now)) {
     role_ = KeeperRole::kGotoBall;
-    may_glance = ball_dist > 0.8;
+    may_glance = ball_dist > p_.skill.goto_glance_min_m;
     cmd.walk = GotoBall(wm, sp_, p_.skill, at);
   } else {
     role_ = KeeperRole::kGetOpen;
@@ -255,12 +252,12 @@ sim::Command KeeperAgent::Act(const agent::WorldModel& wm, const sim::Percepts& 
 
 sim::Command TakerAgent::Act(const agent::WorldModel& wm, const sim::Percepts& per) {
   sim::Command cmd;
-  const bool lost = !wm.ball_known() || wm.time_since_ball_informed() > kLostBallS;
-  head_.Control(wm, per, !lost && Norm(wm.ball_local()) > 1.0, &cmd);
+  const bool lost = !wm.ball_known() || wm.time_since_ball_informed() > p_.skill.lost_ball_s;
+  head_.Control(wm, per, !lost && Norm(wm.ball_local()) > p_.skill.taker_glance_min_m, &cmd);
   if (per.fallen) return cmd;
   // search, or straight for the ball
   if (lost) {
-    cmd.walk.omega_rps = 0.8;
+    cmd.walk.omega_rps = p_.skill.search_turn_rps;
     return cmd;
   }
   const Vec2 ball = wm.ball();

@@ -51,6 +51,18 @@ void Describe(KeeperSkillParams& p, ParamRegistry& r) {
   r.Add("glance_interval_s", &p.glance_interval_s, "s", "how often the head leaves the ball for a player or a landmark", "ours", {0.05, 1e4});
   r.Add("glance_max_ball_speed_mps", &p.glance_max_ball_speed_mps, "m/s", "no glances while the ball is believed to roll faster", "ours", {0, 100});
   r.Add("glances_per_landmark", &p.glances_per_landmark, "1", "every this many glances one goes to a landmark", "ours", {1, 1000});
+  r.Add("glance_reach_rad", &p.glance_reach_rad, "rad", "players farther round than this are not glanced at",
+        "ours: the neck yaw clamp 2.0 rad plus 0.1", {0, 3.1416});
+  r.Add("fresh_player_s", &p.fresh_player_s, "s", "teammates seen this recently count when judging possession and speed", "ours", pos);
+  r.Add("lost_ball_s", &p.lost_ball_s, "s", "a ball neither seen nor heard this long is searched for",
+        "ours: the paper's 3 s fallback timeout", pos);
+  r.Add("search_turn_rps", &p.search_turn_rps, "rad/s", "turn in place while searching", "ours: half the robot's 1.6 rad/s", {0, 20});
+  r.Add("fastest_margin_s", &p.fastest_margin_s, "s", "a teammate is faster to the ball only by this much (ties to the lower index)", "ours", {0, 10});
+  r.Add("glance_fresh_ball_s", &p.glance_fresh_ball_s, "s", "glances start only with the ball seen this recently", "ours", pos);
+  r.Add("landmark_reach_rad", &p.landmark_reach_rad, "rad", "landmarks farther round than this are not glanced at", "ours", {0, 3.1416});
+  r.Add("kick_start_timeout_s", &p.kick_start_timeout_s, "s", "a kick whose motion has not started by then counts as over", "ours", pos);
+  r.Add("goto_glance_min_m", &p.goto_glance_min_m, "m", "GOTO-BALL glances only with the ball farther than this", "ours", dist);
+  r.Add("taker_glance_min_m", &p.taker_glance_min_m, "m", "the taker glances only with the ball farther than this", "ours", dist);
 }
 
 Beliefs TakeBeliefs(const agent::WorldModel& wm) { return {wm.self(), wm.ball(), wm.ball_velocity()}; }

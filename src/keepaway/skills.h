@@ -48,6 +48,17 @@ struct KeeperSkillParams {
   double glance_interval_s = 0.8;      // s, how often the head leaves the ball for a player or a landmark, ours
   double glance_max_ball_speed_mps = 0.5;  // m/s, no glances while the ball is believed to roll faster, ours
   int glances_per_landmark = 3;        // 1, every this many glances one goes to a landmark for self-localization, ours
+  double glance_reach_rad = 2.1;       // rad, players farther round than this are not glanced at, ours (the head's yaw is clamped at 2.0 rad, agent skill.head_max_yaw)
+  // memory and search
+  double fresh_player_s = 2.0;         // s, teammates seen this recently count when judging possession and speed, ours
+  double lost_ball_s = 3.0;            // s, a ball neither seen nor heard for this long is searched for, ours (the paper's 3 s fallback timeout)
+  double search_turn_rps = 0.8;        // rad/s, the turn in place while searching, ours (half the robot's 1.6 rad/s)
+  double fastest_margin_s = 0.1;       // s, a teammate counts as faster to the ball only by this much (ties to the lower index), ours
+  double glance_fresh_ball_s = 0.3;    // s, glances start only with the ball seen this recently, ours
+  double landmark_reach_rad = 1.9;     // rad, landmarks farther round than this are not glanced at, ours (inside glance_reach_rad)
+  double kick_start_timeout_s = 0.2;   // s, a kick whose motion has not started by then counts as over, ours
+  double goto_glance_min_m = 0.8;      // m, GOTO-BALL glances only with the ball farther than this, ours
+  double taker_glance_min_m = 1.0;     // m, the taker glances only with the ball farther than this, ours
   Status Validate() const;
 };
 void Describe(KeeperSkillParams& p, ParamRegistry& r);
