@@ -32,7 +32,7 @@ TEST(TrackExperiment, SameResultAtAnyThreadCount) {
   auto a = RunTrackExperiment(c, Small(1));
   auto b = RunTrackExperiment(c, Small(2));
   auto again = RunTrackExperiment(c, Small(2));
-  ASSERT_TRUE(a.ok() && b.ok() && again.ok());
+  ASSERT_TRUE(a.ok() && b.ok() && again.ok()) << (a.ok() ? std::string() : a.status().message());
   EXPECT_EQ(Stable(*a).dump(), Stable(*b).dump());
   EXPECT_EQ(Stable(*b).dump(), Stable(*again).dump());
 }
