@@ -181,7 +181,8 @@ Status RunReproduce(const Config& c, const std::vector<std::string>& overrides, 
         (SourceModified() ? ", with uncommitted changes" : "") + "), seed " + std::to_string(o.seed) + ", " + (o.quick ? "**quick**" : "full") +
         " version, " + std::to_string(o.threads) + " threads, " + Fmt("%.0f", wall) + " s wall. Configuration overrides: " +
         (overrides.empty() ? std::string("none") : "`" + Join(overrides, "`, `") + "`") + ".\n\n";
-  md += "Sizes: Table I " + std::to_string(plan.track_runs) + " runs (paper: 15); Table II " +
+  md += "Sizes: Table I " + std::to_string(plan.track_seeds) + " seeds x " + std::to_string(plan.track_runs) +
+        " runs (paper: 15 runs); Table II " +
         std::to_string(plan.baseline_episodes) + " episodes per cell; Figure 5 " + Fmt("%g", plan.learn_hours) +
         " simulated hours x " + std::to_string(plan.learn_seeds) + " seeds per tracker; the experiments beyond the paper " +
         Fmt("%g", plan.extra_hours) + " h x " + std::to_string(plan.extra_seeds) +
