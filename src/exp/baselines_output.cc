@@ -15,13 +15,25 @@ namespace {
 
 constexpr double kHistBinS = 2.0;  // s, width of a histogram bin
 
-double SpeedX(const BaselinesResult& r) { return r.wall_seconds > 0 ? r.sim_seconds / r.wall_seconds : 0.0; }
+nlohmann::json SpeedX(const BaselinesResult& r, int threads = 1) {
+  return r.wall_seconds > 0 ? nlohmann::json(r.sim_seconds / r.wall_seconds / threads) : nlohmann::json(nullptr);
+}
+
+// A mean over no kicks is no number: null.
+nlohmann::json OverKicks(const PassSummary& p, double v) { return p.kicks > 0 ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 nlohmann::json PassJson(const PassSummary& p) {
-  return {{"kicks", p.kicks},           {"received", p.received},         {"received_by_intended", p.to_intended},
-          {"intercepted", p.intercepted}, {"out", p.out},                 {"stopped", p.stopped},
-          {"ended", p.ended},           {"success_rate", p.success_rate}, {"mean_skill_s", p.mean_skill_s},
-          {"mean_speed_mps", p.mean_speed_mps}, {"mean_distance_m", p.mean_distance_m}};
+  return {{"kicks", p.kicks},
+          {"received", p.received},
+          {"received_by_intended", p.to_intended},
+          {"intercepted", p.intercepted},
+          {"out", p.out},
+          {"stopped", p.stopped},
+          {"ended", p.ended},
+          {"success_rate", OverKicks(p, p.success_rate)},
+          {"mean_skill_s", OverKicks(p, p.mean_skill_s)},
+          {"mean_speed_mps", OverKicks(p, p.mean_speed_mps)},
+          {"mean_distance_m", OverKicks(p, p.mean_distance_m)}};
 }
 
 std::string CellFile(const CellResult& c) { return "episodes_" + c.behavior + "_" + c.tracker + ".csv"; }
@@ -38,7 +50,7 @@ nlohmann::json BaselinesSummaryJson(const BaselinesResult& r, const std::vector<
   j["sim_seconds"] = r.sim_seconds;
   j["wall_seconds"] = r.wall_seconds;
   j["speed_x_realtime"] = SpeedX(r);
-  j["speed_x_realtime_per_thread"] = SpeedX(r) / std::max(1, r.options.threads);
+  j["speed_x_realtime_per_thread"] = SpeedX(r, std::max(1, r.options.threads));
   for (const auto& c : r.cells) {
     nlohmann::json& cell = j["table2"][c.behavior][c.tracker];
     cell["mean_s"] = c.duration.mean;
@@ -133,7 +145,8 @@ std::string FormatBaselinesTable(const BaselinesResult& r) {
     out += buf;
   }
   std::snprintf(buf, sizeof buf, "\nspeed: %.0f simulated seconds in %.1f s wall = %.0fx real time on %d thread(s) (%.0fx per thread)\n",
-                r.sim_seconds, r.wall_seconds, SpeedX(r), r.options.threads, SpeedX(r) / std::max(1, r.options.threads));
+                r.sim_seconds, r.wall_seconds, r.wall_seconds > 0 ? r.sim_seconds / r.wall_seconds : 0.0, r.options.threads,
+                r.wall_seconds > 0 ? r.sim_seconds / r.wall_seconds / std::max(1, r.options.threads) : 0.0);
   out += buf;
   return out;
 }

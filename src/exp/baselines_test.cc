@@ -67,7 +67,12 @@ TEST(Baselines, SummaryHoldsTheContractKeys) {
     }
     const double naive = r->Find(b, "naive")->duration.mean, ekf = r->Find(b, "ekf")->duration.mean;
     EXPECT_DOUBLE_EQ(j["table2"][b]["improvement_pct"].get<double>(), 100 * (ekf - naive) / naive);
+    EXPECT_TRUE(j["table2"][b]["improvement_ci95_pct"].is_number());
   }
+  // no kicks, no pass statistics: null, not 0
+  EXPECT_EQ(j["table2"]["always-hold"]["naive"]["passes"]["kicks"], 0);
+  EXPECT_TRUE(j["table2"]["always-hold"]["naive"]["passes"]["mean_skill_s"].is_null());
+  EXPECT_TRUE(j["table2"]["always-hold"]["naive"]["passes"]["success_rate"].is_null());
   EXPECT_NE(FormatBaselinesTable(*r).find("always-hold"), std::string::npos);
 }
 

@@ -47,7 +47,7 @@ nlohmann::json LearnSummaryJson(const LearnResult& r, const std::vector<std::str
   j["complete"] = r.complete;
   j["sim_seconds"] = r.sim_seconds;
   j["wall_seconds"] = r.wall_seconds;
-  j["speed_x_realtime"] = r.wall_seconds > 0 ? r.sim_seconds / r.wall_seconds : 0.0;
+  j["speed_x_realtime"] = r.wall_seconds > 0 ? nlohmann::json(r.sim_seconds / r.wall_seconds) : nlohmann::json(nullptr);
   j["window_episodes"] = r.params.window_episodes;
   j["eval_episodes"] = r.params.eval_episodes;
   j["sarsa"] = {{"alpha", r.params.sarsa.alpha},   {"epsilon", r.params.sarsa.epsilon},
