@@ -1,0 +1,1 @@
+ka_module(motion DEPS geometry core Eigen3::Eigen)

@@ -1,0 +1,40 @@
+// The motion layer's cost per cycle: leg IK seeded with the last cycle's
+// solution, as a walk calls it (two legs per robot per cycle).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "motion/leg_kinematics.h"
+
+namespace ka::motion {
+namespace {
+
+void BM_LegInverseSeeded(benchmark::State& state) {
+  const LegGeometry& g = NaoModel::ForType(0)->leg(Side::kLeft);
+  const FootPose n = NeutralFoot(g);
+  LegAngles q{};
+  int k = 0;
+  for (auto _ : state) {
+    // a foot moving along a step: 2 cm up and 8 cm forward over 25 cycles
+    const double ph = (k++ % 25) / 25.0;
+    FootPose t = n;
+    t.ankle += Eigen::Vector3d(-0.04 + 0.08 * ph, 0, 0.03 + 0.02 * std::sin(3.14159265 * ph));
+    const IkResult r = LegInverse(g, t, q);
+    q = r.q;
+    benchmark::DoNotOptimize(q);
+  }
+}
+BENCHMARK(BM_LegInverseSeeded);
+
+void BM_LegForward(benchmark::State& state) {
+  const LegGeometry& g = NaoModel::ForType(0)->leg(Side::kLeft);
+  LegAngles q{0.1, 0.05, 0.4, -0.8, 0.4, -0.05};
+  for (auto _ : state) {
+    q[kKnee] += 1e-9;
+    benchmark::DoNotOptimize(LegForward(g, q));
+  }
+}
+BENCHMARK(BM_LegForward);
+
+}  // namespace
+}  // namespace ka::motion
