@@ -1,0 +1,70 @@
+#include "motion/imu.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace ka::motion {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+// ACC at rest for a torso turned by q (torso to world): gravity's up in the
+// torso frame, in the server's axes.
+Eigen::Vector3d RestingAcc(const Eigen::Quaterniond& q) {
+  const Eigen::Vector3d up = q.conjugate() * Eigen::Vector3d(0, 0, 9.81);  // ours
+  return {-up.y(), up.x(), up.z()};  // ours (x fwd, y left) -> server (x right, y fwd)
+}
+
+TEST(Imu, TheServersFrameTurnsIntoOurs) {
+  // SimSpark's y is our forward, its x our right
+  const Eigen::Vector3d v = FromServerTorso({1, 2, 3});
+  EXPECT_EQ(v, Eigen::Vector3d(2, -1, 3));
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()));
+  EXPECT_TRUE(FromServerTorso(RestingAcc(q)).isApprox(q.conjugate() * Eigen::Vector3d(0, 0, 9.81), 1e-12));
+}
+
+// Tipping forward at 30 deg/s for 1 s: the gyro alone gives the pitch, and
+// ACC (consistent with it) keeps it.
+TEST(Imu, TheGyroGivesTheTiltAndGravityAgrees) {
+  TorsoEstimator e;
+  Eigen::Quaterniond truth = Eigen::Quaterniond::Identity();
+  const Eigen::Vector3d rate_ours(0, 30 / kDeg, 0);  // about our y: nose down
+  const Eigen::Vector3d gyr_server(-rate_ours.y() * kDeg, rate_ours.x() * kDeg, rate_ours.z() * kDeg);
+  for (int k = 0; k < 50; ++k) {
+    truth = truth * Eigen::Quaterniond(Eigen::AngleAxisd(rate_ours.norm() * 0.02, rate_ours.normalized()));
+    e.Update(gyr_server, RestingAcc(truth), 0.02);
+  }
+  EXPECT_NEAR(e.attitude().pitch_rad, 30 / kDeg, 1e-6);
+  EXPECT_NEAR(e.attitude().roll_rad, 0, 1e-9);
+  EXPECT_FALSE(e.fallen());
+}
+
+// A wrong start (or a gyro bias) is pulled back to gravity's direction.
+TEST(Imu, GravityCorrectsATiltTheGyroMissed) {
+  TorsoEstimator e;
+  const Eigen::Quaterniond truth(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()));  // rolled 0.2 rad, still
+  for (int k = 0; k < 250; ++k) e.Update(Eigen::Vector3d::Zero(), RestingAcc(truth), 0.02);  // 5 s
+  EXPECT_NEAR(e.attitude().roll_rad, 0.2, 1e-3);
+  // an acceleration far from g is not taken for gravity
+  TorsoEstimator f;
+  for (int k = 0; k < 250; ++k) f.Update(Eigen::Vector3d::Zero(), {0, 15, 0}, 0.02);
+  EXPECT_NEAR(f.attitude().pitch_rad, 0, 1e-12);
+}
+
+TEST(Imu, FallsForwardAndBackward) {
+  for (double pitch : {1.4, -1.4}) {
+    TorsoEstimator e;
+    const Eigen::Quaterniond truth(Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()));
+    for (int k = 0; k < 400; ++k) e.Update(Eigen::Vector3d::Zero(), RestingAcc(truth), 0.02);
+    EXPECT_TRUE(e.fallen()) << pitch;
+    EXPECT_EQ(e.face_down(), pitch > 0) << pitch;  // nose down: on the front
+  }
+  TorsoEstimator upright;
+  upright.Update(Eigen::Vector3d::Zero(), {0, 0, 9.81}, 0.02);
+  EXPECT_FALSE(upright.fallen());
+}
+
+}  // namespace
+}  // namespace ka::motion
