@@ -176,6 +176,54 @@ void RegisterLiveTrack(CLI::App* parent, Context& ctx) {
   });
 }
 
+void RegisterWalk(CLI::App* parent, Context& ctx) {
+  auto* cmd = parent->add_subcommand("walk", "one Nao walking at a fixed command, every joint driven; the monitor's truth");
+  static CommonOptions opts;
+  static exp::SimsparkWalkOptions wo;
+  AddCommonOptions(cmd, &opts);
+  AddServerOptions(cmd, &wo.server);
+  cmd->add_option("--vx", wo.vx_mps, "forward speed asked (m/s)")->capture_default_str();
+  cmd->add_option("--vy", wo.vy_mps, "sideways speed asked, to the left (m/s)")->capture_default_str();
+  cmd->add_option("--omega", wo.omega_rps, "turn rate asked, counter-clockwise (rad/s)")->capture_default_str();
+  cmd->add_option("--seconds", wo.seconds, "simulated seconds of walking")->capture_default_str()->check(CLI::Range(0.02, 1e5));
+  cmd->add_option("--stand", wo.stand_s, "simulated seconds standing before")->capture_default_str()->check(CLI::Range(0.0, 60.0));
+  cmd->add_option("--type", wo.robot_type, "robot type 0-4")->capture_default_str();
+  cmd->callback([&ctx] {
+    auto all = LoadAll(opts);
+    if (!all.ok()) {
+      ctx.exit_code = BadInput(all.status());
+      return;
+    }
+    auto r = exp::RunSimsparkWalk(all->config, wo);
+    if (!r.ok()) {
+      ctx.exit_code = BadInput(r.status());
+      return;
+    }
+    nlohmann::json j = exp::RunMetadata("simspark walk", 0, all->overrides);
+    j.erase("seed");
+    j["command_mps"] = {{"vx", wo.vx_mps}, {"vy", wo.vy_mps}, {"omega_rps", wo.omega_rps}};
+    j["robot_type"] = wo.robot_type;
+    j["seconds"] = wo.seconds;
+    j["truth"] = {{"dx_m", r->true_dx_m}, {"dy_m", r->true_dy_m}, {"dtheta_rad", r->true_dtheta_rad},
+                  {"vx_mps", r->true_dx_m / wo.seconds}, {"min_torso_z_m", r->min_torso_z_m}};
+    j["odometry"] = {{"dx_m", r->odometry_x_m}, {"dy_m", r->odometry_y_m}, {"dtheta_rad", r->odometry_theta_rad}};
+    j["falls"] = r->falls;
+    j["falls_accelerometer"] = r->accelerometer_falls;
+    j["ik_failures"] = r->ik_failures;
+    j["wall_seconds"] = r->wall_seconds;
+    Status w = EnsureDirectory(opts.out);
+    if (w.ok()) w = WriteFileAtomic(opts.out + "/summary.json", j.dump(2) + "\n");
+    if (!w.ok()) {
+      ctx.exit_code = BadInput(w);
+      return;
+    }
+    std::printf("walked %.2f s: true %.3f / %.3f m, %.3f rad (odometry %.3f / %.3f m, %.3f rad); %lld falls; lowest torso %.3f m\n",
+                wo.seconds, r->true_dx_m, r->true_dy_m, r->true_dtheta_rad, r->odometry_x_m, r->odometry_y_m,
+                r->odometry_theta_rad, r->falls, r->min_torso_z_m);
+    std::printf("outputs in %s\n", opts.out.c_str());
+  });
+}
+
 }  // namespace
 
 void RegisterSimspark(CLI::App& app, Context& ctx) {
@@ -184,6 +232,7 @@ void RegisterSimspark(CLI::App& app, Context& ctx) {
   RegisterReplay(cmd, ctx);
   RegisterAgent(cmd, ctx);
   RegisterLiveTrack(cmd, ctx);
+  RegisterWalk(cmd, ctx);
 }
 
 }  // namespace ka::apps

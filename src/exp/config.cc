@@ -19,6 +19,7 @@ Status Config::Validate() const {
   KA_RETURN_IF_ERROR(standing.Validate());
   KA_RETURN_IF_ERROR(simspark.Validate());
   KA_RETURN_IF_ERROR(head.Validate());
+  KA_RETURN_IF_ERROR(walk.Validate());
   KA_RETURN_IF_ERROR(keepaway.Validate());
   // across sections: the keepaway region, its robots and the field
   KA_RETURN_IF_ERROR(keepaway::ValidateRegion(keepaway, sim.robot.body_radius_m));
@@ -40,6 +41,7 @@ void Describe(Config& c, ParamRegistry& r) {
   Describe(c.learn, r);
   simspark::Describe(c.simspark, r);
   Describe(c.head, r);
+  motion::Describe(c.walk, r);
 }
 
 // Flattens a TOML table into key=value assignments with dotted keys.

@@ -13,6 +13,7 @@
 #include "exp/scenarios.h"
 #include "exp/simspark_head.h"
 #include "keepaway/task.h"
+#include "motion/walk.h"
 #include "sim/simulator.h"
 #include "simspark/sim_percepts.h"
 #include "track/params.h"
@@ -31,6 +32,7 @@ struct Config {
   LearnParams learn;
   simspark::PerceptOptions simspark;  // the SimSpark client's percept conversion
   HeadControlParams head;             // the live SimSpark agent's neck control
+  motion::WalkParams walk;            // the real-server Nao's walk (motion/walk.h)
   Status Validate() const;
 };
 

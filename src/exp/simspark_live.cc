@@ -11,6 +11,8 @@
 #include "simspark/connection.h"
 #include "simspark/effectors.h"
 #include "simspark/transcript.h"
+#include "motion/joint_controller.h"
+#include "motion/walk.h"
 
 namespace ka::exp {
 
@@ -69,7 +71,7 @@ class LiveSession {
   // next agent only once the previous one is beamed (running()): robots
   // made in the same cycle appear in the same place and knock each other
   // over.
-  Status AddAgent(int unum, Vec3 beam) {
+  Status AddAgent(int unum, Vec3 beam, int robot_type = 0) {
     auto link = std::make_unique<AgentLink>();
     link->unum = unum;
     link->beam = beam;
@@ -91,7 +93,8 @@ class LiveSession {
       link->sent = std::move(s).value();
     }
     // create the robot
-    auto scene = simspark::SceneMessage(0);
+    auto scene = simspark::SceneMessage(robot_type);
+    if (!scene.ok()) return scene.status();
     KA_RETURN_IF_ERROR(SendAgent(*link, *scene));
     agents_.push_back(std::move(link));
     return Status::Ok();
@@ -149,6 +152,8 @@ class LiveSession {
   // happen at a game time (the trainer's kick-off and balls) happens at
   // that message, however many messages one read brought.
   void set_on_clock(std::function<Status()> f) { on_clock_ = std::move(f); }
+  // Replaces the agents' head-only reply (the walk probe drives every joint).
+  void set_reply(std::function<std::string(const SimsparkAgent&)> f) { reply_ = std::move(f); }
 
   std::vector<std::unique_ptr<AgentLink>>& agents() { return agents_; }
   const simspark::MonitorScene& scene() const { return scene_; }
@@ -209,7 +214,7 @@ class LiveSession {
         } else {
           a.stage = 3;
         }
-        reply += a.agent->Reply(false);
+        reply += reply_ ? reply_(*a.agent) : a.agent->Reply(false);
       }
       if (server_.sync) reply += simspark::SyncMessage();
       KA_RETURN_IF_ERROR(SendAgent(a, reply));
@@ -275,6 +280,7 @@ class LiveSession {
   int skipped_since_request_ = 0;
   std::function<bool()> done_;
   std::function<Status()> on_clock_;
+  std::function<std::string(const SimsparkAgent&)> reply_;
 };
 
 Status PrepareRecordDir(const SimsparkServerOptions& s) {
@@ -450,6 +456,99 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const simspark
   r.kicked_off = kicked_off;
   if (!r.tracking) return Status::Error("the monitor gave no ground truth while the game clock ran");
   return r;
+}
+
+Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkWalkOptions& opt) {
+  if (!(opt.seconds > 0)) return Status::Error("--seconds must be positive");
+  if (opt.server.monitor_port == 0) return Status::Error("simspark walk needs the monitor port for the truth");
+  auto model = motion::NaoModel::ForType(opt.robot_type);
+  if (!model.ok()) return model.status();
+  KA_RETURN_IF_ERROR(config.walk.Validate());
+  KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
+  const double wall0 = WallNow();
+  LiveSession s(config, config.simspark, config.head, opt.server);
+  KA_RETURN_IF_ERROR(s.OpenMonitor());
+  KA_RETURN_IF_ERROR(s.AddAgent(1, {opt.beam_x_m, opt.beam_y_m, 0}, opt.robot_type));
+  AgentLink& a = *s.agents()[0];
+  motion::Walk walk(*model, config.walk);
+  // every hinge under the joint controller: the legs from the walk, the arms down, the head level
+  struct Hinge {
+    const motion::JointSpec* spec;
+    motion::JointController ctl;
+    double target = 0;
+  };
+  std::vector<Hinge> hinges;
+  for (motion::Side side : {motion::Side::kLeft, motion::Side::kRight})
+    for (const motion::JointSpec& j : model->leg(side).joints) hinges.push_back({&j, {}, 0});
+  static const motion::JointSpec kArms[] = {
+      {"laj1", "lae1", -2.0944, 2.0944}, {"raj1", "rae1", -2.0944, 2.0944}, {"laj2", "lae2", -0.0175, 1.658},
+      {"raj2", "rae2", -1.658, 0.0175},  {"hj1", "he1", -2.0944, 2.0944},  {"hj2", "he2", -0.7854, 0.7854}};
+  const double arm_targets[] = {-1.5708, -1.5708, 0.15, -0.15, 0.0, -0.3};  // arms down (UT's -90 deg), head looking down a little; ours
+  for (int i = 0; i < 6; ++i) hinges.push_back({&kArms[i], {}, arm_targets[i]});
+  const double first_walk_s = opt.stand_s;
+  double t0 = -1;
+  SimsparkWalkResult res;
+  s.set_reply([&](const SimsparkAgent& agent) {
+    const auto& m = agent.last();
+    const double now = m.now_s.value_or(0);
+    if (t0 < 0) t0 = now;
+    const bool walking = now - t0 >= first_walk_s;
+    if (walking) walk.Step({opt.vx_mps, opt.vy_mps, opt.omega_rps});
+    for (int l = 0; l < 2; ++l)
+      for (int j = 0; j < motion::kNumLegJoints; ++j) hinges[static_cast<std::size_t>(l * 6 + j)].target = walk.legs()[static_cast<std::size_t>(l)][static_cast<std::size_t>(j)];
+    if (walking) {
+      res.odometry_x_m += walk.odometry().dx_m;
+      res.odometry_y_m += walk.odometry().dy_m;
+      res.odometry_theta_rad += walk.odometry().dtheta_rad;
+      res.ik_failures += walk.ik_ok() ? 0 : 1;
+    }
+    std::string reply;
+    for (Hinge& h : hinges) {
+      const int idx = simspark::JointIndex(h.spec->perceptor);
+      const double reported = idx >= 0 && m.has_joint(idx) ? m.joint_deg[static_cast<std::size_t>(idx)] * kDegToRad : 0.0;
+      const auto msg = simspark::JointVelocityMessage(h.spec->effector, h.ctl.Command(h.target, reported, *h.spec));
+      if (msg.ok()) reply += *msg;
+    }
+    return reply;
+  });
+  const double wall_limit = 3 * (opt.seconds + opt.stand_s) + 60;
+  // the walk's start and end on the monitor's clock
+  std::optional<simspark::RobotTruth> start, end;
+  bool kicked_off = false;
+  for (;;) {
+    KA_RETURN_IF_ERROR(s.Pump());
+    const double now = a.agent->last().now_s.value_or(0);
+    if (!kicked_off && s.LastAgentSettled(kSettleCyclesPerAgent)) {
+      const auto& gs = a.agent->last().game_state;
+      if (!(gs && gs->game_time_s > 0)) {
+        KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerKickOff(simspark::Side::kLeft)));
+        KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)));
+      }
+      kicked_off = true;
+    }
+    const auto robot = s.scene().Robot(simspark::Side::kLeft, 1);
+    if (t0 >= 0 && robot) {
+      if (!start && now - t0 >= first_walk_s) start = robot;
+      if (start) {
+        end = robot;
+        res.min_torso_z_m = std::min(res.min_torso_z_m, robot->torso_m.z);
+      }
+    }
+    if (t0 >= 0 && now - t0 >= first_walk_s + opt.seconds) break;
+    if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the simulation in time");
+  }
+  s.FinishReports();
+  res.wall_seconds = WallNow() - wall0;
+  res.sim_seconds = opt.seconds;
+  if (start && end) {
+    const Vec2 d = end->pose.p - start->pose.p;
+    res.true_dx_m = d.x * std::cos(start->pose.theta) + d.y * std::sin(start->pose.theta);
+    res.true_dy_m = -d.x * std::sin(start->pose.theta) + d.y * std::cos(start->pose.theta);
+    res.true_dtheta_rad = NormalizeAngle(end->pose.theta - start->pose.theta);
+  }
+  res.falls = s.agents()[0]->report.monitor_falls;
+  res.accelerometer_falls = a.agent->counts().falls;
+  return res;
 }
 
 nlohmann::json LiveSessionJson(const SimsparkLiveResult& r) {

@@ -21,6 +21,7 @@
 #include "exp/config.h"
 #include "exp/simspark_session.h"
 #include "exp/track_experiment.h"
+#include "motion/walk.h"
 
 namespace ka::exp {
 
@@ -86,6 +87,26 @@ Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const simspark
                                             const HeadControlParams& head, const SimsparkAgentOptions& opt);
 Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const simspark::PerceptOptions& percept,
                                             const HeadControlParams& head, const SimsparkTrackOptions& opt);
+
+// `simspark walk`: one Nao standing `stand_s`, then walking at a fixed
+// command for `seconds`, every hinge driven through motion::Walk and the
+// joint controller (walk.* parameters from the configuration); the
+// monitor's truth beside the walk's odometry.
+struct SimsparkWalkOptions {
+  SimsparkServerOptions server;
+  int robot_type = 0;
+  double vx_mps = 0, vy_mps = 0, omega_rps = 0;
+  double seconds = 10, stand_s = 1.0;
+  double beam_x_m = -4, beam_y_m = 0;
+};
+struct SimsparkWalkResult {
+  double true_dx_m = 0, true_dy_m = 0, true_dtheta_rad = 0;  // in the start's frame, from the monitor
+  double odometry_x_m = 0, odometry_y_m = 0, odometry_theta_rad = 0;
+  double min_torso_z_m = 1e9;
+  long long falls = 0, accelerometer_falls = 0, ik_failures = 0;
+  double sim_seconds = 0, wall_seconds = 0;
+};
+Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkWalkOptions& opt);
 
 // What a live session did, for summary.json: per agent its counts (parse
 // errors, bad See objects, falls by the monitor and by its accelerometer),

@@ -522,5 +522,25 @@ TEST(SimsparkLive, RealServerIntegration) {
   }
 }
 
+// The walk on the real server: 8 s forward at the walk's top speed covers
+// more than 1.5 m without a fall (measured: 2.6 m in 10 s, docs/motion.md).
+TEST(SimsparkLive, RealServerWalksForwardWithoutFalling) {
+  RealServer srv(TempDir("walk"));
+  if (srv.not_installed()) GTEST_SKIP() << "no rcssserver3d installed: " << srv.error();
+  ASSERT_TRUE(srv.running()) << srv.error();
+  SimsparkWalkOptions wo;
+  wo.server = RealServerOptions(srv);
+  wo.vx_mps = 0.3;
+  wo.seconds = 8;
+  auto r = RunSimsparkWalk(Config{}, wo);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(r->falls, 0);
+  EXPECT_GT(r->true_dx_m, 1.5);
+  EXPECT_GT(r->min_torso_z_m, 0.3);
+  EXPECT_EQ(r->ik_failures, 0);
+  // the walk believes it moved about as far as it did
+  EXPECT_NEAR(r->odometry_x_m, r->true_dx_m, 0.5);
+}
+
 }  // namespace
 }  // namespace ka::exp
