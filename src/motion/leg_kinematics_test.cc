@@ -33,7 +33,8 @@ TEST(LegKinematics, ZeroJointsStandStraightBelowTheHip) {
 // forward, knee - flexes, ankle pitch + lifts the toes; a crouch of
 // (a, -2a, a) keeps the foot level.
 TEST(LegKinematics, JointSignsAsOnTheServer) {
-  const LegGeometry& g = NaoModel::ForType(0)->leg(Side::kLeft);
+  const NaoModel model = *NaoModel::ForType(0);
+  const LegGeometry& g = model.leg(Side::kLeft);
   LegAngles q{};
   q[kHipPitch] = 0.4;
   EXPECT_GT(LegForward(g, q).ankle.x(), NeutralFoot(g).ankle.x() + 0.05);
@@ -114,7 +115,8 @@ TEST(LegKinematics, WalkingPosesFromTheNeutralSeed) {
 }
 
 TEST(LegKinematics, AnUnreachableTargetIsSaidSo) {
-  const LegGeometry& g = NaoModel::ForType(0)->leg(Side::kLeft);
+  const NaoModel model = *NaoModel::ForType(0);
+  const LegGeometry& g = model.leg(Side::kLeft);
   {
     // the toe turned in: past the hip yaw-pitch joint's range
     FootPose t = NeutralFoot(g);

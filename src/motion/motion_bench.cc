@@ -10,7 +10,8 @@ namespace ka::motion {
 namespace {
 
 void BM_LegInverseSeeded(benchmark::State& state) {
-  const LegGeometry& g = NaoModel::ForType(0)->leg(Side::kLeft);
+  const NaoModel model = *NaoModel::ForType(0);
+  const LegGeometry& g = model.leg(Side::kLeft);
   const FootPose n = NeutralFoot(g);
   LegAngles q{};
   int k = 0;
@@ -27,7 +28,8 @@ void BM_LegInverseSeeded(benchmark::State& state) {
 BENCHMARK(BM_LegInverseSeeded);
 
 void BM_LegForward(benchmark::State& state) {
-  const LegGeometry& g = NaoModel::ForType(0)->leg(Side::kLeft);
+  const NaoModel model = *NaoModel::ForType(0);
+  const LegGeometry& g = model.leg(Side::kLeft);
   LegAngles q{0.1, 0.05, 0.4, -0.8, 0.4, -0.05};
   for (auto _ : state) {
     q[kKnee] += 1e-9;

@@ -78,6 +78,7 @@ TEST(Walk, OdometryIsTheCommandedVelocity) {
 TEST(Walk, TheLegsReachThePlan) {
   Rng rng(8);
   for (int type = 0; type <= 4; ++type) {
+    const NaoModel model = *NaoModel::ForType(type);
     Walk w = MakeWalk(type);
     int failed = 0;
     WalkRequest r;
@@ -86,7 +87,7 @@ TEST(Walk, TheLegsReachThePlan) {
       w.Step(r);
       failed += !w.ik_ok();
       for (Side s : {Side::kLeft, Side::kRight}) {
-        const LegGeometry& g = NaoModel::ForType(type)->leg(s);
+        const LegGeometry& g = model.leg(s);
         for (int j = 0; j < kNumLegJoints; ++j) {
           EXPECT_GE(w.legs()[static_cast<int>(s)][j], g.joints[j].min_rad);
           EXPECT_LE(w.legs()[static_cast<int>(s)][j], g.joints[j].max_rad);
