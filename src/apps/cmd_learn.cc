@@ -129,7 +129,6 @@ void RegisterLearn(CLI::App& app, Context& ctx) {
       ctx.exit_code = Evaluate(*lc, eval_files, lo, eval_episodes, opts.out);
       return;
     }
-    lo.fingerprint = Join(lc->overrides);
     lo.overrides = lc->overrides;
     // progress on a terminal
     if (isatty(2))

@@ -15,11 +15,6 @@ namespace ka::apps {
 
 namespace {
 
-// Every parameter, the simspark.* and head.* keys among them, from the one
-// configuration (validated whole): --set camera.*, standing.* and the rest
-// reach the live commands as they reach the embedded ones.
-Result<LoadedConfig> LoadAll(const CommonOptions& o) { return LoadConfig(o); }
-
 void PrintWarnings(const exp::SimsparkLiveResult& r) {
   for (const std::string& w : exp::LiveWarnings(r)) std::fprintf(stderr, "keepaway3d: %s\n", w.c_str());
 }
@@ -55,7 +50,7 @@ void RegisterReplay(CLI::App* parent, Context& ctx) {
   cmd->add_option("--truth-offset", eval.truth_time_offset_s, "s added to the agent's game time to find the monitor frame")
       ->capture_default_str();
   cmd->callback([&ctx] {
-    auto all = LoadAll(opts);
+    auto all = LoadConfig(opts);
     if (!all.ok()) {
       ctx.exit_code = BadInput(all.status());
       return;
@@ -78,7 +73,7 @@ void RegisterReplay(CLI::App* parent, Context& ctx) {
       in.monitor_name = std::filesystem::path(monitor).filename().string();
       in.monitor_text = std::move(m).value();
     }
-    auto r = exp::RunSimsparkReplay(all->config, all->config.simspark, in, eval);
+    auto r = exp::RunSimsparkReplay(all->config, in, eval);
     if (!r.ok()) {
       ctx.exit_code = BadInput(r.status());
       return;
@@ -105,7 +100,7 @@ void RegisterAgent(CLI::App* parent, Context& ctx) {
       ->expected(3)->delimiter(',')->capture_default_str();
   cmd->add_option("--seconds", ao.seconds, "simulated seconds to run")->capture_default_str()->check(CLI::Range(0.02, 1e6));
   cmd->callback([&ctx] {
-    auto all = LoadAll(opts);
+    auto all = LoadConfig(opts);
     if (!all.ok()) {
       ctx.exit_code = BadInput(all.status());
       return;
@@ -113,7 +108,7 @@ void RegisterAgent(CLI::App* parent, Context& ctx) {
     ao.beam_x_m = beam[0];
     ao.beam_y_m = beam[1];
     ao.beam_rot_deg = beam[2];
-    auto r = exp::RunSimsparkAgent(all->config, all->config.simspark, all->config.head, ao);
+    auto r = exp::RunSimsparkAgent(all->config, ao);
     if (!r.ok()) {
       ctx.exit_code = BadInput(r.status());
       return;
@@ -144,14 +139,14 @@ void RegisterLiveTrack(CLI::App* parent, Context& ctx) {
   cmd->add_option("--seed", to.seed, "seed of the ball positions, directions and speeds")->capture_default_str();
   cmd->add_option("--seconds", seconds, "game seconds to run (default: standing.duration_s)")->check(CLI::Range(0.1, 1e6));
   cmd->callback([&ctx] {
-    auto all = LoadAll(opts);
+    auto all = LoadConfig(opts);
     if (!all.ok()) {
       ctx.exit_code = BadInput(all.status());
       return;
     }
     exp::Config config = all->config;
     if (seconds > 0) config.standing.duration_s = seconds;
-    auto r = exp::RunSimsparkTrack(config, config.simspark, config.head, to);
+    auto r = exp::RunSimsparkTrack(config, to);
     if (!r.ok()) {
       ctx.exit_code = BadInput(r.status());
       return;
@@ -189,7 +184,7 @@ void RegisterWalk(CLI::App* parent, Context& ctx) {
   cmd->add_option("--stand", wo.stand_s, "simulated seconds standing before")->capture_default_str()->check(CLI::Range(0.0, 60.0));
   cmd->add_option("--type", wo.robot_type, "robot type 0-4")->capture_default_str();
   cmd->callback([&ctx] {
-    auto all = LoadAll(opts);
+    auto all = LoadConfig(opts);
     if (!all.ok()) {
       ctx.exit_code = BadInput(all.status());
       return;

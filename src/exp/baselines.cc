@@ -83,7 +83,7 @@ Result<BaselinesResult> RunBaselines(const Config& c, const BaselinesOptions& o)
   if (o.episodes < 1) return Status::Error("--episodes must be at least 1 (got " + std::to_string(o.episodes) + ")");
   if (o.threads < 1) return Status::Error("--threads must be at least 1");
   KA_RETURN_IF_ERROR(c.Validate());
-  KA_RETURN_IF_ERROR(ValidateKeepaway(c));
+  KA_RETURN_IF_ERROR(c.Validate());
   for (const auto& b : o.behaviors) KA_RETURN_IF_ERROR(keepaway::MakeBaselinePolicy(b, c.keepaway.keepers, c.keepaway.takers).status());
   for (const auto& t : o.trackers) KA_RETURN_IF_ERROR(track::MakeTracker(t, c.track).status());
   KA_RETURN_IF_ERROR(track::MakeTracker(o.taker_tracker, c.track).status());

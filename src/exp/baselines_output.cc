@@ -15,12 +15,7 @@ namespace {
 
 constexpr double kHistBinS = 2.0;  // s, width of a histogram bin
 
-nlohmann::json SpeedX(const BaselinesResult& r, int threads = 1) {
-  return r.wall_seconds > 0 ? nlohmann::json(r.sim_seconds / r.wall_seconds / threads) : nlohmann::json(nullptr);
-}
-
-// A mean over no kicks is no number: null.
-nlohmann::json OverKicks(const PassSummary& p, double v) { return p.kicks > 0 ? nlohmann::json(v) : nlohmann::json(nullptr); }
+double SpeedX(const BaselinesResult& r) { return r.wall_seconds > 0 ? r.sim_seconds / r.wall_seconds : 0.0; }
 
 nlohmann::json PassJson(const PassSummary& p) {
   return {{"kicks", p.kicks},
@@ -30,10 +25,10 @@ nlohmann::json PassJson(const PassSummary& p) {
           {"out", p.out},
           {"stopped", p.stopped},
           {"ended", p.ended},
-          {"success_rate", OverKicks(p, p.success_rate)},
-          {"mean_skill_s", OverKicks(p, p.mean_skill_s)},
-          {"mean_speed_mps", OverKicks(p, p.mean_speed_mps)},
-          {"mean_distance_m", OverKicks(p, p.mean_distance_m)}};
+          {"success_rate", OrNull(p.kicks > 0, p.success_rate)},
+          {"mean_skill_s", OrNull(p.kicks > 0, p.mean_skill_s)},
+          {"mean_speed_mps", OrNull(p.kicks > 0, p.mean_speed_mps)},
+          {"mean_distance_m", OrNull(p.kicks > 0, p.mean_distance_m)}};
 }
 
 std::string CellFile(const CellResult& c) { return "episodes_" + c.behavior + "_" + c.tracker + ".csv"; }
@@ -49,8 +44,8 @@ nlohmann::json BaselinesSummaryJson(const BaselinesResult& r, const std::vector<
   j["taker_tracker"] = r.options.taker_tracker;
   j["sim_seconds"] = r.sim_seconds;
   j["wall_seconds"] = r.wall_seconds;
-  j["speed_x_realtime"] = SpeedX(r);
-  j["speed_x_realtime_per_thread"] = SpeedX(r, std::max(1, r.options.threads));
+  j["speed_x_realtime"] = OrNull(r.wall_seconds > 0, SpeedX(r));
+  j["speed_x_realtime_per_thread"] = OrNull(r.wall_seconds > 0, SpeedX(r) / std::max(1, r.options.threads));
   for (const auto& c : r.cells) {
     nlohmann::json& cell = j["table2"][c.behavior][c.tracker];
     cell["mean_s"] = c.duration.mean;
@@ -75,7 +70,7 @@ nlohmann::json BaselinesSummaryJson(const BaselinesResult& r, const std::vector<
       j["table2"][b]["improvement_pct"] = ImprovementPct(naive->duration.mean, ekf->duration.mean);
       // paired by episode: both cells play the same starts
       const PairedChange pc = PairedImprovement(*naive, *ekf);
-      j["table2"][b]["improvement_ci95_pct"] = pc.n > 1 ? nlohmann::json(pc.ci95_pct) : nlohmann::json(nullptr);
+      j["table2"][b]["improvement_ci95_pct"] = OrNull(pc.n > 1, pc.ci95_pct);
     }
     // trackers beyond the paper's two, against naive
     for (const auto& t : r.options.trackers) {
@@ -145,8 +140,7 @@ std::string FormatBaselinesTable(const BaselinesResult& r) {
     out += buf;
   }
   std::snprintf(buf, sizeof buf, "\nspeed: %.0f simulated seconds in %.1f s wall = %.0fx real time on %d thread(s) (%.0fx per thread)\n",
-                r.sim_seconds, r.wall_seconds, r.wall_seconds > 0 ? r.sim_seconds / r.wall_seconds : 0.0, r.options.threads,
-                r.wall_seconds > 0 ? r.sim_seconds / r.wall_seconds / std::max(1, r.options.threads) : 0.0);
+                r.sim_seconds, r.wall_seconds, SpeedX(r), r.options.threads, SpeedX(r) / std::max(1, r.options.threads));
   out += buf;
   return out;
 }

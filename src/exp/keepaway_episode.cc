@@ -57,7 +57,6 @@ struct PassTracker {
 
 }  // namespace
 
-Status ValidateKeepaway(const Config& c) { return c.Validate(); }
 
 keepaway::EpisodeStart KeepawayStart(const Config& c, std::uint64_t seed, int episode) {
   Rng rng = EpisodeRoot(seed, episode).Split(kStreamStart);

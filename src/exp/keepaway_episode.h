@@ -62,7 +62,5 @@ Result<KeepawayEpisodeOutcome> RunKeepawayEpisode(const Config& c, const Keepawa
                                                   std::span<keepaway::KeeperPolicy* const> policies,
                                                   keepaway::EpisodeObserver* observer = nullptr);
 
-// Checks the keepaway parameters against the robots and the field.
-Status ValidateKeepaway(const Config& c);
 
 }  // namespace ka::exp

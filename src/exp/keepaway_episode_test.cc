@@ -80,7 +80,7 @@ TEST(KeepawayEpisode, ThreeVersusTwoAndFourVersusThreeRun) {
   for (auto [k, t] : {std::pair{3, 2}, std::pair{4, 3}}) {
     c.keepaway.keepers = k;
     c.keepaway.takers = t;
-    ASSERT_TRUE(ValidateKeepaway(c).ok());
+    ASSERT_TRUE(c.Validate().ok());
     Policies p("hand-coded", k, t);
     Log log;
     auto r = RunKeepawayEpisode(c, {0, 1, "ekf", "ekf"}, p.ptrs, &log);
@@ -93,10 +93,10 @@ TEST(KeepawayEpisode, ThreeVersusTwoAndFourVersusThreeRun) {
 TEST(KeepawayEpisode, BadSetupsAreRefused) {
   Config c;
   c.keepaway.region_length_m = c.keepaway.region_width_m = 0.5;
-  EXPECT_FALSE(ValidateKeepaway(c).ok());
+  EXPECT_FALSE(c.Validate().ok());
   c = Config{};
   c.keepaway.region_length_m = 40;
-  EXPECT_FALSE(ValidateKeepaway(c).ok()) << "larger than the field";
+  EXPECT_FALSE(c.Validate().ok()) << "larger than the field";
   c = Config{};
   Policies p("random", 2, 1);  // two policies for three keepers
   EXPECT_FALSE(RunKeepawayEpisode(c, {0, 1, "ekf", "ekf"}, p.ptrs).ok());

@@ -58,7 +58,6 @@ void WriteHeader(rl::ByteWriter& w, const LearnOptions& o) {
   w.Str(o.taker_tracker);
   w.I32(static_cast<std::int32_t>(o.trackers.size()));
   for (const auto& t : o.trackers) w.Str(t);
-  w.Str(o.fingerprint);
   w.I32(static_cast<std::int32_t>(o.overrides.size()));
   for (const auto& v : o.overrides) w.Str(v);
 }
@@ -76,7 +75,6 @@ Result<LearnCheckpointHeader> ParseHeader(rl::ByteReader& r, std::string_view na
   h.taker_tracker = r.Str();
   h.trackers.resize(static_cast<std::size_t>(std::clamp(r.I32(), 0, 64)));
   for (auto& t : h.trackers) t = r.Str();
-  h.fingerprint = r.Str();
   h.overrides.resize(static_cast<std::size_t>(std::clamp(r.I32(), 0, 100000)));
   for (auto& v : h.overrides) v = r.Str();
   if (!r.ok()) return Status::Error(where + ": " + r.error());
@@ -97,7 +95,11 @@ Status CheckHeader(rl::ByteReader& r, const LearnOptions& o, std::string_view na
   if (h->learner != o.learner) return differs("--learner", h->learner);
   if (h->taker_tracker != o.taker_tracker) return differs("taker tracker", h->taker_tracker);
   if (h->trackers != o.trackers) return differs("a different --tracker list", "");
-  if (h->fingerprint != o.fingerprint) return differs("the configuration overrides", "[" + h->fingerprint + "]");
+  if (h->overrides != o.overrides) {
+    std::string had;
+    for (const auto& v : h->overrides) had += (had.empty() ? "" : ";") + v;
+    return differs("the configuration overrides", "[" + had + "]");
+  }
   return Status::Ok();
 }
 
@@ -324,7 +326,7 @@ Result<LearnResult> RunLearn(const Config& c, const LearnOptions& o, const Basel
   if (o.trackers.empty()) return Status::Error("--tracker needs at least one tracker");
   if (!(o.checkpoint_every_s > 0)) return Status::Error("--checkpoint-every must be positive");
   KA_RETURN_IF_ERROR(c.Validate());
-  KA_RETURN_IF_ERROR(ValidateKeepaway(c));
+  KA_RETURN_IF_ERROR(c.Validate());
   KA_RETURN_IF_ERROR(c.learn.Validate());
   for (const auto& t : o.trackers) KA_RETURN_IF_ERROR(track::MakeTracker(t, c.track).status());
   KA_RETURN_IF_ERROR(track::MakeTracker(o.taker_tracker, c.track).status());
@@ -474,7 +476,7 @@ Result<LearnResult> RunLearn(const Config& c, const LearnOptions& o, const Basel
     }
     tc.final_level = Summarize(last);
     tc.start_level = Summarize(first);
-    tc.final_seeds = Summarize(finals);
+    tc.final_seeds = SpreadOf(finals);
     tc.final_per_seed = finals;
     if (res.complete && c.learn.eval_episodes > 0) tc.greedy = Summarize(greedy_means);
     res.curves.push_back(std::move(tc));

@@ -44,8 +44,7 @@ struct LearnOptions {
   std::string checkpoint_path;        // empty: no checkpoint
   double checkpoint_every_s = 2.0;    // wall seconds between checkpoint writes (at most)
   std::string resume_path;            // empty: a fresh run
-  std::string fingerprint;            // the configuration overrides, must match on resume
-  std::vector<std::string> overrides; // the same as a list, kept in the checkpoint so that it can be resumed alone
+  std::vector<std::string> overrides; // the configuration overrides: kept in the checkpoint, they must match on resume
   // testing: every run stops after this many episodes in this call (-1: no limit)
   long long stop_after_episodes = -1;
   // progress: fraction of the simulated hours done, in [0, 1]
@@ -99,7 +98,7 @@ struct LearnCheckpointHeader {
   double hours = 0;
   int seeds = 0;
   std::uint64_t seed = 0;
-  std::string learner, taker_tracker, fingerprint;
+  std::string learner, taker_tracker;
   std::vector<std::string> trackers, overrides;
 };
 Result<LearnCheckpointHeader> ReadLearnCheckpointHeader(const std::string& path);
@@ -119,7 +118,7 @@ struct TrackerCurve {
   std::string tracker;
   Curve curve;
   MeanCi final_level;             // the last `window` episodes of every seed, pooled
-  MeanCi final_seeds;             // the seeds' final moving averages
+  Spread final_seeds;             // over the seeds' final moving averages (final_per_seed)
   std::vector<double> final_per_seed;  // each seed's final moving average
   MeanCi start_level;             // the first `window` episodes of every seed, pooled
   MeanCi greedy;                  // the final policies, learning and exploration off

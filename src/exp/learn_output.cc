@@ -47,7 +47,7 @@ nlohmann::json LearnSummaryJson(const LearnResult& r, const std::vector<std::str
   j["complete"] = r.complete;
   j["sim_seconds"] = r.sim_seconds;
   j["wall_seconds"] = r.wall_seconds;
-  j["speed_x_realtime"] = r.wall_seconds > 0 ? nlohmann::json(r.sim_seconds / r.wall_seconds) : nlohmann::json(nullptr);
+  j["speed_x_realtime"] = OrNull(r.wall_seconds > 0, r.sim_seconds / r.wall_seconds);
   j["window_episodes"] = r.params.window_episodes;
   j["eval_episodes"] = r.params.eval_episodes;
   j["sarsa"] = {{"alpha", r.params.sarsa.alpha},   {"epsilon", r.params.sarsa.epsilon},
@@ -58,12 +58,12 @@ nlohmann::json LearnSummaryJson(const LearnResult& r, const std::vector<std::str
     cj["final_mean_s"] = c.final_level.mean;
     cj["final_ci95_s"] = c.final_level.ci95;
     cj["final_n"] = c.final_level.n;
-    cj["final_seed_mean_s"] = c.final_seeds.mean;
-    cj["final_seed_ci95_s"] = c.final_seeds.n > 1 ? nlohmann::json(c.final_seeds.ci95) : nlohmann::json(nullptr);
+    cj["final_seed_mean_s"] = c.final_seeds.mean_ci.mean;
+    cj["final_seed_ci95_s"] = OrNull(c.final_seeds.mean_ci.n > 1, c.final_seeds.mean_ci.ci95);
     cj["final_per_seed_s"] = c.final_per_seed;
     if (!c.final_per_seed.empty()) {
-      cj["final_seed_min_s"] = *std::min_element(c.final_per_seed.begin(), c.final_per_seed.end());
-      cj["final_seed_max_s"] = *std::max_element(c.final_per_seed.begin(), c.final_per_seed.end());
+      cj["final_seed_min_s"] = c.final_seeds.min;
+      cj["final_seed_max_s"] = c.final_seeds.max;
     }
     cj["start_mean_s"] = c.start_level.mean;
     cj["start_ci95_s"] = c.start_level.ci95;

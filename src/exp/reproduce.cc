@@ -11,6 +11,7 @@
 #include "core/version.h"
 #include "exp/baselines.h"
 #include "exp/learn.h"
+#include "exp/stats.h"
 #include "exp/track_experiment.h"
 #include "exp/track_output.h"
 
@@ -74,9 +75,7 @@ std::string CurveRows(const LearnResult& r) {
   for (const auto& c : r.curves) {
     const double hc = Level(r.baselines, "hand-coded", c.tracker), ah = Level(r.baselines, "always-hold", c.tracker);
     std::string seeds = "-";
-    if (!c.final_per_seed.empty())
-      seeds = Fmt("%.2f", *std::min_element(c.final_per_seed.begin(), c.final_per_seed.end())) + " to " +
-              Fmt("%.2f", *std::max_element(c.final_per_seed.begin(), c.final_per_seed.end()));
+    if (!c.final_per_seed.empty()) seeds = Fmt("%.2f", c.final_seeds.min) + " to " + Fmt("%.2f", c.final_seeds.max);
     s += "| " + c.tracker + " | " + Fmt("%.2f", c.start_level.mean) + " | " + Fmt("%.2f", c.final_level.mean) +
          " ± " + Fmt("%.2f", c.final_level.ci95) + " | " + seeds + " | " + Fmt("%.2f", c.greedy.mean) + " | " +
          Fmt("%.2f", Level(r.baselines, "random", c.tracker)) + " | " + Fmt("%.2f", ah) + " | " + Fmt("%.2f", hc) +
@@ -201,13 +200,12 @@ Status RunReproduce(const Config& c, const std::vector<std::string>& overrides, 
         "and highest seed).\n\n| axis | ours naive | ours EKF | ours improvement | over seeds | paper naive | "
         "paper EKF | paper improvement |\n|---|---|---|---|---|---|---|---|\n";
   if (naive && ekf) {
-    const nlohmann::json tj = TrackSummaryJson(*track, {});
     auto row = [&](const char* axis, double n, double e, double pn, double pe, double pi) {
-      const nlohmann::json& sp = tj["table1"][axis]["improvement_pct_over_seeds"];
+      const Spread sp = SpreadOf(Table1ImprovementsOverSeeds(*track, axis[0] == 'x'));
       std::string spread = "-";
-      if (sp.contains("mean") && sp["ci95"].is_number())
-        spread = Fmt("%.1f", sp["mean"].get<double>()) + " ± " + Fmt("%.1f %%", sp["ci95"].get<double>()) + " (" +
-                 Fmt("%.0f", sp["min"].get<double>()) + " to " + Fmt("%.0f %%", sp["max"].get<double>()) + ")";
+      if (sp.mean_ci.n > 1)
+        spread = Fmt("%.1f", sp.mean_ci.mean) + " ± " + Fmt("%.1f %%", sp.mean_ci.ci95) + " (" + Fmt("%.0f", sp.min) +
+                 " to " + Fmt("%.0f %%", sp.max) + ")";
       md += std::string("| ") + axis + " | " + Fmt("%.3f", n) + " | " + Fmt("%.3f", e) + " | " +
             Fmt("%.1f %%", n > 0 ? 100 * (n - e) / n : 0) + " | " + spread + " | " + Fmt("%.3f", pn) + " | " +
             Fmt("%.3f", pe) + " | " + Fmt("%.1f %%", pi) + " |\n";

@@ -47,9 +47,7 @@ constexpr int kFullStateRetryMessages = 25;  // one second of the 25 Hz stream; 
 // A live session: agents and an optional monitor, one polling loop.
 class LiveSession {
  public:
-  LiveSession(const Config& c, const simspark::PerceptOptions& p, const HeadControlParams& h,
-              const SimsparkServerOptions& s)
-      : config_(c), percept_(p), head_(h), server_(s) {}
+  LiveSession(const Config& c, const SimsparkServerOptions& s) : config_(c), server_(s) {}
 
   Status OpenMonitor() {
     if (server_.monitor_port == 0) return Status::Ok();
@@ -76,7 +74,7 @@ class LiveSession {
     link->unum = unum;
     link->beam = beam;
     link->report.unum = unum;
-    auto a = SimsparkAgent::Make(config_, percept_, head_);
+    auto a = SimsparkAgent::Make(config_);
     if (!a.ok()) return a.status();
     link->agent = std::move(a).value();
     link->agent->set_team(server_.team);
@@ -103,6 +101,12 @@ class LiveSession {
   // The newest agent has been beamed and has replied `cycles` times since.
   bool LastAgentSettled(long long cycles) const {
     return agents_.empty() || (agents_.back()->stage == 3 && agents_.back()->replies >= cycles + 2);
+  }
+
+  // The trainer starts the game clock: kick-off, then play on.
+  Status StartGameClock() {
+    KA_RETURN_IF_ERROR(SendMonitor(simspark::TrainerKickOff(simspark::Side::kLeft)));
+    return SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn));
   }
 
   Status SendMonitor(const std::string& msg) {
@@ -245,17 +249,22 @@ class LiveSession {
         continue;
       }
       if (scene_.full_frames() > full_before) skipped_since_request_ = 0;
-      truth_.Add(scene_);
-      WatchFalls();
+      // the robots once per message, for the truth and the falls
+      std::vector<simspark::RobotTruth> robots = scene_.Robots();
+      WatchFalls(robots);
+      truth_.Add(scene_, std::move(robots));
     }
   }
 
   // Upright or lying, for each of our robots, from the monitor's torso height.
-  void WatchFalls() {
+  void WatchFalls(const std::vector<simspark::RobotTruth>& robots) {
     const double t = scene_.time_s();
     for (auto& a : agents_) {
-      const auto r = scene_.Robot(simspark::Side::kLeft, a->unum);
-      if (!r || a->stage < 3) continue;
+      if (a->stage < 3) continue;
+      const auto r = std::find_if(robots.begin(), robots.end(), [&](const simspark::RobotTruth& x) {
+        return x.side == simspark::Side::kLeft && x.unum == a->unum;
+      });
+      if (r == robots.end()) continue;
       const bool lying = r->torso_m.z < kFallenTorsoHeightM;
       if (lying && !a->lying) {
         ++a->report.monitor_falls;
@@ -268,8 +277,6 @@ class LiveSession {
   }
 
   Config config_;
-  simspark::PerceptOptions percept_;
-  HeadControlParams head_;
   SimsparkServerOptions server_;
   std::vector<std::unique_ptr<AgentLink>> agents_;
   Connection monitor_;
@@ -289,6 +296,15 @@ Status PrepareRecordDir(const SimsparkServerOptions& s) {
 
 // Cycles an agent runs after its beam before the next robot is made.
 constexpr long long kSettleCyclesPerAgent = 25;  // 0.5 s: the beam acts two messages later; ours
+
+// Once the newest robot stands where it was beamed, starts the game clock
+// unless it runs already (a fresh server waits before kick-off); once.
+Status KickOffWhenSettled(LiveSession& s, const SimsparkAgent& agent, bool* kicked_off) {
+  if (*kicked_off || !s.LastAgentSettled(kSettleCyclesPerAgent)) return Status::Ok();
+  *kicked_off = true;
+  const auto& gs = agent.last().game_state;
+  return gs && gs->game_time_s > 0 ? Status::Ok() : s.StartGameClock();
+}
 
 // The result of a session: counts, truth, reports, scores.
 SimsparkLiveResult Collect(LiveSession& s, double wall0, const std::string& scenario, std::uint64_t seed,
@@ -342,12 +358,11 @@ std::optional<TrackResult> ScoreLiveAgents(const std::vector<const SimsparkAgent
   return tr;
 }
 
-Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const simspark::PerceptOptions& percept,
-                                            const HeadControlParams& head, const SimsparkAgentOptions& opt) {
+Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const SimsparkAgentOptions& opt) {
   if (!(opt.seconds > 0)) return Status::Error("--seconds must be positive");
   KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
   const double wall0 = WallNow();
-  LiveSession s(config, percept, head, opt.server);
+  LiveSession s(config, opt.server);
   KA_RETURN_IF_ERROR(s.OpenMonitor());
   KA_RETURN_IF_ERROR(s.AddAgent(opt.unum, {opt.beam_x_m, opt.beam_y_m, opt.beam_rot_deg}));
   // run until the simulated time is over (bounded by a wall-clock limit)
@@ -359,16 +374,8 @@ Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const simspark
     KA_RETURN_IF_ERROR(s.Pump());
     const double now = a.agent->last().now_s.value_or(0);
     // with a monitor: once the robot stands where it was beamed, start the
-    // game clock (a fresh server waits before kick-off, and without a
-    // running clock nothing can be placed in time and scored)
-    const auto& gs = a.agent->last().game_state;
-    if (!kicked_off && s.has_monitor() && s.LastAgentSettled(kSettleCyclesPerAgent)) {
-      if (!(gs && gs->game_time_s > 0)) {
-        KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerKickOff(simspark::Side::kLeft)));
-        KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)));
-      }
-      kicked_off = true;
-    }
+    // game clock (without it nothing can be placed in time and scored)
+    if (s.has_monitor()) KA_RETURN_IF_ERROR(KickOffWhenSettled(s, *a.agent, &kicked_off));
     if (a.first_now >= 0 && now - a.first_now >= opt.seconds) break;
     if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the simulation in time");
   }
@@ -378,15 +385,14 @@ Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const simspark
   return r;
 }
 
-Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const simspark::PerceptOptions& percept,
-                                            const HeadControlParams& head, const SimsparkTrackOptions& opt) {
+Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const SimsparkTrackOptions& opt) {
   if (opt.agents < 1 || opt.agents > 11) return Status::Error("--agents must be 1..11");
   if (opt.server.monitor_port == 0) return Status::Error("simspark track needs the monitor port for the trainer and the truth");
   KA_RETURN_IF_ERROR(config.Validate());
   KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
   const StandingScenarioParams& st = config.standing;
   const double wall0 = WallNow();
-  LiveSession s(config, percept, head, opt.server);
+  LiveSession s(config, opt.server);
   KA_RETURN_IF_ERROR(s.OpenMonitor());
   // the robots one at a time: each beamed and standing before the next is made
   auto beam = [&](int i) { return Vec3{st.robot_x_m, st.robot_y_m + opt.spacing_m * i, 0}; };
@@ -403,10 +409,12 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const simspark
   eval.exclude_after_placement_s = st.exclude_after_placement_s;
   const double wall_limit = 3 * st.duration_s + 60 + 10.0 * opt.agents;
   SimsparkAgent& first = *s.agents()[0]->agent;
-  s.set_done([&first, &st, &game_t0] {
+  // over: duration_s of game time since the kick-off
+  auto over = [&first, &st, &game_t0] {
     const auto& gs = first.last().game_state;
     return game_t0 && gs && gs->game_time_s >= *game_t0 + st.duration_s;
-  });
+  };
+  s.set_done(over);
   // the trainer, at the first agent's messages
   s.set_on_clock([&]() -> Status {
     const bool all_made = static_cast<int>(s.agents().size()) == opt.agents;
@@ -418,8 +426,7 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const simspark
     const double game_t = gs ? gs->game_time_s : 0;
     // kick-off, so that the game clock runs, then play on
     if (!kicked_off && settle_until >= 0 && now >= settle_until) {
-      KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerKickOff(simspark::Side::kLeft)));
-      KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)));
+      KA_RETURN_IF_ERROR(s.StartGameClock());
       kicked_off = true;
       game_t0 = game_t;
       next_ball = game_t;
@@ -446,8 +453,7 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const simspark
       const int i = static_cast<int>(s.agents().size());
       KA_RETURN_IF_ERROR(s.AddAgent(i + 1, beam(i)));
     }
-    const auto& gs = first.last().game_state;
-    if (game_t0 && gs && gs->game_time_s >= *game_t0 + st.duration_s) break;
+    if (over()) break;
     if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the game clock in time");
   }
   s.CatchUpMonitor(*game_t0 + st.duration_s, 2.0);
@@ -466,7 +472,7 @@ Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkW
   KA_RETURN_IF_ERROR(config.walk.Validate());
   KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
   const double wall0 = WallNow();
-  LiveSession s(config, config.simspark, config.head, opt.server);
+  LiveSession s(config, opt.server);
   KA_RETURN_IF_ERROR(s.OpenMonitor());
   KA_RETURN_IF_ERROR(s.AddAgent(1, {opt.beam_x_m, opt.beam_y_m, 0}, opt.robot_type));
   AgentLink& a = *s.agents()[0];
@@ -474,17 +480,24 @@ Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkW
   // every hinge under the joint controller: the legs from the walk, the arms down, the head level
   struct Hinge {
     const motion::JointSpec* spec;
+    int perceptor;  // simspark::JointIndex of the reported angle
     motion::JointController ctl;
     double target = 0;
   };
   std::vector<Hinge> hinges;
+  auto add = [&](const motion::JointSpec& j, double target) {
+    hinges.push_back({&j, simspark::JointIndex(j.perceptor), {}, target});
+  };
   for (motion::Side side : {motion::Side::kLeft, motion::Side::kRight})
-    for (const motion::JointSpec& j : model->leg(side).joints) hinges.push_back({&j, {}, 0});
-  static const motion::JointSpec kArms[] = {
-      {"laj1", "lae1", -2.0944, 2.0944}, {"raj1", "rae1", -2.0944, 2.0944}, {"laj2", "lae2", -0.0175, 1.658},
-      {"raj2", "rae2", -1.658, 0.0175},  {"hj1", "he1", -2.0944, 2.0944},  {"hj2", "he2", -0.7854, 0.7854}};
-  const double arm_targets[] = {-1.5708, -1.5708, 0.15, -0.15, 0.0, -0.3};  // arms down (UT's -90 deg), head looking down a little; ours
-  for (int i = 0; i < 6; ++i) hinges.push_back({&kArms[i], {}, arm_targets[i]});
+    for (const motion::JointSpec& j : model->leg(side).joints) add(j, 0);
+  // arms down (UT Austin Villa's -90 degree shoulder pitch, nao-motion-facts.md 1.5), a little
+  // away from the body, the head looking a little down; ours
+  add(model->upper[motion::kLeftShoulderPitch], -1.5708);
+  add(model->upper[motion::kRightShoulderPitch], -1.5708);
+  add(model->upper[motion::kLeftShoulderRoll], 0.15);
+  add(model->upper[motion::kRightShoulderRoll], -0.15);
+  add(model->upper[motion::kNeckYaw], 0.0);
+  add(model->upper[motion::kNeckPitch], -0.3);
   const double first_walk_s = opt.stand_s;
   double t0 = -1;
   SimsparkWalkResult res;
@@ -504,7 +517,7 @@ Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkW
     }
     std::string reply;
     for (Hinge& h : hinges) {
-      const int idx = simspark::JointIndex(h.spec->perceptor);
+      const int idx = h.perceptor;
       const double reported = idx >= 0 && m.has_joint(idx) ? m.joint_deg[static_cast<std::size_t>(idx)] * kDegToRad : 0.0;
       const auto msg = simspark::JointVelocityMessage(h.spec->effector, h.ctl.Command(h.target, reported, *h.spec));
       if (msg.ok()) reply += *msg;
@@ -518,14 +531,7 @@ Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkW
   for (;;) {
     KA_RETURN_IF_ERROR(s.Pump());
     const double now = a.agent->last().now_s.value_or(0);
-    if (!kicked_off && s.LastAgentSettled(kSettleCyclesPerAgent)) {
-      const auto& gs = a.agent->last().game_state;
-      if (!(gs && gs->game_time_s > 0)) {
-        KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerKickOff(simspark::Side::kLeft)));
-        KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)));
-      }
-      kicked_off = true;
-    }
+    KA_RETURN_IF_ERROR(KickOffWhenSettled(s, *a.agent, &kicked_off));
     const auto robot = s.scene().Robot(simspark::Side::kLeft, 1);
     if (t0 >= 0 && robot) {
       if (!start && now - t0 >= first_walk_s) start = robot;
@@ -613,7 +619,7 @@ nlohmann::json SimsparkAgentSummary(const SimsparkLiveResult& r, const SimsparkA
   j["team"] = opt.server.team;
   j["sim_seconds"] = r.sim_seconds;
   j["wall_seconds"] = r.wall_seconds;
-  j["speed_x_realtime"] = r.wall_seconds > 0 ? r.sim_seconds / r.wall_seconds : 0.0;
+  j["speed_x_realtime"] = OrNull(r.wall_seconds > 0, r.sim_seconds / r.wall_seconds);
   if (!r.agents.empty()) {
     const SessionCounts& c = r.agents[0]->counts();
     j["unum"] = r.agents[0]->unum();

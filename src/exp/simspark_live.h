@@ -83,10 +83,9 @@ std::optional<TrackResult> ScoreLiveAgents(const std::vector<const SimsparkAgent
                                            const std::string& scenario, std::uint64_t seed,
                                            const EvaluationOptions& eval, double sim_seconds);
 
-Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const simspark::PerceptOptions& percept,
-                                            const HeadControlParams& head, const SimsparkAgentOptions& opt);
-Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const simspark::PerceptOptions& percept,
-                                            const HeadControlParams& head, const SimsparkTrackOptions& opt);
+// The SimSpark-side parameters (simspark.*, head.*) are the configuration's.
+Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const SimsparkAgentOptions& opt);
+Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const SimsparkTrackOptions& opt);
 
 // `simspark walk`: one Nao standing `stand_s`, then walking at a fixed
 // command for `seconds`, every hinge driven through motion::Walk and the

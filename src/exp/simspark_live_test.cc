@@ -88,7 +88,7 @@ TEST(SimsparkLive, AgentRunsTheRecordedSession) {
   monitor_srv.Serve(Chunks(f.monitor_lines, 2), 20000);
   SimsparkAgentOptions o = AgentOptions(agent_srv.port(), monitor_srv.port());
   o.server.record_dir = TempDir("agent");
-  auto r = RunSimsparkAgent(Config{}, {}, {}, o);
+  auto r = RunSimsparkAgent(Config{}, o);
   ASSERT_TRUE(r.ok()) << r.status().message();
   SCOPED_TRACE("monitor messages " + std::to_string(r->monitor_messages) + ", truth samples " +
                std::to_string(r->truth.samples().size()));
@@ -141,7 +141,7 @@ TEST(SimsparkLive, SyncModeEndsEveryReplyWithSyn) {
   SimsparkAgentOptions o = AgentOptions(agent_srv.port(), 0);
   o.server.sync = true;
   o.seconds = 0.5;
-  auto r = RunSimsparkAgent(Config{}, {}, {}, o);
+  auto r = RunSimsparkAgent(Config{}, o);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_FALSE(r->tracking);  // no monitor, no truth
   const auto sent = Frames(agent_srv.received());
@@ -155,7 +155,7 @@ TEST(SimsparkLive, NoServerListening) {
     FakeServer probe;
     port = probe.port();
   }
-  auto r = RunSimsparkAgent(Config{}, {}, {}, AgentOptions(port, 0));
+  auto r = RunSimsparkAgent(Config{}, AgentOptions(port, 0));
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("no server listening on agent port 127.0.0.1:"), std::string::npos)
       << r.status().message();
@@ -163,7 +163,7 @@ TEST(SimsparkLive, NoServerListening) {
   SimsparkTrackOptions t;
   t.server.agent_port = port;
   t.server.monitor_port = port;
-  auto tr = RunSimsparkTrack(Config{}, {}, {}, t);
+  auto tr = RunSimsparkTrack(Config{}, t);
   ASSERT_FALSE(tr.ok());
   EXPECT_NE(tr.status().message().find("no server listening on monitor port"), std::string::npos);
 }
@@ -175,7 +175,7 @@ TEST(SimsparkLive, ServerClosingEarlyLosesNothingRecorded) {
   agent_srv.Serve(Chunks(f.agent_lines, 4), 0);
   SimsparkAgentOptions o = AgentOptions(agent_srv.port(), 0);
   o.server.record_dir = TempDir("closed");
-  auto r = RunSimsparkAgent(Config{}, {}, {}, o);
+  auto r = RunSimsparkAgent(Config{}, o);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("closed the connection"), std::string::npos) << r.status().message();
   auto rec = ReadFile(o.server.record_dir + "/agent1.txt");
@@ -189,7 +189,7 @@ TEST(SimsparkLive, OversizedLengthPrefix) {
   f.agent_lines.resize(10);
   FakeServer agent_srv;
   agent_srv.Serve(Chunks(f.agent_lines, 5, std::string("\xff\xff\xff\xff", 4)), 20000);
-  auto r = RunSimsparkAgent(Config{}, {}, {}, AgentOptions(agent_srv.port(), 0));
+  auto r = RunSimsparkAgent(Config{}, AgentOptions(agent_srv.port(), 0));
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("length prefix of 4294967295 bytes exceeds the limit"), std::string::npos)
       << r.status().message();
@@ -208,7 +208,7 @@ TEST(SimsparkLive, BadMessagesAreCountedAndTheSessionGoesOn) {
   agent_srv.Serve(Chunks(msgs, 6), 20000);
   SimsparkAgentOptions o = AgentOptions(agent_srv.port(), 0);
   o.seconds = 0.9;
-  auto r = RunSimsparkAgent(Config{}, {}, {}, o);
+  auto r = RunSimsparkAgent(Config{}, o);
   ASSERT_TRUE(r.ok()) << r.status().message();
   const SessionCounts& c = r->agents[0]->counts();
   EXPECT_EQ(c.parse_errors, 1);
@@ -232,7 +232,7 @@ TEST(SimsparkLive, ForgettingSyncIsNamed) {
   agent_srv.Serve(Chunks(f.agent_lines, 12), 20000);
   SimsparkAgentOptions o = AgentOptions(agent_srv.port(), 0);
   o.server.timeout_s = 0.3;
-  auto r = RunSimsparkAgent(Config{}, {}, {}, o);
+  auto r = RunSimsparkAgent(Config{}, o);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("seems to wait for (syn)"), std::string::npos) << r.status().message();
   EXPECT_NE(r.status().message().find("--sync"), std::string::npos);
@@ -251,7 +251,7 @@ TEST(SimsparkLive, AMonitorOutOfStepAsksForTheFullState) {
   agent_srv.Serve(Chunks(f.agent_lines, 13), 20000);
   monitor_srv.Serve(Chunks(mon, 14), 20000);
   SimsparkAgentOptions o = AgentOptions(agent_srv.port(), monitor_srv.port());
-  auto r = RunSimsparkAgent(Config{}, {}, {}, o);
+  auto r = RunSimsparkAgent(Config{}, o);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_EQ(r->monitor_errors, 31);
   EXPECT_EQ(r->full_state_requests, 2);  // at the first and again after 25 skipped
@@ -267,7 +267,7 @@ TEST(SimsparkLive, SilentServerTimesOut) {
   agent_srv.Serve(Chunks(f.agent_lines, 7), 20000);
   SimsparkAgentOptions o = AgentOptions(agent_srv.port(), 0);
   o.server.timeout_s = 0.2;
-  auto r = RunSimsparkAgent(Config{}, {}, {}, o);
+  auto r = RunSimsparkAgent(Config{}, o);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("timed out"), std::string::npos) << r.status().message();
 }
@@ -286,7 +286,7 @@ TEST(SimsparkLive, TrackRollsBallsThroughTheMonitorAndScores) {
   t.server.timeout_s = 2.0;
   t.server.team = "Alpha";
   t.seed = 5;
-  auto r = RunSimsparkTrack(config, {}, {}, t);
+  auto r = RunSimsparkTrack(config, t);
   ASSERT_TRUE(r.ok()) << r.status().message();
   ASSERT_TRUE(r->tracking);
   EXPECT_EQ(r->tracking->runs.size(), 1u);
@@ -315,7 +315,7 @@ TEST(SimsparkLive, TrackBallsAreSeeded) {
     t.server.agent_port = agent_srv.port();
     t.server.monitor_port = monitor_srv.port();
     t.seed = seed;
-    auto r = RunSimsparkTrack(config, {}, {}, t);
+    auto r = RunSimsparkTrack(config, t);
     EXPECT_TRUE(r.ok()) << r.status().message();
     auto cmds = Frames(monitor_srv.received());
     return cmds.size() > 2 ? cmds[2] : std::string();
@@ -339,7 +339,7 @@ TEST(SimsparkLive, TrackPlacesBallsWithinTheConfiguredBearing) {
   t.server.agent_port = agent_srv.port();
   t.server.monitor_port = monitor_srv.port();
   t.server.team = "Alpha";
-  auto r = RunSimsparkTrack(config, {}, {}, t);
+  auto r = RunSimsparkTrack(config, t);
   ASSERT_TRUE(r.ok()) << r.status().message();
   const auto robot = r->truth.RobotAt(simspark::Side::kLeft, 1, r->truth.samples().back().time_s);
   ASSERT_TRUE(robot);
@@ -364,7 +364,7 @@ struct TwoAgents {
   TwoAgents() {
     Fixture f;
     for (int i = 0; i < 2; ++i) {
-      auto a = SimsparkAgent::Make(Config{}, {}, {});
+      auto a = SimsparkAgent::Make(Config{});
       EXPECT_TRUE(a.ok());
       agents.push_back(std::move(a).value());
       for (auto l : f.agent_lines) EXPECT_TRUE(agents.back()->OnMessage(l).ok());
@@ -413,8 +413,8 @@ TEST(SimsparkLive, CyclesJustAfterAPlacementAreNotScored) {
 TEST(SimsparkLive, TheConfiguredCameraGeometryPlacesThePercepts) {
   Config neck;
   neck.sim.camera.pitch_axis_below_head_m = 0.065;
-  auto a = SimsparkAgent::Make(Config{}, {}, {});
-  auto b = SimsparkAgent::Make(neck, {}, {});
+  auto a = SimsparkAgent::Make(Config{});
+  auto b = SimsparkAgent::Make(neck);
   ASSERT_TRUE(a.ok() && b.ok());
   const char* msg = "(time (now 1.00))(HJ (n hj1) (ax 0.00))(HJ (n hj2) (ax -20.00))(See (B (pol 2.00 0.00 -10.00)))";
   ASSERT_TRUE((*a)->OnMessage(msg).ok());
@@ -425,7 +425,7 @@ TEST(SimsparkLive, TheConfiguredCameraGeometryPlacesThePercepts) {
 }
 
 TEST(SimsparkLive, TheAgentsAccelerometerCountsFalls) {
-  auto a = SimsparkAgent::Make(Config{}, {}, {});
+  auto a = SimsparkAgent::Make(Config{});
   ASSERT_TRUE(a.ok());
   ASSERT_TRUE((*a)->OnMessage("(time (now 1.00))(ACC (n torso) (a 0.00 0.00 9.81))").ok());
   ASSERT_TRUE((*a)->OnMessage("(time (now 1.02))(ACC (n torso) (a 0.00 9.81 0.00))").ok());
@@ -490,7 +490,7 @@ TEST(SimsparkLive, RealServerIntegration) {
   SimsparkAgentOptions ao;
   ao.server = RealServerOptions(srv);
   ao.seconds = 4.0;
-  auto a = RunSimsparkAgent(Config{}, {}, {}, ao);
+  auto a = RunSimsparkAgent(Config{}, ao);
   ASSERT_TRUE(a.ok()) << a.status().message();
   EXPECT_GT(a->agents[0]->counts().see_messages, 0);
   EXPECT_TRUE(a->kicked_off);
@@ -504,7 +504,7 @@ TEST(SimsparkLive, RealServerIntegration) {
     t.server = RealServerOptions(srv);
     t.agents = agents;
     t.seed = 3;
-    auto r = RunSimsparkTrack(config, {}, {}, t);
+    auto r = RunSimsparkTrack(config, t);
     ASSERT_TRUE(r.ok()) << r.status().message();
     ASSERT_TRUE(r->tracking);
     ASSERT_EQ(r->tracking->runs.size(), static_cast<std::size_t>(agents));

@@ -8,8 +8,8 @@
 
 namespace ka::exp {
 
-Result<SimsparkReplayResult> RunSimsparkReplay(const Config& config, const simspark::PerceptOptions& percept,
-                                               const SimsparkReplayInput& in, const EvaluationOptions& eval) {
+Result<SimsparkReplayResult> RunSimsparkReplay(const Config& config, const SimsparkReplayInput& in,
+                                               const EvaluationOptions& eval) {
   SimsparkReplayResult r;
   // the monitor first: its team names tell the agent its own team
   simspark::MonitorScene scene;
@@ -29,7 +29,7 @@ Result<SimsparkReplayResult> RunSimsparkReplay(const Config& config, const simsp
   }
 
   // the agent's messages, each through the agent
-  auto agent = SimsparkAgent::Make(config, percept, HeadControlParams{});
+  auto agent = SimsparkAgent::Make(config);
   if (!agent.ok()) return agent.status();
   SimsparkAgent& a = **agent;
   long long line_no = 0;

@@ -37,8 +37,8 @@ struct SimsparkReplayResult {
 
 // Bad input (exit 2): a transcript with nothing decodable, a monitor
 // transcript with no decodable frame.
-Result<SimsparkReplayResult> RunSimsparkReplay(const Config& config, const simspark::PerceptOptions& percept,
-                                               const SimsparkReplayInput& in, const EvaluationOptions& eval);
+Result<SimsparkReplayResult> RunSimsparkReplay(const Config& config, const SimsparkReplayInput& in,
+                                               const EvaluationOptions& eval);
 
 nlohmann::json SimsparkReplaySummary(const SimsparkReplayResult& r, const SimsparkReplayInput& in,
                                      const std::vector<std::string>& overrides);

@@ -42,7 +42,7 @@ TEST(SimsparkReplay, ExactCountsOfTheFixtures) {
     in.transcript_name = name;
     in.transcript_text = ReadFixture(name);
     ASSERT_FALSE(in.transcript_text.empty());
-    auto r = RunSimsparkReplay(Config{}, {}, in, {});
+    auto r = RunSimsparkReplay(Config{}, in, {});
     ASSERT_TRUE(r.ok()) << r.status().message();
     EXPECT_EQ(r->counts.messages, static_cast<long long>(simspark::TranscriptLines(in.transcript_text).size()));
     EXPECT_EQ(r->counts.see_messages, CountOccurrences(in.transcript_text, "(See "));
@@ -55,7 +55,7 @@ TEST(SimsparkReplay, ExactCountsOfTheFixtures) {
 
 TEST(SimsparkReplay, PerceptRowsAreTheBallPerceptsAsSent) {
   const SimsparkReplayInput in = PairInput(false);
-  auto r = RunSimsparkReplay(Config{}, {}, in, {});
+  auto r = RunSimsparkReplay(Config{}, in, {});
   ASSERT_TRUE(r.ok());
   std::size_t k = 0;
   for (std::string_view line : simspark::TranscriptLines(in.transcript_text)) {
@@ -71,7 +71,7 @@ TEST(SimsparkReplay, PerceptRowsAreTheBallPerceptsAsSent) {
 }
 
 TEST(SimsparkReplay, WithTheMonitorTheTrueTrajectoryAndTrackerErrors) {
-  auto r = RunSimsparkReplay(Config{}, {}, PairInput(true), {});
+  auto r = RunSimsparkReplay(Config{}, PairInput(true), {});
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_EQ(r->monitor_messages, 319);
   EXPECT_EQ(r->monitor_parse_errors, 0);
@@ -95,18 +95,18 @@ TEST(SimsparkReplay, WithTheMonitorTheTrueTrajectoryAndTrackerErrors) {
   // a wrong time alignment makes the errors worse: the alignment is real
   EvaluationOptions late;
   late.truth_time_offset_s = 0.06;
-  auto shifted = RunSimsparkReplay(Config{}, {}, PairInput(true), late);
+  auto shifted = RunSimsparkReplay(Config{}, PairInput(true), late);
   ASSERT_TRUE(shifted.ok());
   EXPECT_GT(shifted->tracking->summary[0].inview_mae_x_m, 1.5 * t.summary[0].inview_mae_x_m);
 }
 
 TEST(SimsparkReplay, BadLinesAreCountedAndSkipped) {
   SimsparkReplayInput in = PairInput(false);
-  auto clean = RunSimsparkReplay(Config{}, {}, in, {});
+  auto clean = RunSimsparkReplay(Config{}, in, {});
   ASSERT_TRUE(clean.ok());
   // three broken lines among the real ones
   in.transcript_text = "(time (now x))\n" + in.transcript_text + "garbage\n((((\n";
-  auto r = RunSimsparkReplay(Config{}, {}, in, {});
+  auto r = RunSimsparkReplay(Config{}, in, {});
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->counts.parse_errors, 3);
   EXPECT_EQ(r->counts.messages, clean->counts.messages + 3);
@@ -118,23 +118,23 @@ TEST(SimsparkReplay, NothingDecodableIsBadInput) {
   SimsparkReplayInput in;
   in.transcript_name = "junk.txt";
   in.transcript_text = "hello\nworld)\n";
-  auto r = RunSimsparkReplay(Config{}, {}, in, {});
+  auto r = RunSimsparkReplay(Config{}, in, {});
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("no decodable SimSpark message in junk.txt"), std::string::npos);
   in.transcript_text = "";
-  EXPECT_FALSE(RunSimsparkReplay(Config{}, {}, in, {}).ok());
+  EXPECT_FALSE(RunSimsparkReplay(Config{}, in, {}).ok());
   // a monitor transcript with nothing decodable
   SimsparkReplayInput m = PairInput(false);
   m.monitor_name = "m.txt";
   m.monitor_text = "((time 1))(RDS 0 1)((nd))\n";
-  auto rm = RunSimsparkReplay(Config{}, {}, m, {});
+  auto rm = RunSimsparkReplay(Config{}, m, {});
   ASSERT_FALSE(rm.ok());
   EXPECT_NE(rm.status().message().find("no decodable monitor message"), std::string::npos);
 }
 
 TEST(SimsparkReplay, WritesTheOutputFiles) {
   const SimsparkReplayInput in = PairInput(true);
-  auto r = RunSimsparkReplay(Config{}, {}, in, {});
+  auto r = RunSimsparkReplay(Config{}, in, {});
   ASSERT_TRUE(r.ok());
   const std::string dir = (std::filesystem::temp_directory_path() / ("ka_ssr_" + std::to_string(::getpid()))).string();
   ASSERT_TRUE(WriteSimsparkReplay(*r, in, {}, dir).ok());

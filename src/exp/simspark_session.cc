@@ -41,14 +41,11 @@ void Describe(HeadControlParams& p, ParamRegistry& r) {
   r.Add("sweep_pitch_deg", &p.sweep_pitch_deg, "deg", "neck pitch while searching", "ours", {-45, 45});
 }
 
-Result<std::unique_ptr<SimsparkAgent>> SimsparkAgent::Make(const Config& config, const simspark::PerceptOptions& percept,
-                                                           const HeadControlParams& head) {
-  KA_RETURN_IF_ERROR(percept.Validate());
-  KA_RETURN_IF_ERROR(head.Validate());
+Result<std::unique_ptr<SimsparkAgent>> SimsparkAgent::Make(const Config& config) {
+  KA_RETURN_IF_ERROR(config.simspark.Validate());
+  KA_RETURN_IF_ERROR(config.head.Validate());
   std::unique_ptr<SimsparkAgent> a(new SimsparkAgent());
   a->config_ = config;
-  a->percept_opt_ = percept;
-  a->head_ = head;
   a->names_ = track::TrackerNames();
   for (const std::string& n : a->names_) {
     auto t = track::MakeTracker(n, config.track);
@@ -86,7 +83,7 @@ Status SimsparkAgent::OnMessage(std::string_view message) {
 
   // percepts; the trackers move with zero odometry (a standing robot)
   const bool was_fallen = percepts_.fallen;
-  simspark::ToPercepts(msg_, team_, percept_opt_, &percepts_);
+  simspark::ToPercepts(msg_, team_, config_.simspark, &percepts_);
   if (percepts_.fallen) {
     ++counts_.fallen_cycles;
     if (!was_fallen) ++counts_.falls;
@@ -119,7 +116,7 @@ Status SimsparkAgent::OnMessage(std::string_view message) {
     scoring_ = true;
     last_seen_s_ = now;
     seen_yaw_rad_ = percepts_.neck_yaw_rad + b.horizontal_rad;
-    seen_pitch_rad_ = percepts_.neck_pitch_rad + b.vertical_rad - head_.target_vertical_deg * kDegToRad;
+    seen_pitch_rad_ = percepts_.neck_pitch_rad + b.vertical_rad - config_.head.target_vertical_deg * kDegToRad;
   }
   rec.in_view = in_view_;
   rec.scoring = scoring_;
@@ -137,22 +134,22 @@ std::string SimsparkAgent::Reply(bool sync) const {
   const double now = last_now_.value_or(0);
   auto clamp = [](double v, double lim) { return std::clamp(v, -lim, lim); };
   sim::Command c;
-  if (now - last_seen_s_ <= head_.lost_after_s) {
+  if (now - last_seen_s_ <= config_.head.lost_after_s) {
     // follow the ball's direction at the last sighting
     const double yaw_target = clamp(NormalizeAngle(seen_yaw_rad_), kNeckYawLimit);
     const double pitch_target = clamp(seen_pitch_rad_, kNeckPitchLimit);
-    c.neck_yaw_speed_rps = clamp(head_.yaw_gain_per_s * (yaw_target - yaw), head_.max_speed_rps);
-    c.neck_pitch_speed_rps = clamp(head_.pitch_gain_per_s * (pitch_target - pitch), head_.max_speed_rps);
+    c.neck_yaw_speed_rps = clamp(config_.head.yaw_gain_per_s * (yaw_target - yaw), config_.head.max_speed_rps);
+    c.neck_pitch_speed_rps = clamp(config_.head.pitch_gain_per_s * (pitch_target - pitch), config_.head.max_speed_rps);
   } else {
     // search: a triangle sweep of the yaw, the direction set by the time
     // lost so that it needs no state; pitch held looking down
-    const double amp = head_.sweep_yaw_deg * kDegToRad;
-    const double period = 4.0 * amp / head_.sweep_speed_rps;
-    const double phase = std::fmod(std::max(0.0, now - last_seen_s_ - head_.lost_after_s), period) / period;
+    const double amp = config_.head.sweep_yaw_deg * kDegToRad;
+    const double period = 4.0 * amp / config_.head.sweep_speed_rps;
+    const double phase = std::fmod(std::max(0.0, now - last_seen_s_ - config_.head.lost_after_s), period) / period;
     const double target = phase < 0.25 ? 4 * phase * amp : phase < 0.75 ? (2 - 4 * phase) * amp : (4 * phase - 4) * amp;
-    c.neck_yaw_speed_rps = clamp(head_.yaw_gain_per_s * (target - yaw), std::max(head_.sweep_speed_rps * 1.5, 0.1));
+    c.neck_yaw_speed_rps = clamp(config_.head.yaw_gain_per_s * (target - yaw), std::max(config_.head.sweep_speed_rps * 1.5, 0.1));
     c.neck_pitch_speed_rps =
-        clamp(head_.pitch_gain_per_s * (head_.sweep_pitch_deg * kDegToRad - pitch), head_.max_speed_rps);
+        clamp(config_.head.pitch_gain_per_s * (config_.head.sweep_pitch_deg * kDegToRad - pitch), config_.head.max_speed_rps);
   }
   auto msg = simspark::EncodeCommand(c, sync);
   return msg.ok() ? *msg : (sync ? simspark::SyncMessage() : std::string());
@@ -174,11 +171,11 @@ std::vector<long long> SimsparkAgent::rejected() const {
   return v;
 }
 
-void TruthTimeline::Add(const simspark::MonitorScene& scene) {
+void TruthTimeline::Add(const simspark::MonitorScene& scene, std::vector<simspark::RobotTruth> robots) {
   const double t = scene.time_s();
   const auto ball = scene.Ball();
   if (!(t > 0) || !ball) return;
-  Sample s{t, *ball, scene.Robots()};
+  Sample s{t, *ball, std::move(robots)};
   if (!samples_.empty()) {
     const double last = samples_.back().time_s;
     if (std::abs(t - last) < 1e-6) {

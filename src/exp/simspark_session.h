@@ -53,9 +53,10 @@ struct SessionCounts {
 
 class SimsparkAgent {
  public:
-  // Every tracker of track::TrackerNames() with the configuration's parameters.
-  static Result<std::unique_ptr<SimsparkAgent>> Make(const Config& config, const simspark::PerceptOptions& percept,
-                                                     const HeadControlParams& head);
+  // Every tracker of track::TrackerNames() with the configuration's
+  // parameters; the percept conversion and the neck control are the
+  // configuration's `simspark.*` and `head.*`.
+  static Result<std::unique_ptr<SimsparkAgent>> Make(const Config& config);
 
   // Takes one server message. A message that does not decode is counted
   // and returns its error; the agent's state is unchanged by it, and the
@@ -85,8 +86,6 @@ class SimsparkAgent {
   SimsparkAgent() = default;
 
   Config config_;
-  simspark::PerceptOptions percept_opt_;
-  HeadControlParams head_;
   std::vector<std::string> names_;
   std::vector<std::unique_ptr<track::BallTracker>> trackers_;
   simspark::SexpDoc doc_;
@@ -116,7 +115,9 @@ class TruthTimeline {
   // Records the scene's state after a monitor message (the game clock must
   // run: samples at time 0, before kick-off, cannot be placed in time and
   // are skipped; a repeated time replaces the earlier sample).
-  void Add(const simspark::MonitorScene& scene);
+  void Add(const simspark::MonitorScene& scene) { Add(scene, scene.Robots()); }
+  // The same with the scene's robots already found.
+  void Add(const simspark::MonitorScene& scene, std::vector<simspark::RobotTruth> robots);
   const std::vector<Sample>& samples() const { return samples_; }
   // The ball at `t`, linearly interpolated between neighbouring samples at
   // most `max_gap_s` apart; nullopt outside.

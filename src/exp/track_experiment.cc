@@ -324,16 +324,9 @@ Result<TrackResult> RunTrackExperiment(const Config& c, const TrackOptions& o) {
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Summarize(res);
   // each seed's numbers on its own, for the spread
-  res.per_seed.assign(res.trackers.size(), {});
-  for (int sd = 0; sd < o.seeds; ++sd) {
-    const auto one = SummarizeRuns(res.trackers, res.runs.begin() + sd * o.runs, res.runs.begin() + (sd + 1) * o.runs);
-    for (std::size_t k = 0; k < one.size(); ++k) {
-      res.per_seed[k].mae_x_m.push_back(one[k].mae_x_m);
-      res.per_seed[k].mae_y_m.push_back(one[k].mae_y_m);
-      res.per_seed[k].inview_mae_x_m.push_back(one[k].inview_mae_x_m);
-      res.per_seed[k].inview_mae_y_m.push_back(one[k].inview_mae_y_m);
-    }
-  }
+  for (int sd = 0; sd < o.seeds; ++sd)
+    res.seed_summaries.push_back(
+        SummarizeRuns(res.trackers, res.runs.begin() + sd * o.runs, res.runs.begin() + (sd + 1) * o.runs));
   return res;
 }
 

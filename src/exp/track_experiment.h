@@ -71,17 +71,12 @@ struct RunOutcome {
   Series series;                       // filled for run 0
 };
 
-// The spread of one tracker's numbers over the root seeds.
-struct SeedSpread {
-  std::vector<double> mae_x_m, mae_y_m, inview_mae_x_m, inview_mae_y_m;  // per seed
-};
-
 struct TrackResult {
   TrackOptions options;
   std::vector<std::string> trackers;
   std::vector<RunOutcome> runs;        // seed-major: runs of seed 0, then of seed 1, ...
   std::vector<TrackerSummary> summary; // pooled over every run
-  std::vector<SeedSpread> per_seed;    // per tracker, when the runs come from seeds
+  std::vector<std::vector<TrackerSummary>> seed_summaries;  // per root seed, per tracker: the spread's source
   double sim_seconds = 0;
   double wall_seconds = 0;
   std::string replayed_from;           // set by replay

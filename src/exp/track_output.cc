@@ -27,18 +27,11 @@ int IndexOf(const TrackResult& r, const std::string& name) {
   return -1;
 }
 
-// A value that means nothing without data: null.
-nlohmann::json OrNull(bool has_data, double v) { return has_data ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-// The per-seed improvements of the EKF over naive on one axis.
-std::vector<double> SeedImprovements(const TrackResult& r, bool x_axis) {
-  std::vector<double> out;
-  const int n = IndexOf(r, "naive"), e = IndexOf(r, "ekf");
-  if (n < 0 || e < 0 || r.per_seed.empty()) return out;
-  const auto& a = x_axis ? r.per_seed[n].mae_x_m : r.per_seed[n].mae_y_m;
-  const auto& b = x_axis ? r.per_seed[e].mae_x_m : r.per_seed[e].mae_y_m;
-  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) out.push_back(Improvement(a[i], b[i]));
-  return out;
+// One number of one tracker, seed by seed.
+std::vector<double> OverSeeds(const TrackResult& r, std::size_t tracker, double TrackerSummary::*field) {
+  std::vector<double> v;
+  for (const auto& seed : r.seed_summaries) v.push_back(seed[tracker].*field);
+  return v;
 }
 
 // The index of the largest naive error in the series, to centre the zoomed panel on.
@@ -64,6 +57,15 @@ nlohmann::json RunMetadata(const std::string& command, std::uint64_t seed, const
   return j;
 }
 
+std::vector<double> Table1ImprovementsOverSeeds(const TrackResult& r, bool x_axis) {
+  std::vector<double> out;
+  const int n = IndexOf(r, "naive"), e = IndexOf(r, "ekf");
+  if (n < 0 || e < 0) return out;
+  const double TrackerSummary::*field = x_axis ? &TrackerSummary::mae_x_m : &TrackerSummary::mae_y_m;
+  for (const auto& seed : r.seed_summaries) out.push_back(Improvement(seed[n].*field, seed[e].*field));
+  return out;
+}
+
 nlohmann::json SpreadJson(const std::vector<double>& per_seed) {
   const Spread s = SpreadOf(per_seed);
   nlohmann::json j = {{"per_seed", per_seed}, {"n", s.mean_ci.n}};
@@ -86,7 +88,7 @@ nlohmann::json TrackSummaryJson(const TrackResult& r, const std::vector<std::str
   j["control_tracker"] = r.options.control_tracker;
   j["sim_seconds"] = r.sim_seconds;
   j["wall_seconds"] = r.wall_seconds;
-  j["speed_x_realtime"] = OrNull(r.wall_seconds > 0, r.sim_seconds / std::max(r.wall_seconds, 1e-300));
+  j["speed_x_realtime"] = OrNull(r.wall_seconds > 0, r.sim_seconds / r.wall_seconds);
   const TrackerSummary* naive = Find(r, "naive");
   const TrackerSummary* ekf = Find(r, "ekf");
   if (naive && ekf) {
@@ -95,9 +97,9 @@ nlohmann::json TrackSummaryJson(const TrackResult& r, const std::vector<std::str
     j["table1"]["y"] = {{"naive_m", naive->mae_y_m}, {"ekf_m", ekf->mae_y_m},
                         {"improvement_pct", Improvement(naive->mae_y_m, ekf->mae_y_m)}};
     // the spread of the improvement over the root seeds
-    if (!r.per_seed.empty()) {
-      j["table1"]["x"]["improvement_pct_over_seeds"] = SpreadJson(SeedImprovements(r, true));
-      j["table1"]["y"]["improvement_pct_over_seeds"] = SpreadJson(SeedImprovements(r, false));
+    if (!r.seed_summaries.empty()) {
+      j["table1"]["x"]["improvement_pct_over_seeds"] = SpreadJson(Table1ImprovementsOverSeeds(r, true));
+      j["table1"]["y"]["improvement_pct_over_seeds"] = SpreadJson(Table1ImprovementsOverSeeds(r, false));
     }
   }
   j["paper"]["table1"]["x"] = {{"naive_m", PaperTable1::kNaiveX}, {"ekf_m", PaperTable1::kEkfX}, {"improvement_pct", PaperTable1::kImprX}};
@@ -120,12 +122,11 @@ nlohmann::json TrackSummaryJson(const TrackResult& r, const std::vector<std::str
                         {"divergence_resets", s.divergence_resets},
                         {"jump_resets", s.jump_resets},
                         {"gated_measurements", s.rejected}};
-    if (k < r.per_seed.size()) {
-      const SeedSpread& p = r.per_seed[k];
-      t["over_seeds"] = {{"mae_x_m", SpreadJson(p.mae_x_m)},
-                         {"mae_y_m", SpreadJson(p.mae_y_m)},
-                         {"inview_mae_x_m", SpreadJson(p.inview_mae_x_m)},
-                         {"inview_mae_y_m", SpreadJson(p.inview_mae_y_m)}};
+    if (!r.seed_summaries.empty()) {
+      t["over_seeds"] = {{"mae_x_m", SpreadJson(OverSeeds(r, k, &TrackerSummary::mae_x_m))},
+                         {"mae_y_m", SpreadJson(OverSeeds(r, k, &TrackerSummary::mae_y_m))},
+                         {"inview_mae_x_m", SpreadJson(OverSeeds(r, k, &TrackerSummary::inview_mae_x_m))},
+                         {"inview_mae_y_m", SpreadJson(OverSeeds(r, k, &TrackerSummary::inview_mae_y_m))}};
     }
     j["trackers"][s.name] = t;
   }
@@ -173,7 +174,7 @@ std::string FormatTrackTable(const TrackResult& r) {
   }
   if (r.options.seeds > 1 && r.replayed_from.empty()) {
     for (bool x : {true, false}) {
-      const Spread sp = SpreadOf(SeedImprovements(r, x));
+      const Spread sp = SpreadOf(Table1ImprovementsOverSeeds(r, x));
       std::snprintf(buf, sizeof buf, "%s improvement over %lld seeds: %.1f +- %.1f %% (95 %% CI; seeds %.1f to %.1f %%)\n",
                     x ? "x" : "y", sp.mean_ci.n, sp.mean_ci.mean, sp.mean_ci.ci95, sp.min, sp.max);
       out += buf;

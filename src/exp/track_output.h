@@ -18,6 +18,8 @@ struct PaperTable1 {
 };
 
 nlohmann::json TrackSummaryJson(const TrackResult& r, const std::vector<std::string>& overrides);
+// Table I's EKF improvement over naive (%) on one axis, root seed by root seed.
+std::vector<double> Table1ImprovementsOverSeeds(const TrackResult& r, bool x_axis);
 // {"per_seed": [...], "n", "mean", "min", "max", "sd", "ci95"} of values over seeds (sd and ci95 null for one).
 nlohmann::json SpreadJson(const std::vector<double>& per_seed);
 // The human table: ours beside the paper's, and every tracker.
@@ -28,6 +30,10 @@ Status WriteTrackOutputs(const TrackResult& r, const std::vector<std::string>& o
                          const std::string& log_path);
 
 // Common metadata every summary carries.
+// A value that means nothing without data (a mean over nothing, a speed
+// without a wall time) is null in summary.json, not 0.
+inline nlohmann::json OrNull(bool has_data, double v) { return has_data ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
 nlohmann::json RunMetadata(const std::string& command, std::uint64_t seed, const std::vector<std::string>& overrides);
 
 }  // namespace ka::exp

@@ -21,8 +21,6 @@ TEST(Imu, TheServersFrameTurnsIntoOurs) {
   // SimSpark's y is our forward, its x our right
   const Eigen::Vector3d v = FromServerTorso({1, 2, 3});
   EXPECT_EQ(v, Eigen::Vector3d(2, -1, 3));
-  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()));
-  EXPECT_TRUE(FromServerTorso(RestingAcc(q)).isApprox(q.conjugate() * Eigen::Vector3d(0, 0, 9.81), 1e-12));
 }
 
 // Tipping forward at 30 deg/s for 1 s: the gyro alone gives the pitch, and

@@ -44,12 +44,11 @@ LegGeometry MakeLeg(const TypeValues& t, Side side) {
   g.axes[kAnklePitch] = FromServer(1, 0, 0);
   g.axes[kAnkleRoll] = FromServer(0, 1, 0);
   // ranges (deg, nao-motion-facts.md 1.5); the rolls are mirrored
-  const char s = left ? 'l' : 'r';
   static constexpr std::string_view kPer[2][6] = {{"llj1", "llj2", "llj3", "llj4", "llj5", "llj6"},
                                                   {"rlj1", "rlj2", "rlj3", "rlj4", "rlj5", "rlj6"}};
   static constexpr std::string_view kEff[2][6] = {{"lle1", "lle2", "lle3", "lle4", "lle5", "lle6"},
                                                   {"rle1", "rle2", "rle3", "rle4", "rle5", "rle6"}};
-  const int k = s == 'l' ? 0 : 1;
+  const int k = left ? 0 : 1;
   const double lims[6][2] = {{-90, 1},
                              {left ? -25.0 : -45.0, left ? 45.0 : 25.0},
                              {-25, 100},
@@ -66,6 +65,22 @@ LegGeometry MakeLeg(const TypeValues& t, Side side) {
   return g;
 }
 
+// Neck and arms, the same for every type (naoneckhead.rsg, naoarm.rsg;
+// nao-motion-facts.md 1.5, degrees).
+std::array<JointSpec, kNumUpperJoints> UpperJoints() {
+  struct Row {
+    std::string_view per, eff;
+    double lo, hi;
+  };
+  static constexpr Row kRows[kNumUpperJoints] = {
+      {"hj1", "he1", -120, 120},  {"hj2", "he2", -45, 45},    {"laj1", "lae1", -120, 120}, {"laj2", "lae2", -1, 95},
+      {"laj3", "lae3", -120, 120}, {"laj4", "lae4", -90, 1},   {"raj1", "rae1", -120, 120}, {"raj2", "rae2", -95, 1},
+      {"raj3", "rae3", -120, 120}, {"raj4", "rae4", -1, 90}};
+  std::array<JointSpec, kNumUpperJoints> out;
+  for (int j = 0; j < kNumUpperJoints; ++j) out[j] = {kRows[j].per, kRows[j].eff, kRows[j].lo * kDeg, kRows[j].hi * kDeg, kMaxSpeed};
+  return out;
+}
+
 }  // namespace
 
 Result<NaoModel> NaoModel::ForType(int type) {
@@ -75,6 +90,7 @@ Result<NaoModel> NaoModel::ForType(int type) {
   m.type = type;
   m.legs[0] = MakeLeg(t, Side::kLeft);
   m.legs[1] = MakeLeg(t, Side::kRight);
+  m.upper = UpperJoints();
   const LegGeometry& l = m.legs[0];
   m.torso_height_m = -l.hip.z() + l.thigh_m + l.shank_m - l.ankle_to_sole.z();
   m.toes = t.toes;

@@ -42,9 +42,18 @@ struct LegGeometry {
   std::array<JointSpec, kNumLegJoints> joints;
 };
 
+// The hinges above the hips: neck and arms (their geometry is not needed yet).
+enum UpperJoint : int {
+  kNeckYaw = 0, kNeckPitch,
+  kLeftShoulderPitch, kLeftShoulderRoll, kLeftElbowYaw, kLeftElbowRoll,
+  kRightShoulderPitch, kRightShoulderRoll, kRightElbowYaw, kRightElbowRoll,
+  kNumUpperJoints
+};
+
 struct NaoModel {
   int type = 0;
   std::array<LegGeometry, 2> legs;  // Side order
+  std::array<JointSpec, kNumUpperJoints> upper;  // UpperJoint order
   double torso_height_m = 0.385;    // m, torso centre above the sole with straight legs
   bool toes = false;                // type 4: a toe hinge (llj7, rlj7) and the lf1/rf1 sensors
   double toe_length_m = 0;

@@ -47,6 +47,10 @@ TEST(NaoModel, NamesRangesAndAxes) {
   EXPECT_NEAR(l.axes[kHipYawPitch].y(), r.axes[kHipYawPitch].y(), 1e-12);
   EXPECT_NEAR(l.axes[kHipYawPitch].z(), -r.axes[kHipYawPitch].z(), 1e-12);
   for (const auto& a : l.axes) EXPECT_NEAR(a.norm(), 1.0, 1e-12);
+  // neck and arms: names and the mirrored shoulder rolls
+  EXPECT_EQ(m.upper[kNeckPitch].effector, "he2");
+  EXPECT_NEAR(m.upper[kLeftShoulderRoll].max_rad, 95 * 3.14159265358979 / 180, 1e-9);
+  EXPECT_NEAR(m.upper[kRightShoulderRoll].min_rad, -95 * 3.14159265358979 / 180, 1e-9);
 }
 
 }  // namespace

@@ -35,18 +35,18 @@ void Describe(WalkParams& p, ParamRegistry& r) {
   r.Add("cycle_s", &p.cycle_s, "s", "control cycle", "SimSpark SetSimStep(0.02) (simspark-facts.md 2.1)", {0.001, 1});
 }
 
-Walk::Walk(const NaoModel& model, const WalkParams& p) : model_(model), p_(p) {
+Walk::Walk(const NaoModel& model, const WalkParams& p)
+    : model_(model), p_(p), neutral_{NeutralFoot(model.leg(Side::kLeft)), NeutralFoot(model.leg(Side::kRight))} {
   // start from the crouched stance, solved from straight legs
   for (Side s : {Side::kLeft, Side::kRight}) q_[Index(s)] = LegInverse(model_.leg(s), Target(s), LegAngles{}).q;
 }
 
 FootPose Walk::Target(Side s) const {
-  const LegGeometry& g = model_.leg(s);
   const FootPlan& f = feet_[Index(s)];
   const double side = s == Side::kLeft ? 1.0 : -1.0;
   // the torso over the support foot: both feet shift the other way
   const double sway = (support_ == Side::kLeft ? -1.0 : 1.0) * p_.sway_m * std::sin(kPi * std::min(phase_, 1.0));
-  FootPose t = NeutralFoot(g);
+  FootPose t = neutral_[Index(s)];
   t.ankle += Eigen::Vector3d(f.x, f.y + side * 0.5 * p_.foot_gap_m + sway, p_.crouch_m + f.lift);
   t.rotation = Eigen::AngleAxisd(f.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return t;

@@ -79,6 +79,7 @@ class Walk {
 
   NaoModel model_;
   WalkParams p_;
+  std::array<FootPose, 2> neutral_;  // each foot with straight, level legs
   std::array<LegAngles, 2> q_{};
   std::array<FootPlan, 2> feet_{}, start_{}, end_{};
   Side support_ = Side::kRight;  // the first step swings the left foot
