@@ -8,6 +8,8 @@
 #include "core/io.h"
 #include "core/rng.h"
 #include "exp/track_output.h"
+#include "live/body_link.h"
+#include "motion/body.h"
 #include "simspark/connection.h"
 #include "simspark/effectors.h"
 #include "simspark/transcript.h"
@@ -464,87 +466,99 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const Simspark
   return r;
 }
 
-Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkWalkOptions& opt) {
-  if (!(opt.seconds > 0)) return Status::Error("--seconds must be positive");
-  if (opt.server.monitor_port == 0) return Status::Error("simspark walk needs the monitor port for the truth");
+namespace {
+class ProbeContext : public BodyProbeContext {
+ public:
+  explicit ProbeContext(LiveSession& s) : s_(s) {}
+  const simspark::MonitorScene& scene() const override { return s_.scene(); }
+  Status SendTrainer(const std::string& command) override { return s_.SendMonitor(command); }
+  const simspark::AgentMessage& last() const override { return s_.agents()[0]->agent->last(); }
+
+ private:
+  LiveSession& s_;
+};
+}  // namespace
+
+Result<BodyProbeResult> RunSimsparkBody(const Config& config, const BodyProbeOptions& opt, const BodyControl& control) {
+  if (opt.server.monitor_port == 0) return Status::Error("a motion probe needs the monitor port for the truth");
   auto model = motion::NaoModel::ForType(opt.robot_type);
   if (!model.ok()) return model.status();
-  KA_RETURN_IF_ERROR(config.walk.Validate());
   KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
   const double wall0 = WallNow();
   LiveSession s(config, opt.server);
   KA_RETURN_IF_ERROR(s.OpenMonitor());
-  KA_RETURN_IF_ERROR(s.AddAgent(1, {opt.beam_x_m, opt.beam_y_m, 0}, opt.robot_type));
+  KA_RETURN_IF_ERROR(s.AddAgent(1, {opt.beam_x_m, opt.beam_y_m, opt.beam_rot_deg}, opt.robot_type));
   AgentLink& a = *s.agents()[0];
-  motion::Walk walk(*model, config.walk);
-  // every hinge under the joint controller: the legs from the walk, the arms down, the head level
-  struct Hinge {
-    const motion::JointSpec* spec;
-    int perceptor;  // simspark::JointIndex of the reported angle
-    motion::JointController ctl;
-    double target = 0;
-  };
-  std::vector<Hinge> hinges;
-  auto add = [&](const motion::JointSpec& j, double target) {
-    hinges.push_back({&j, simspark::JointIndex(j.perceptor), {}, target});
-  };
-  for (motion::Side side : {motion::Side::kLeft, motion::Side::kRight})
-    for (const motion::JointSpec& j : model->leg(side).joints) add(j, 0);
-  // arms down (UT Austin Villa's -90 degree shoulder pitch, nao-motion-facts.md 1.5), a little
-  // away from the body, the head looking a little down; ours
-  add(model->upper[motion::kLeftShoulderPitch], -1.5708);
-  add(model->upper[motion::kRightShoulderPitch], -1.5708);
-  add(model->upper[motion::kLeftShoulderRoll], 0.15);
-  add(model->upper[motion::kRightShoulderRoll], -0.15);
-  add(model->upper[motion::kNeckYaw], 0.0);
-  add(model->upper[motion::kNeckPitch], -0.3);
-  const double first_walk_s = opt.stand_s;
-  double t0 = -1;
-  SimsparkWalkResult res;
+  ProbeContext ctx(s);
+  motion::BodyController body(*model, config.walk.cycle_s);
+  motion::BodySensors sensed;
+  motion::BodyPose target;
+  bool running = true, kicked_off = false;
+  Status control_error = Status::Ok();
   s.set_reply([&](const SimsparkAgent& agent) {
-    const auto& m = agent.last();
-    const double now = m.now_s.value_or(0);
-    if (t0 < 0) t0 = now;
-    const bool walking = now - t0 >= first_walk_s;
+    live::ReadBody(agent.last(), &sensed);
+    if (running) running = control(sensed, ctx, &target);
+    return live::HingeSpeedsMessage(body.hinges(), body.Command(target, sensed.joints));
+  });
+  s.set_done([&] { return !running; });
+  const double wall_limit = 3 * opt.max_seconds + 60;
+  while (running) {
+    KA_RETURN_IF_ERROR(s.Pump());
+    KA_RETURN_IF_ERROR(KickOffWhenSettled(s, *a.agent, &kicked_off));
+    if (a.first_now >= 0 && a.agent->last().now_s.value_or(0) - a.first_now >= opt.max_seconds) break;
+    if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the simulation in time");
+  }
+  s.FinishReports();
+  BodyProbeResult r;
+  r.sim_seconds = a.first_now >= 0 ? a.agent->last().now_s.value_or(0) - a.first_now : 0;
+  r.wall_seconds = WallNow() - wall0;
+  r.monitor_falls = a.report.monitor_falls;
+  r.accelerometer_falls = a.agent->counts().falls;
+  return r;
+}
+
+Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkWalkOptions& opt) {
+  if (!(opt.seconds > 0)) return Status::Error("--seconds must be positive");
+  auto model = motion::NaoModel::ForType(opt.robot_type);
+  if (!model.ok()) return model.status();
+  KA_RETURN_IF_ERROR(config.walk.Validate());
+  motion::Walk walk(*model, config.walk);
+  SimsparkWalkResult res;
+  double t0 = -1;
+  // the walk's start and end on the monitor's clock
+  std::optional<simspark::RobotTruth> start, end;
+  BodyProbeOptions po;
+  po.server = opt.server;
+  po.robot_type = opt.robot_type;
+  po.beam_x_m = opt.beam_x_m;
+  po.beam_y_m = opt.beam_y_m;
+  po.max_seconds = opt.stand_s + opt.seconds + 1;
+  auto probe = RunSimsparkBody(config, po, [&](const motion::BodySensors& b, BodyProbeContext& ctx, motion::BodyPose* target) {
+    if (t0 < 0) t0 = b.time_s;
+    const bool walking = b.time_s - t0 >= opt.stand_s;
     if (walking) walk.Step({opt.vx_mps, opt.vy_mps, opt.omega_rps});
-    for (int l = 0; l < 2; ++l)
-      for (int j = 0; j < motion::kNumLegJoints; ++j) hinges[static_cast<std::size_t>(l * 6 + j)].target = walk.legs()[static_cast<std::size_t>(l)][static_cast<std::size_t>(j)];
+    target->legs = walk.legs();
+    // arms down (UT Austin Villa's -90 degree shoulder pitch, nao-motion-facts.md 1.5), a little
+    // away from the body, the head looking a little down; ours
+    target->up(motion::kLeftShoulderPitch) = target->up(motion::kRightShoulderPitch) = -1.5708;
+    target->up(motion::kLeftShoulderRoll) = 0.15;
+    target->up(motion::kRightShoulderRoll) = -0.15;
+    target->up(motion::kNeckPitch) = -0.3;
     if (walking) {
       res.odometry_x_m += walk.odometry().dx_m;
       res.odometry_y_m += walk.odometry().dy_m;
       res.odometry_theta_rad += walk.odometry().dtheta_rad;
       res.ik_failures += walk.ik_ok() ? 0 : 1;
-    }
-    std::string reply;
-    for (Hinge& h : hinges) {
-      const int idx = h.perceptor;
-      const double reported = idx >= 0 && m.has_joint(idx) ? m.joint_deg[static_cast<std::size_t>(idx)] * kDegToRad : 0.0;
-      const auto msg = simspark::JointVelocityMessage(h.spec->effector, h.ctl.Command(h.target, reported, *h.spec));
-      if (msg.ok()) reply += *msg;
-    }
-    return reply;
-  });
-  const double wall_limit = 3 * (opt.seconds + opt.stand_s) + 60;
-  // the walk's start and end on the monitor's clock
-  std::optional<simspark::RobotTruth> start, end;
-  bool kicked_off = false;
-  for (;;) {
-    KA_RETURN_IF_ERROR(s.Pump());
-    const double now = a.agent->last().now_s.value_or(0);
-    KA_RETURN_IF_ERROR(KickOffWhenSettled(s, *a.agent, &kicked_off));
-    const auto robot = s.scene().Robot(simspark::Side::kLeft, 1);
-    if (t0 >= 0 && robot) {
-      if (!start && now - t0 >= first_walk_s) start = robot;
-      if (start) {
+      if (const auto robot = ctx.scene().Robot(simspark::Side::kLeft, 1)) {
+        if (!start) start = robot;
         end = robot;
         res.min_torso_z_m = std::min(res.min_torso_z_m, robot->torso_m.z);
       }
     }
-    if (t0 >= 0 && now - t0 >= first_walk_s + opt.seconds) break;
-    if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the simulation in time");
-  }
-  s.FinishReports();
-  res.wall_seconds = WallNow() - wall0;
+    return b.time_s - t0 < opt.stand_s + opt.seconds;
+  });
+  if (!probe.ok()) return probe.status();
+  res.wall_seconds = probe->wall_seconds;
   res.sim_seconds = opt.seconds;
   if (start && end) {
     const Vec2 d = end->pose.p - start->pose.p;
@@ -552,8 +566,8 @@ Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkW
     res.true_dy_m = -d.x * std::sin(start->pose.theta) + d.y * std::cos(start->pose.theta);
     res.true_dtheta_rad = NormalizeAngle(end->pose.theta - start->pose.theta);
   }
-  res.falls = s.agents()[0]->report.monitor_falls;
-  res.accelerometer_falls = a.agent->counts().falls;
+  res.falls = probe->monitor_falls;
+  res.accelerometer_falls = probe->accelerometer_falls;
   return res;
 }
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,7 +22,9 @@
 #include "exp/config.h"
 #include "exp/simspark_session.h"
 #include "exp/track_experiment.h"
+#include "motion/body.h"
 #include "motion/walk.h"
+#include "simspark/monitor.h"
 
 namespace ka::exp {
 
@@ -106,6 +109,31 @@ struct SimsparkWalkResult {
   double sim_seconds = 0, wall_seconds = 0;
 };
 Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkWalkOptions& opt);
+
+// One robot on the real server driven hinge by hinge: the harness of the
+// motion probes (walk, get-up, kick). Each cycle `control` gets the body's
+// sensors (live::ReadBody) and the probe context and writes every hinge's
+// target; it returns false to end the run. The robot is made, beamed and
+// the game clock started as for `simspark agent`; the monitor is required.
+struct BodyProbeOptions {
+  SimsparkServerOptions server;
+  int robot_type = 0;
+  double beam_x_m = -4, beam_y_m = 0, beam_rot_deg = 0;  // own team frame
+  double max_seconds = 60;  // simulated seconds from the first message
+};
+class BodyProbeContext {
+ public:
+  virtual ~BodyProbeContext() = default;
+  virtual const simspark::MonitorScene& scene() const = 0;  // the monitor's truth now
+  virtual Status SendTrainer(const std::string& command) = 0;  // a trainer command on the monitor port
+  virtual const simspark::AgentMessage& last() const = 0;   // the agent's latest server message
+};
+using BodyControl = std::function<bool(const motion::BodySensors&, BodyProbeContext&, motion::BodyPose*)>;
+struct BodyProbeResult {
+  double sim_seconds = 0, wall_seconds = 0;
+  long long monitor_falls = 0, accelerometer_falls = 0;
+};
+Result<BodyProbeResult> RunSimsparkBody(const Config& config, const BodyProbeOptions& opt, const BodyControl& control);
 
 // What a live session did, for summary.json: per agent its counts (parse
 // errors, bad See objects, falls by the monitor and by its accelerometer),

@@ -1,0 +1,1 @@
+ka_module(live DEPS simspark motion core)
