@@ -172,7 +172,7 @@ void RegisterLiveTrack(CLI::App* parent, Context& ctx) {
 }
 
 void RegisterWalk(CLI::App* parent, Context& ctx) {
-  auto* cmd = parent->add_subcommand("walk", "one Nao walking at a fixed command, every joint driven; the monitor's truth");
+  auto* cmd = parent->add_subcommand("walk", "one Nao walking at a fixed or random commands, every joint driven; the monitor's truth");
   static CommonOptions opts;
   static exp::SimsparkWalkOptions wo;
   AddCommonOptions(cmd, &opts);
@@ -183,6 +183,12 @@ void RegisterWalk(CLI::App* parent, Context& ctx) {
   cmd->add_option("--seconds", wo.seconds, "simulated seconds of walking")->capture_default_str()->check(CLI::Range(0.02, 1e5));
   cmd->add_option("--stand", wo.stand_s, "simulated seconds standing before")->capture_default_str()->check(CLI::Range(0.0, 60.0));
   cmd->add_option("--type", wo.robot_type, "robot type 0-4")->capture_default_str();
+  cmd->add_option("--random", wo.random_s, "walk this many seconds under random commands instead (0: the fixed command)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1e5));
+  cmd->add_option("--seed", wo.seed, "seed of the random commands")->capture_default_str();
+  cmd->add_option("--hold-min", wo.hold_min_s, "shortest time a random command is held (s)")->capture_default_str();
+  cmd->add_option("--hold-max", wo.hold_max_s, "longest time a random command is held (s)")->capture_default_str();
+  cmd->add_flag("--no-feedback", wo.no_feedback, "walk without the gyro (open loop)");
   cmd->callback([&ctx] {
     auto all = LoadConfig(opts);
     if (!all.ok()) {
@@ -194,18 +200,33 @@ void RegisterWalk(CLI::App* parent, Context& ctx) {
       ctx.exit_code = BadInput(r.status());
       return;
     }
-    nlohmann::json j = exp::RunMetadata("simspark walk", 0, all->overrides);
-    j.erase("seed");
+    nlohmann::json j = exp::RunMetadata("simspark walk", wo.seed, all->overrides);
+    if (wo.random_s <= 0) j.erase("seed");
     j["command_mps"] = {{"vx", wo.vx_mps}, {"vy", wo.vy_mps}, {"omega_rps", wo.omega_rps}};
+    j["random_s"] = wo.random_s;
+    j["feedback"] = !wo.no_feedback;
     j["robot_type"] = wo.robot_type;
-    j["seconds"] = wo.seconds;
+    j["seconds"] = r->walk_seconds;
     j["truth"] = {{"dx_m", r->true_dx_m}, {"dy_m", r->true_dy_m}, {"dtheta_rad", r->true_dtheta_rad},
-                  {"vx_mps", r->true_dx_m / wo.seconds}, {"min_torso_z_m", r->min_torso_z_m}};
-    j["odometry"] = {{"dx_m", r->odometry_x_m}, {"dy_m", r->odometry_y_m}, {"dtheta_rad", r->odometry_theta_rad}};
+                  {"vx_mps", r->mean_vx_mps}, {"vy_mps", r->mean_vy_mps}, {"omega_rps", r->mean_omega_rps},
+                  {"min_torso_z_m", r->min_torso_z_m}};
+    j["odometry"] = {{"dx_m", r->odometry_x_m}, {"dy_m", r->odometry_y_m}, {"dtheta_rad", r->odometry_theta_rad},
+                     {"segment_error_m", r->odometry_error_m}, {"error_per_m", r->odometry_error_per_m},
+                     {"segment_yaw_error_rad", r->odometry_yaw_error_rad}};
+    const double minutes = r->walk_seconds / 60.0;
     j["falls"] = r->falls;
+    j["falls_per_minute"] = exp::OrNull(minutes > 0, r->falls / minutes);
+    j["replacements"] = r->replacements;
     j["falls_accelerometer"] = r->accelerometer_falls;
     j["ik_failures"] = r->ik_failures;
     j["wall_seconds"] = r->wall_seconds;
+    nlohmann::json segs = nlohmann::json::array();
+    for (const exp::WalkSegment& s : r->segments)
+      segs.push_back({{"command", {s.command.vx_mps, s.command.vy_mps, s.command.omega_rps}},
+                      {"seconds", s.seconds},
+                      {"truth", {s.truth.p.x, s.truth.p.y, s.truth.theta}},
+                      {"odometry", {s.odometry.p.x, s.odometry.p.y, s.odometry.theta}}});
+    j["segments"] = segs;
     Status w = EnsureDirectory(opts.out);
     if (w.ok()) w = WriteFileAtomic(opts.out + "/summary.json", j.dump(2) + "\n");
     if (!w.ok()) {
@@ -213,8 +234,13 @@ void RegisterWalk(CLI::App* parent, Context& ctx) {
       return;
     }
     std::printf("walked %.2f s: true %.3f / %.3f m, %.3f rad (odometry %.3f / %.3f m, %.3f rad); %lld falls; lowest torso %.3f m\n",
-                wo.seconds, r->true_dx_m, r->true_dy_m, r->true_dtheta_rad, r->odometry_x_m, r->odometry_y_m,
+                r->walk_seconds, r->true_dx_m, r->true_dy_m, r->true_dtheta_rad, r->odometry_x_m, r->odometry_y_m,
                 r->odometry_theta_rad, r->falls, r->min_torso_z_m);
+    if (wo.random_s > 0)
+      std::printf("random commands: %zu segments, %.2f falls/min; mean true vx %.3f vy %.3f m/s omega %.3f rad/s; "
+                  "odometry error %.3f m per segment (%.1f %% of the path), %.3f rad\n",
+                  r->segments.size(), minutes > 0 ? r->falls / minutes : 0.0, r->mean_vx_mps, r->mean_vy_mps,
+                  r->mean_omega_rps, r->odometry_error_m, 100 * r->odometry_error_per_m, r->odometry_yaw_error_rad);
     std::printf("outputs in %s\n", opts.out.c_str());
   });
 }

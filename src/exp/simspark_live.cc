@@ -518,25 +518,60 @@ Result<BodyProbeResult> RunSimsparkBody(const Config& config, const BodyProbeOpt
 }
 
 Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkWalkOptions& opt) {
-  if (!(opt.seconds > 0)) return Status::Error("--seconds must be positive");
+  if (!(opt.seconds > 0) || opt.random_s < 0) return Status::Error("--seconds and --random must be positive");
+  if (!(opt.hold_min_s > 0 && opt.hold_max_s >= opt.hold_min_s)) return Status::Error("bad command hold times");
   auto model = motion::NaoModel::ForType(opt.robot_type);
   if (!model.ok()) return model.status();
   KA_RETURN_IF_ERROR(config.walk.Validate());
-  motion::Walk walk(*model, config.walk);
+  const motion::WalkParams& wp = config.walk;
+  motion::Walk walk(*model, wp);
+  const bool random = opt.random_s > 0;
+  const double duration = random ? opt.random_s : opt.seconds;
+  Rng rng = Rng(opt.seed).Split(0x57414c4b);
+  motion::WalkRequest command{opt.vx_mps, opt.vy_mps, opt.omega_rps};
   SimsparkWalkResult res;
-  double t0 = -1;
-  // the walk's start and end on the monitor's clock
-  std::optional<simspark::RobotTruth> start, end;
+  WalkTally tally;
+  double t0 = -1, walked = 0, next_command = 0, settle_until = opt.stand_s;
+  bool in_segment = false;
   BodyProbeOptions po;
   po.server = opt.server;
   po.robot_type = opt.robot_type;
   po.beam_x_m = opt.beam_x_m;
   po.beam_y_m = opt.beam_y_m;
-  po.max_seconds = opt.stand_s + opt.seconds + 1;
+  po.max_seconds = opt.stand_s + 2 * duration + 60;  // standing again after falls is not walking time
+  Status trainer = Status::Ok();
   auto probe = RunSimsparkBody(config, po, [&](const motion::BodySensors& b, BodyProbeContext& ctx, motion::BodyPose* target) {
     if (t0 < 0) t0 = b.time_s;
-    const bool walking = b.time_s - t0 >= opt.stand_s;
-    if (walking) walk.Step({opt.vx_mps, opt.vy_mps, opt.omega_rps});
+    const double t = b.time_s - t0;
+    const auto robot = ctx.scene().Robot(simspark::Side::kLeft, 1);
+    if (t >= settle_until && robot) {
+      if (random && walked >= next_command) {
+        command = RandomWalkCommand(rng, wp);
+        next_command = walked + rng.Uniform(opt.hold_min_s, opt.hold_max_s);
+        in_segment = false;
+      }
+      if (!in_segment) tally.Begin(command, robot->pose);
+      in_segment = true;
+      walk.Step(command, opt.no_feedback ? nullptr : &b);
+      walked += wp.cycle_s;
+      tally.Add(robot->pose, walk.odometry(), wp.cycle_s);
+      res.ik_failures += walk.ik_ok() ? 0 : 1;
+      res.min_torso_z_m = std::min(res.min_torso_z_m, robot->torso_m.z);
+      // fallen or off the field: the trainer puts it back upright and it stands again
+      const bool fell = robot->torso_m.z < kFallenTorsoHeightM;
+      const bool away = std::abs(robot->torso_m.x) > 12 || std::abs(robot->torso_m.y) > 8;  // the field is 30 x 20 m
+      if (fell || away) {
+        res.falls += fell ? 1 : 0;
+        ++res.replacements;
+        tally.End();
+        in_segment = false;
+        const Vec2 at = away ? Vec2{0, 0} : robot->pose.p;
+        auto move = simspark::TrainerAgent(simspark::Side::kLeft, 1, {at.x, at.y, 0.4}, robot->pose.theta / kDegToRad);
+        trainer = move.ok() ? ctx.SendTrainer(*move) : move.status();
+        walk = motion::Walk(*model, wp);
+        settle_until = t + opt.stand_s + 0.5;  // 0.5 s to land; ours
+      }
+    }
     target->legs = walk.legs();
     // arms down (UT Austin Villa's -90 degree shoulder pitch, nao-motion-facts.md 1.5), a little
     // away from the body, the head looking a little down; ours
@@ -544,29 +579,31 @@ Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkW
     target->up(motion::kLeftShoulderRoll) = 0.15;
     target->up(motion::kRightShoulderRoll) = -0.15;
     target->up(motion::kNeckPitch) = -0.3;
-    if (walking) {
-      res.odometry_x_m += walk.odometry().dx_m;
-      res.odometry_y_m += walk.odometry().dy_m;
-      res.odometry_theta_rad += walk.odometry().dtheta_rad;
-      res.ik_failures += walk.ik_ok() ? 0 : 1;
-      if (const auto robot = ctx.scene().Robot(simspark::Side::kLeft, 1)) {
-        if (!start) start = robot;
-        end = robot;
-        res.min_torso_z_m = std::min(res.min_torso_z_m, robot->torso_m.z);
-      }
-    }
-    return b.time_s - t0 < opt.stand_s + opt.seconds;
+    return trainer.ok() && walked < duration - 1e-9;
   });
   if (!probe.ok()) return probe.status();
+  KA_RETURN_IF_ERROR(trainer);
+  tally.End();
   res.wall_seconds = probe->wall_seconds;
-  res.sim_seconds = opt.seconds;
-  if (start && end) {
-    const Vec2 d = end->pose.p - start->pose.p;
-    res.true_dx_m = d.x * std::cos(start->pose.theta) + d.y * std::sin(start->pose.theta);
-    res.true_dy_m = -d.x * std::sin(start->pose.theta) + d.y * std::cos(start->pose.theta);
-    res.true_dtheta_rad = NormalizeAngle(end->pose.theta - start->pose.theta);
+  res.sim_seconds = probe->sim_seconds;
+  res.walk_seconds = tally.seconds();
+  res.segments = tally.segments();
+  if (!res.segments.empty()) {
+    const WalkSegment& s = res.segments.front();
+    res.true_dx_m = s.truth.p.x;
+    res.true_dy_m = s.truth.p.y;
+    res.true_dtheta_rad = s.truth.theta;
+    res.odometry_x_m = s.odometry.p.x;
+    res.odometry_y_m = s.odometry.p.y;
+    res.odometry_theta_rad = s.odometry.theta;
   }
-  res.falls = probe->monitor_falls;
+  const Pose2 v = tally.MeanTrueVelocity();
+  res.mean_vx_mps = v.p.x;
+  res.mean_vy_mps = v.p.y;
+  res.mean_omega_rps = v.theta;
+  res.odometry_error_m = tally.MeanOdometryErrorM();
+  res.odometry_error_per_m = tally.OdometryErrorPerMetre();
+  res.odometry_yaw_error_rad = tally.MeanOdometryYawErrorRad();
   res.accelerometer_falls = probe->accelerometer_falls;
   return res;
 }

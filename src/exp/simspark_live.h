@@ -22,6 +22,7 @@
 #include "exp/config.h"
 #include "exp/simspark_session.h"
 #include "exp/track_experiment.h"
+#include "exp/walk_optimize.h"
 #include "motion/body.h"
 #include "motion/walk.h"
 #include "simspark/monitor.h"
@@ -90,22 +91,36 @@ std::optional<TrackResult> ScoreLiveAgents(const std::vector<const SimsparkAgent
 Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const SimsparkAgentOptions& opt);
 Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const SimsparkTrackOptions& opt);
 
-// `simspark walk`: one Nao standing `stand_s`, then walking at a fixed
-// command for `seconds`, every hinge driven through motion::Walk and the
-// joint controller (walk.* parameters from the configuration); the
-// monitor's truth beside the walk's odometry.
+// `simspark walk`: one Nao standing `stand_s`, then walking for `seconds`
+// at a fixed command, or with `random_s` > 0 for that long under random
+// commands (exp/walk_optimize.h RandomWalkCommand, seeded), a new one every
+// `hold_min_s`..`hold_max_s`. Every hinge is driven through motion::Walk
+// (walk.* parameters from the configuration, the gyro fed back unless
+// `no_feedback`) and the joint controller. The monitor's truth stands beside
+// the walk's odometry. A robot that falls, or leaves the field, is put back
+// upright by the trainer where it was (the field's centre when it left it),
+// stands `stand_s` and walks on; a fall is counted, the standing is not
+// walking time.
 struct SimsparkWalkOptions {
   SimsparkServerOptions server;
   int robot_type = 0;
   double vx_mps = 0, vy_mps = 0, omega_rps = 0;
   double seconds = 10, stand_s = 1.0;
   double beam_x_m = -4, beam_y_m = 0;
+  double random_s = 0;  // > 0: random commands for this long instead of the fixed one
+  std::uint64_t seed = 1;
+  double hold_min_s = 2, hold_max_s = 5;
+  bool no_feedback = false;
 };
 struct SimsparkWalkResult {
-  double true_dx_m = 0, true_dy_m = 0, true_dtheta_rad = 0;  // in the start's frame, from the monitor
-  double odometry_x_m = 0, odometry_y_m = 0, odometry_theta_rad = 0;
+  double true_dx_m = 0, true_dy_m = 0, true_dtheta_rad = 0;  // first segment, in its start frame, from the monitor
+  double odometry_x_m = 0, odometry_y_m = 0, odometry_theta_rad = 0;  // the same, composed odometry
   double min_torso_z_m = 1e9;
-  long long falls = 0, accelerometer_falls = 0, ik_failures = 0;
+  long long falls = 0, accelerometer_falls = 0, ik_failures = 0, replacements = 0;
+  double walk_seconds = 0;  // walking time scored (standing after a fall left out)
+  double mean_vx_mps = 0, mean_vy_mps = 0, mean_omega_rps = 0;  // true, over all segments
+  double odometry_error_m = 0, odometry_error_per_m = 0, odometry_yaw_error_rad = 0;  // per segment
+  std::vector<WalkSegment> segments;
   double sim_seconds = 0, wall_seconds = 0;
 };
 Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkWalkOptions& opt);

@@ -1,43 +1,65 @@
 // An omnidirectional walk of our own design for the SimSpark Nao: a gait
 // planner that places the feet step by step, in the torso (walking) frame,
-// with the legs bent and the torso swaying over the support foot, and leg
-// inverse kinematics for the joints.
+// with the legs bent and the torso swaying over the support foot on a
+// pendulum-shaped path, and leg inverse kinematics for the joints.
 //
-// A step lasts `step_period_s`. One foot supports and stays on the ground
-// (it moves backwards in the torso frame at the body's speed); the other
-// swings to its next place on a smooth path, lifted `step_height_m`. The
-// body's displacement is the support foot's motion, so odometry is what the
-// planner believes the body moved.
+// A step lasts `step_period_s`. At its start the walk fixes the body's
+// motion over the step, Δ = (sx, sy, st) in the torso frame, from the
+// request (clamped to the step limits, and changed from the last step's by
+// at most the acceleration limits). The support foot stays on the ground, so
+// in the torso frame it moves by Δ(φ)^-1 as the phase φ runs from 0 to 1:
+// the body's displacement is exactly the support foot's rigid motion, and
+// the odometry is that motion cycle by cycle. The swing foot goes to its
+// place relative to the body at the step's end on a smooth path, lifted
+// `step_height_m`.
 //
-// Sideways steps and turns open and then close: SimSpark's hip yaw-pitch
-// turns a foot only outwards, and legs cannot cross, so to go left the left
-// foot steps out (turns out) while the right supports, and the body moves
-// (turns) as the left supports and the right closes up. The average speed is
-// the command's.
+// SimSpark's hip yaw-pitch turns a foot only outwards and legs cannot cross.
+// So the left foot swings out (y +sy, yaw +st) for a step to the left or a
+// turn to the left, and the right one swings back to its nominal place; as
+// each supports it carries the body by Δ, which brings the left foot back
+// in and turns the right foot out. Every step moves the body by the same Δ.
 //
-// Parameters are ours (docs/motion.md), to be tuned on the real server.
+// With no request and the feet together the walk stands still; a request
+// starts it from the standing pose, and a zero request stops it within
+// two steps once the steps have slowed to zero.
+//
+// Optional feedback from the body's own sensors: the gyro's yaw rate (1)
+// corrects the heading the turns lose to the feet slipping (an integral
+// controller on the planned minus the measured turn) and (2) replaces the
+// planned turn in the odometry.
+//
+// Parameters: docs/motion.md, "The walk".
 #pragma once
 
 #include <array>
 
 #include "core/params.h"
 #include "core/status.h"
+#include "motion/body.h"
 #include "motion/leg_kinematics.h"
 #include "motion/nao_model.h"
 
 namespace ka::motion {
 
 struct WalkParams {
-  double step_period_s = 0.3;    // s, one step; ours
-  double step_height_m = 0.02;   // m, the swing foot's lift; ours
-  double crouch_m = 0.03;        // m, the torso lowered from the straight legs; ours
-  double sway_m = 0.015;         // m, the torso shifted over the support foot; ours
-  double foot_gap_m = 0.0;       // m, extra width between the feet beyond the hips; ours
-  double max_step_x_m = 0.09;    // m, body advance per step forward (0.3 m/s at 0.3 s); ours
-  double max_step_back_m = 0.05; // m, backwards; ours
-  double max_step_y_m = 0.025;   // m, body move per step sideways (two steps open and close); ours, cut from 0.04 after live runs fell at 0.03 and 0.04 (docs/motion.md)
-  double max_turn_rad = 0.3;     // rad, body turn per step (1 rad/s at 0.3 s); ours
-  double cycle_s = 0.02;         // s, SimSpark's step (simspark-facts.md 2.1)
+  double step_period_s = 0.2;     // s, one step; ours
+  double step_height_m = 0.025;   // m, the swing foot's lift; ours
+  double crouch_m = 0.04;         // m, the torso lowered from the straight legs; ours
+  double sway_m = 0.018;          // m, the torso's largest shift over the support foot; ours
+  double pendulum_height_m = 0.25;  // m, the sway's inverted pendulum (cosh shape, k = sqrt(g/h)); ours
+  double foot_gap_m = 0.0;        // m, extra width between the feet beyond the hips; ours
+  double foot_x_m = 0.0;          // m, both feet ahead of the hips (negative: the torso ahead of the feet); ours
+  double torso_pitch_rad = 0.0;   // rad, the torso leaned forward over the feet; ours
+  double max_step_x_m = 0.1;      // m, body advance per step forward (0.5 m/s at 0.2 s); ours
+  double max_step_back_m = 0.05;  // m, backwards; ours
+  double max_step_y_m = 0.035;    // m, body move per step sideways; ours
+  double max_turn_rad = 0.25;     // rad, body turn per step; ours
+  double accel_x_m = 0.02;        // m, the largest change of the forward step from one step to the next; ours
+  double accel_y_m = 0.015;       // m, sideways; ours
+  double accel_turn_rad = 0.1;    // rad, turning; ours
+  double yaw_feedback = 0.0;      // 1/step, share of the heading lost (gyro) added to the next step's turn; ours
+  double max_yaw_correction_rad = 0.15;  // rad, the most the heading controller adds to a step's turn; ours
+  double cycle_s = 0.02;          // s, SimSpark's step (simspark-facts.md 2.1)
   Status Validate() const;
 };
 void Describe(WalkParams& p, ParamRegistry& r);  // keys "walk.<field>"
@@ -61,30 +83,39 @@ class Walk {
  public:
   Walk(const NaoModel& model, const WalkParams& p);
 
-  // One cycle: advances the gait by cycle_s under `request` (clamped to the
-  // step limits at each step's start) and returns the leg joints.
-  void Step(const WalkRequest& request);
+  // One cycle: advances the gait by cycle_s under `request` and returns the
+  // leg joints. With `sensed` (this cycle's sensors) the gyro feeds the
+  // heading controller and the odometry's turn.
+  void Step(const WalkRequest& request, const BodySensors* sensed = nullptr);
 
   const std::array<LegAngles, 2>& legs() const { return q_; }   // Side order
   const std::array<FootPlan, 2>& feet() const { return feet_; }  // the planned feet now
-  const WalkOdometry& odometry() const { return odo_; }          // this cycle's planned body motion
+  const WalkOdometry& odometry() const { return odo_; }          // this cycle's body motion
   bool ik_ok() const { return ik_ok_; }                           // both legs' IK converged this cycle
+  bool standing() const { return standing_; }                     // feet together, not stepping
   Side support() const { return support_; }
   double phase() const { return phase_; }
+  // The body motion planned for the current step (torso frame at its start).
+  const WalkOdometry& step() const { return step_; }
   // The foot pose the plan puts a foot at (torso frame).
   FootPose Target(Side s) const;
 
  private:
   void StartStep(const WalkRequest& r);
+  void SolveLegs();
 
   NaoModel model_;
   WalkParams p_;
   std::array<FootPose, 2> neutral_;  // each foot with straight, level legs
   std::array<LegAngles, 2> q_{};
   std::array<FootPlan, 2> feet_{}, start_{}, end_{};
-  Side support_ = Side::kRight;  // the first step swings the left foot
-  double phase_ = 1.0;           // in [0, 1); 1: a step is due
+  Side support_ = Side::kRight;  // standing: the next step swings the other foot
+  double phase_ = 1.0;           // in [0, 1]; 1: a step is due
+  bool standing_ = true;
+  WalkOdometry smoothed_;        // the request as steps, after the acceleration limits
+  WalkOdometry step_;            // this step's Δ
   WalkOdometry odo_;
+  double yaw_error_rad_ = 0;     // planned minus measured turn, not yet corrected
   bool ik_ok_ = true;
 };
 
