@@ -9,6 +9,7 @@
 #include "core/params.h"
 #include "exp/simspark_live.h"
 #include "exp/simspark_replay.h"
+#include "exp/simspark_skills.h"
 #include "exp/track_output.h"
 
 namespace ka::apps {
@@ -89,12 +90,16 @@ void RegisterReplay(CLI::App* parent, Context& ctx) {
 }
 
 void RegisterAgent(CLI::App* parent, Context& ctx) {
-  auto* cmd = parent->add_subcommand("agent", "a live Nao on rcssserver3d: head on the ball, every tracker running");
+  auto* cmd = parent->add_subcommand("agent", "a live Nao on rcssserver3d: the soccer behaviour or standing, every tracker running");
   static CommonOptions opts;
   static exp::SimsparkAgentOptions ao;
   static std::vector<double> beam = {-3, 0, 0};
+  static std::string behavior = "stand";
   AddCommonOptions(cmd, &opts);
   AddServerOptions(cmd, &ao.server);
+  cmd->add_option("--behavior", behavior, "soccer (walk to the ball, kick at the goal, get up) or stand (head on the ball)")
+      ->capture_default_str();
+  cmd->add_option("--type", ao.robot_type, "robot type 0-4")->capture_default_str();
   cmd->add_option("--unum", ao.unum, "uniform number (0: the server chooses)")->capture_default_str()->check(CLI::Range(0, 11));
   cmd->add_option("--beam", beam, "x y rot: beam pose in the own team's frame (m, m, deg)")
       ->expected(3)->delimiter(',')->capture_default_str();
@@ -105,6 +110,12 @@ void RegisterAgent(CLI::App* parent, Context& ctx) {
       ctx.exit_code = BadInput(all.status());
       return;
     }
+    auto b = live::ParseBehavior(behavior);
+    if (!b.ok()) {
+      ctx.exit_code = BadInput(b.status());
+      return;
+    }
+    ao.behavior = *b;
     ao.beam_x_m = beam[0];
     ao.beam_y_m = beam[1];
     ao.beam_rot_deg = beam[2];
@@ -128,13 +139,58 @@ void RegisterAgent(CLI::App* parent, Context& ctx) {
   });
 }
 
+// `simspark track --scenario soccer`: the runs, their table, the outputs of `track`.
+void RunLiveSoccer(const exp::Config& config, const std::vector<std::string>& overrides, const exp::SimsparkTrackOptions& to,
+                   const CommonOptions& opts, Context& ctx, exp::SimsparkSoccerOptions so) {
+  so.server = to.server;
+  so.seed = to.seed;
+  std::vector<exp::SimsparkSoccerRun> runs;
+  auto r = exp::RunSimsparkSoccer(config, so, &runs);
+  if (!r.ok()) {
+    ctx.exit_code = BadInput(r.status());
+    return;
+  }
+  Status w = exp::WriteTrackOutputs(*r->tracking, overrides, opts.out, "");
+  nlohmann::json extra = exp::LiveSessionJson(*r);
+  extra["command"] = "simspark track";
+  extra["scenario"] = "soccer";
+  extra["server"] = {{"host", to.server.host}, {"agent_port", to.server.agent_port},
+                     {"monitor_port", to.server.monitor_port}, {"sync", to.server.sync}};
+  extra["robot_type"] = so.robot_type;
+  nlohmann::json rj = nlohmann::json::array();
+  long long goals = 0;
+  for (const auto& run : runs) {
+    goals += run.goal ? 1 : 0;
+    rj.push_back({{"goal", run.goal}, {"seconds", run.seconds}, {"kicks", run.kicks}, {"falls", run.falls}, {"get_ups", run.get_ups}});
+  }
+  extra["soccer_runs"] = rj;
+  extra["goals"] = goals;
+  extra["frame"] = "global, estimates placed with the agent's own pose belief (self-localisation), as the embedded soccer scenario";
+  if (w.ok()) w = AugmentSummary(opts.out + "/summary.json", extra);
+  if (!w.ok()) {
+    ctx.exit_code = BadInput(w);
+    return;
+  }
+  std::printf("%lld goals in %zu runs\n", goals, runs.size());
+  std::printf("%s", exp::FormatTrackTable(*r->tracking).c_str());
+  PrintWarnings(*r);
+  std::printf("outputs in %s\n", opts.out.c_str());
+}
+
 void RegisterLiveTrack(CLI::App* parent, Context& ctx) {
-  auto* cmd = parent->add_subcommand("track", "Table I on the real server: standing Naos, balls rolled by the trainer");
+  auto* cmd = parent->add_subcommand(
+      "track", "Table I on the real server: standing Naos with balls rolled by the trainer, or the soccer behaviour until a goal");
   static CommonOptions opts;
   static exp::SimsparkTrackOptions to;
+  static exp::SimsparkSoccerOptions so;
   static double seconds = 0;
+  static std::string scenario = "standing";
   AddCommonOptions(cmd, &opts);
   AddServerOptions(cmd, &to.server);
+  cmd->add_option("--scenario", scenario, "standing (balls rolled past standing robots) or soccer (play until a goal)")
+      ->capture_default_str();
+  cmd->add_option("--runs", so.runs, "soccer: runs, each until a goal or soccer.max_time_s")->capture_default_str()->check(CLI::Range(1, 10000));
+  cmd->add_option("--type", so.robot_type, "soccer: robot type 0-4")->capture_default_str();
   cmd->add_option("--agents", to.agents, "standing agents")->capture_default_str()->check(CLI::Range(1, 11));
   cmd->add_option("--seed", to.seed, "seed of the ball positions, directions and speeds")->capture_default_str();
   cmd->add_option("--seconds", seconds, "game seconds to run (default: standing.duration_s)")->check(CLI::Range(0.1, 1e6));
@@ -145,6 +201,14 @@ void RegisterLiveTrack(CLI::App* parent, Context& ctx) {
       return;
     }
     exp::Config config = all->config;
+    if (scenario == "soccer") {
+      RunLiveSoccer(config, all->overrides, to, opts, ctx, so);
+      return;
+    }
+    if (scenario != "standing") {
+      ctx.exit_code = BadInput(Status::Error("unknown scenario '" + scenario + "' (standing or soccer)"));
+      return;
+    }
     if (seconds > 0) config.standing.duration_s = seconds;
     auto r = exp::RunSimsparkTrack(config, to);
     if (!r.ok()) {
@@ -209,7 +273,8 @@ void RegisterWalk(CLI::App* parent, Context& ctx) {
     j["seconds"] = r->walk_seconds;
     j["truth"] = {{"dx_m", r->true_dx_m}, {"dy_m", r->true_dy_m}, {"dtheta_rad", r->true_dtheta_rad},
                   {"vx_mps", r->mean_vx_mps}, {"vy_mps", r->mean_vy_mps}, {"omega_rps", r->mean_omega_rps},
-                  {"min_torso_z_m", r->min_torso_z_m}};
+                  {"speed_mps", r->mean_speed_mps}, {"turn_rps", r->mean_turn_rps}, {"min_torso_z_m", r->min_torso_z_m}};
+    j["asked"] = {{"speed_mps", r->asked_speed_mps}, {"turn_rps", r->asked_turn_rps}};
     j["odometry"] = {{"dx_m", r->odometry_x_m}, {"dy_m", r->odometry_y_m}, {"dtheta_rad", r->odometry_theta_rad},
                      {"segment_error_m", r->odometry_error_m}, {"error_per_m", r->odometry_error_per_m},
                      {"segment_yaw_error_rad", r->odometry_yaw_error_rad}};
@@ -237,10 +302,132 @@ void RegisterWalk(CLI::App* parent, Context& ctx) {
                 r->walk_seconds, r->true_dx_m, r->true_dy_m, r->true_dtheta_rad, r->odometry_x_m, r->odometry_y_m,
                 r->odometry_theta_rad, r->falls, r->min_torso_z_m);
     if (wo.random_s > 0)
-      std::printf("random commands: %zu segments, %.2f falls/min; mean true vx %.3f vy %.3f m/s omega %.3f rad/s; "
-                  "odometry error %.3f m per segment (%.1f %% of the path), %.3f rad\n",
-                  r->segments.size(), minutes > 0 ? r->falls / minutes : 0.0, r->mean_vx_mps, r->mean_vy_mps,
-                  r->mean_omega_rps, r->odometry_error_m, 100 * r->odometry_error_per_m, r->odometry_yaw_error_rad);
+      std::printf("random commands: %zu segments, %.2f falls/min; mean true speed %.3f m/s, |turn| %.3f rad/s "
+                  "(asked %.3f m/s, %.3f rad/s); odometry error %.3f m per segment (%.1f %% of the path), %.3f rad\n",
+                  r->segments.size(), minutes > 0 ? r->falls / minutes : 0.0, r->mean_speed_mps, r->mean_turn_rps,
+                  r->asked_speed_mps, r->asked_turn_rps, r->odometry_error_m, 100 * r->odometry_error_per_m,
+                  r->odometry_yaw_error_rad);
+    std::printf("outputs in %s\n", opts.out.c_str());
+  });
+}
+
+// A --motion file of key frames, read before the server is touched.
+Status ReadMotionFile(const std::string& path, std::optional<motion::KeyframeMotion>* out) {
+  if (path.empty()) return Status::Ok();
+  auto text = ReadFile(path);
+  if (!text.ok()) return text.status();
+  auto m = exp::KeyframeMotionFromJson(*text);
+  if (!m.ok()) return Status::Error(path + ": " + m.status().message());
+  *out = std::move(m).value();
+  return Status::Ok();
+}
+
+Status WriteSummary(const std::string& dir, const nlohmann::json& j) {
+  Status w = EnsureDirectory(dir);
+  if (w.ok()) w = WriteFileAtomic(dir + "/summary.json", j.dump(2) + "\n");
+  return w;
+}
+
+void RegisterGetUp(CLI::App* parent, Context& ctx) {
+  auto* cmd = parent->add_subcommand("getup", "honest falls (a leaning pose) and the get-up, timed by the monitor's truth");
+  static CommonOptions opts;
+  static exp::GetUpProbeOptions go;
+  static std::string from = "front", motion_file;
+  AddCommonOptions(cmd, &opts);
+  AddServerOptions(cmd, &go.server);
+  cmd->add_option("--from", from, "the side it falls to and gets up from: front or back")->capture_default_str();
+  cmd->add_option("--trials", go.trials, "falls")->capture_default_str()->check(CLI::Range(1, 100000));
+  cmd->add_option("--type", go.robot_type, "robot type 0-4")->capture_default_str();
+  cmd->add_option("--trial-timeout", go.timeout_s, "seconds after a fall without standing: a failed trial")->capture_default_str()
+      ->check(CLI::Range(1.0, 600.0));
+  cmd->add_option("--motion", motion_file, "key frames (JSON) to run instead of the built-in get-up");
+  cmd->add_flag("--trace", go.trace, "one line a cycle on stderr: phase, the monitor's torso height, ACC");
+  cmd->callback([&ctx] {
+    auto all = LoadConfig(opts);
+    if (!all.ok()) {
+      ctx.exit_code = BadInput(all.status());
+      return;
+    }
+    if (from != "front" && from != "back") {
+      ctx.exit_code = BadInput("--from must be front or back, not '" + from + "'");
+      return;
+    }
+    go.from = from == "front" ? motion::GetUpFrom::kFront : motion::GetUpFrom::kBack;
+    if (auto m = motion::NaoModel::ForType(go.robot_type); !m.ok()) {
+      ctx.exit_code = BadInput(m.status());
+      return;
+    }
+    if (Status s = ReadMotionFile(motion_file, &go.motion); !s.ok()) {
+      ctx.exit_code = BadInput(s);
+      return;
+    }
+    auto r = exp::RunGetUpProbe(all->config, go);
+    if (!r.ok()) {
+      ctx.exit_code = BadInput(r.status());
+      return;
+    }
+    nlohmann::json j = exp::RunMetadata("simspark getup", 0, all->overrides);
+    j.erase("seed");
+    j.update(exp::GetUpProbeJson(*r, go));
+    if (Status w = WriteSummary(opts.out, j); !w.ok()) {
+      ctx.exit_code = BadInput(w);
+      return;
+    }
+    std::printf("%s", exp::FormatGetUpProbe(*r).c_str());
+    std::printf("outputs in %s\n", opts.out.c_str());
+  });
+}
+
+void RegisterKick(CLI::App* parent, Context& ctx) {
+  auto* cmd = parent->add_subcommand("kick", "the kick from a stand, the ball put in the kick zone; distance and direction from the monitor");
+  static CommonOptions opts;
+  static exp::KickProbeOptions ko;
+  static std::string foot = "right", motion_file;
+  static std::vector<double> offset = {0, 0};
+  AddCommonOptions(cmd, &opts);
+  AddServerOptions(cmd, &ko.server);
+  cmd->add_option("--trials", ko.trials, "kicks")->capture_default_str()->check(CLI::Range(1, 100000));
+  cmd->add_option("--type", ko.robot_type, "robot type 0-4")->capture_default_str();
+  cmd->add_option("--foot", foot, "kicking foot: left or right")->capture_default_str();
+  cmd->add_option("--offset", offset, "dx,dy: the ball off the kick zone's centre, torso frame (m)")
+      ->expected(2)->delimiter(',')->capture_default_str();
+  cmd->add_option("--motion", motion_file, "key frames (JSON) to run instead of the built-in kick");
+  cmd->callback([&ctx] {
+    auto all = LoadConfig(opts);
+    if (!all.ok()) {
+      ctx.exit_code = BadInput(all.status());
+      return;
+    }
+    if (foot != "left" && foot != "right") {
+      ctx.exit_code = BadInput("--foot must be left or right, not '" + foot + "'");
+      return;
+    }
+    ko.foot = foot == "left" ? motion::Side::kLeft : motion::Side::kRight;
+    ko.offset_x_m = offset[0];
+    ko.offset_y_m = offset[1];
+    if (auto m = motion::NaoModel::ForType(ko.robot_type); !m.ok()) {
+      ctx.exit_code = BadInput(m.status());
+      return;
+    }
+    if (Status s = ReadMotionFile(motion_file, &ko.motion); !s.ok()) {
+      ctx.exit_code = BadInput(s);
+      return;
+    }
+    auto r = exp::RunKickProbe(all->config, ko);
+    if (!r.ok()) {
+      ctx.exit_code = BadInput(r.status());
+      return;
+    }
+    nlohmann::json j = exp::RunMetadata("simspark kick", 0, all->overrides);
+    j.erase("seed");
+    j.update(exp::KickProbeJson(*r, ko));
+    const motion::KickZone zone = motion::ZoneFor(ko.foot, all->config.kick);
+    j["kick_zone_m"] = {{"x", zone.x_m}, {"y", zone.y_m}, {"half_x", zone.half_x_m}, {"half_y", zone.half_y_m}};
+    if (Status w = WriteSummary(opts.out, j); !w.ok()) {
+      ctx.exit_code = BadInput(w);
+      return;
+    }
+    std::printf("%s", exp::FormatKickProbe(*r).c_str());
     std::printf("outputs in %s\n", opts.out.c_str());
   });
 }
@@ -254,6 +441,8 @@ void RegisterSimspark(CLI::App& app, Context& ctx) {
   RegisterAgent(cmd, ctx);
   RegisterLiveTrack(cmd, ctx);
   RegisterWalk(cmd, ctx);
+  RegisterGetUp(cmd, ctx);
+  RegisterKick(cmd, ctx);
 }
 
 }  // namespace ka::apps

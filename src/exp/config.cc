@@ -18,8 +18,11 @@ Status Config::Validate() const {
   KA_RETURN_IF_ERROR(soccer.Validate());
   KA_RETURN_IF_ERROR(standing.Validate());
   KA_RETURN_IF_ERROR(simspark.Validate());
-  KA_RETURN_IF_ERROR(head.Validate());
+  KA_RETURN_IF_ERROR(motion.Validate());
   KA_RETURN_IF_ERROR(walk.Validate());
+  KA_RETURN_IF_ERROR(fall.Validate());
+  KA_RETURN_IF_ERROR(getup.Validate());
+  KA_RETURN_IF_ERROR(kick.Validate());
   KA_RETURN_IF_ERROR(keepaway.Validate());
   // across sections: the keepaway region, its robots and the field
   KA_RETURN_IF_ERROR(keepaway::ValidateRegion(keepaway, sim.robot.body_radius_m));
@@ -40,8 +43,11 @@ void Describe(Config& c, ParamRegistry& r) {
   keepaway::Describe(c.keepaway, r);
   Describe(c.learn, r);
   simspark::Describe(c.simspark, r);
-  Describe(c.head, r);
+  motion::Describe(c.motion, r);
   motion::Describe(c.walk, r);
+  motion::Describe(c.fall, r);
+  motion::Describe(c.getup, r);
+  motion::Describe(c.kick, r);
 }
 
 // Flattens a TOML table into key=value assignments with dotted keys.

@@ -11,8 +11,11 @@
 #include "core/params.h"
 #include "exp/learn_params.h"
 #include "exp/scenarios.h"
-#include "exp/simspark_head.h"
 #include "keepaway/task.h"
+#include "motion/engine.h"
+#include "motion/fall.h"
+#include "motion/getup.h"
+#include "motion/kick.h"
 #include "motion/walk.h"
 #include "sim/simulator.h"
 #include "simspark/sim_percepts.h"
@@ -31,8 +34,11 @@ struct Config {
   keepaway::KeepawayParams keepaway;
   LearnParams learn;
   simspark::PerceptOptions simspark;  // the SimSpark client's percept conversion
-  HeadControlParams head;             // the live SimSpark agent's neck control
+  motion::EngineParams motion;        // the real-server Nao's motion engine (motion/engine.h)
   motion::WalkParams walk;            // the real-server Nao's walk (motion/walk.h)
+  motion::FallParams fall;            // its fall detection (motion/fall.h)
+  motion::GetUpParams getup;          // its get-ups (motion/getup.h)
+  motion::KickParams kick;            // its kick (motion/kick.h)
   Status Validate() const;
 };
 

@@ -9,304 +9,21 @@
 #include "core/rng.h"
 #include "exp/track_output.h"
 #include "live/body_link.h"
+#include "live/session.h"
 #include "motion/body.h"
-#include "simspark/connection.h"
 #include "simspark/effectors.h"
-#include "simspark/transcript.h"
-#include "motion/joint_controller.h"
 #include "motion/walk.h"
 
 namespace ka::exp {
 
 namespace {
 
-using simspark::Connection;
-using simspark::TranscriptWriter;
-
-double WallNow() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-// One agent connection: socket, transcripts, the agent, its start-up stage.
-struct AgentLink {
-  Connection conn;
-  TranscriptWriter recv, sent;
-  std::unique_ptr<SimsparkAgent> agent;
-  int unum = 1;
-  Vec3 beam;             // x, y (own team frame), rot (deg)
-  int stage = 0;         // 0: scene sent, 1: init sent, 2: beam sent, 3: running
-  double first_now = -1;
-  long long replies = 0;
-  // the monitor's view of this robot
-  bool lying = false;
-  double lying_since_s = 0;
-  LiveAgentReport report;
-};
-
-// Messages a monitor may skip before its (reqfullstate) is sent again.
-constexpr int kFullStateRetryMessages = 25;  // one second of the 25 Hz stream; ours
-
-// A live session: agents and an optional monitor, one polling loop.
-class LiveSession {
- public:
-  LiveSession(const Config& c, const SimsparkServerOptions& s) : config_(c), server_(s) {}
-
-  Status OpenMonitor() {
-    if (server_.monitor_port == 0) return Status::Ok();
-    auto c = Connection::Open(server_.host, server_.monitor_port, server_.timeout_s, "monitor port");
-    if (!c.ok()) return c.status();
-    monitor_ = std::move(c).value();
-    if (!server_.record_dir.empty()) {
-      auto r = TranscriptWriter::Create(server_.record_dir + "/monitor.txt", false);
-      if (!r.ok()) return r.status();
-      monitor_recv_ = std::move(r).value();
-      auto s = TranscriptWriter::Create(server_.record_dir + "/monitor_sent.txt", true);
-      if (!s.ok()) return s.status();
-      monitor_sent_ = std::move(s).value();
-    }
-    return Status::Ok();
-  }
-
-  // Connects one agent and asks the server for its robot. Call it for the
-  // next agent only once the previous one is beamed (running()): robots
-  // made in the same cycle appear in the same place and knock each other
-  // over.
-  Status AddAgent(int unum, Vec3 beam, int robot_type = 0) {
-    auto link = std::make_unique<AgentLink>();
-    link->unum = unum;
-    link->beam = beam;
-    link->report.unum = unum;
-    auto a = SimsparkAgent::Make(config_);
-    if (!a.ok()) return a.status();
-    link->agent = std::move(a).value();
-    link->agent->set_team(server_.team);
-    auto c = Connection::Open(server_.host, server_.agent_port, server_.timeout_s, "agent port");
-    if (!c.ok()) return c.status();
-    link->conn = std::move(c).value();
-    if (!server_.record_dir.empty()) {
-      const std::string base = server_.record_dir + "/agent" + std::to_string(agents_.size() + 1);
-      auto r = TranscriptWriter::Create(base + ".txt", false);
-      if (!r.ok()) return r.status();
-      link->recv = std::move(r).value();
-      auto s = TranscriptWriter::Create(base + "_sent.txt", true);
-      if (!s.ok()) return s.status();
-      link->sent = std::move(s).value();
-    }
-    // create the robot
-    auto scene = simspark::SceneMessage(robot_type);
-    if (!scene.ok()) return scene.status();
-    KA_RETURN_IF_ERROR(SendAgent(*link, *scene));
-    agents_.push_back(std::move(link));
-    return Status::Ok();
-  }
-
-  // The newest agent has been beamed and has replied `cycles` times since.
-  bool LastAgentSettled(long long cycles) const {
-    return agents_.empty() || (agents_.back()->stage == 3 && agents_.back()->replies >= cycles + 2);
-  }
-
-  // The trainer starts the game clock: kick-off, then play on.
-  Status StartGameClock() {
-    KA_RETURN_IF_ERROR(SendMonitor(simspark::TrainerKickOff(simspark::Side::kLeft)));
-    return SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn));
-  }
-
-  Status SendMonitor(const std::string& msg) {
-    if (!monitor_.is_open()) return Status::Error("trainer commands need the monitor port");
-    if (monitor_sent_.is_open()) KA_RETURN_IF_ERROR(monitor_sent_.Write(msg));
-    return monitor_.Send(msg);
-  }
-
-  // Waits for and handles what the server sends next; an error when
-  // nothing came within the timeout.
-  Status Pump() {
-    std::vector<Connection*> conns;
-    for (auto& a : agents_) conns.push_back(&a->conn);
-    if (monitor_.is_open()) conns.push_back(&monitor_);
-    std::unique_ptr<bool[]> readable(new bool[conns.size()]());
-    auto n = simspark::WaitReadable(conns.data(), static_cast<int>(conns.size()), server_.timeout_s, readable.get());
-    if (!n.ok()) return n.status();
-    if (*n == 0) return TimedOut();
-    for (std::size_t i = 0; i < conns.size(); ++i) {
-      if (!readable[i]) continue;
-      KA_RETURN_IF_ERROR(conns[i]->ReadAvailable());
-      if (i < agents_.size()) {
-        KA_RETURN_IF_ERROR(DrainAgent(*agents_[i]));
-      } else {
-        KA_RETURN_IF_ERROR(DrainMonitor());
-      }
-    }
-    return Status::Ok();
-  }
-
-  // After the end: reads the monitor until its clock reaches `game_time_s`
-  // (its stream lags the agents' a little) or `max_wall_s` passes.
-  void CatchUpMonitor(double game_time_s, double max_wall_s) {
-    if (!monitor_.is_open()) return;
-    const double end = WallNow() + max_wall_s;
-    while (scene_.time_s() < game_time_s && WallNow() < end) {
-      Connection* c = &monitor_;
-      bool readable = false;
-      auto n = simspark::WaitReadable(&c, 1, std::max(0.0, end - WallNow()), &readable);
-      if (!n.ok() || *n == 0 || !monitor_.ReadAvailable().ok() || !DrainMonitor().ok()) return;
-    }
-  }
-
-  // Messages after this holds are left unhandled: the session is over.
-  void set_done(std::function<bool()> done) { done_ = std::move(done); }
-  // Called after each message of the first agent is answered: what must
-  // happen at a game time (the trainer's kick-off and balls) happens at
-  // that message, however many messages one read brought.
-  void set_on_clock(std::function<Status()> f) { on_clock_ = std::move(f); }
-  // Replaces the agents' head-only reply (the walk probe drives every joint).
-  void set_reply(std::function<std::string(const SimsparkAgent&)> f) { reply_ = std::move(f); }
-
-  std::vector<std::unique_ptr<AgentLink>>& agents() { return agents_; }
-  const simspark::MonitorScene& scene() const { return scene_; }
-  TruthTimeline& truth() { return truth_; }
-  long long monitor_messages() const { return monitor_messages_; }
-  long long monitor_errors() const { return monitor_errors_; }
-  long long full_state_requests() const { return full_state_requests_; }
-  bool has_monitor() const { return monitor_.is_open(); }
-
-  // Closes the lying spells still open at the end.
-  void FinishReports() {
-    for (auto& a : agents_)
-      if (a->lying) a->report.monitor_fallen_s += scene_.time_s() - a->lying_since_s;
-  }
-
- private:
-  Status TimedOut() const {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%g", server_.timeout_s);
-    std::string m = std::string("timed out: the server sent nothing for ") + buf + " s";
-    long long got = 0;
-    for (const auto& a : agents_) got += a->agent->counts().messages;
-    // a server in agent sync mode sends a message or two, then waits for (syn)
-    if (!server_.sync && got > 0 && got < 50)
-      m += " after " + std::to_string(got) +
-           " messages; it seems to wait for (syn): a server in agent sync mode needs --sync";
-    return Status::Error(m);
-  }
-
-  Status SendAgent(AgentLink& a, const std::string& msg) {
-    if (a.sent.is_open()) KA_RETURN_IF_ERROR(a.sent.Write(msg));
-    return a.conn.Send(msg);
-  }
-
-  Status DrainAgent(AgentLink& a) {
-    for (;;) {
-      if (done_ && done_()) return Status::Ok();
-      std::string_view msg;
-      auto got = a.conn.NextBuffered(&msg);
-      if (!got.ok()) return got.status();
-      if (!*got) return Status::Ok();
-      // record first, then use; a message that does not decode is counted
-      // (SessionCounts::parse_errors) and answered from the last good one
-      if (a.recv.is_open()) KA_RETURN_IF_ERROR(a.recv.Write(msg));
-      const bool decoded = a.agent->OnMessage(msg).ok();
-      if (decoded && a.first_now < 0) a.first_now = a.agent->last().now_s.value_or(0);
-      // start-up: init on the first message, beam on the next, then replies
-      std::string reply;
-      if (a.stage == 0) {
-        auto init = simspark::InitMessage(a.unum, server_.team);
-        if (!init.ok()) return init.status();
-        reply = *init;
-        a.stage = 1;
-      } else {
-        if (a.stage == 1) {
-          reply = simspark::BeamMessage(a.beam.x, a.beam.y, a.beam.z);
-          a.stage = 2;
-        } else {
-          a.stage = 3;
-        }
-        reply += reply_ ? reply_(*a.agent) : a.agent->Reply(false);
-      }
-      if (server_.sync) reply += simspark::SyncMessage();
-      KA_RETURN_IF_ERROR(SendAgent(a, reply));
-      ++a.replies;
-      if (on_clock_ && &a == agents_.front().get()) KA_RETURN_IF_ERROR(on_clock_());
-    }
-  }
-
-  Status DrainMonitor() {
-    for (;;) {
-      std::string_view msg;
-      auto got = monitor_.NextBuffered(&msg);
-      if (!got.ok()) return got.status();
-      if (!*got) return Status::Ok();
-      if (monitor_recv_.is_open()) KA_RETURN_IF_ERROR(monitor_recv_.Write(msg));
-      ++monitor_messages_;
-      const int full_before = scene_.full_frames();
-      if (!scene_.Apply(msg).ok()) {
-        // a delta that does not fit the scene (another monitor connecting as
-        // a robot is made): skip it, ask for a full frame, go on
-        ++monitor_errors_;
-        if (skipped_since_request_ == 0 || skipped_since_request_ >= kFullStateRetryMessages) {
-          KA_RETURN_IF_ERROR(SendMonitor(simspark::TrainerRequestFullState()));
-          ++full_state_requests_;
-          skipped_since_request_ = 0;
-        }
-        ++skipped_since_request_;
-        continue;
-      }
-      if (scene_.full_frames() > full_before) skipped_since_request_ = 0;
-      // the robots once per message, for the truth and the falls
-      std::vector<simspark::RobotTruth> robots = scene_.Robots();
-      WatchFalls(robots);
-      truth_.Add(scene_, std::move(robots));
-    }
-  }
-
-  // Upright or lying, for each of our robots, from the monitor's torso height.
-  void WatchFalls(const std::vector<simspark::RobotTruth>& robots) {
-    const double t = scene_.time_s();
-    for (auto& a : agents_) {
-      if (a->stage < 3) continue;
-      const auto r = std::find_if(robots.begin(), robots.end(), [&](const simspark::RobotTruth& x) {
-        return x.side == simspark::Side::kLeft && x.unum == a->unum;
-      });
-      if (r == robots.end()) continue;
-      const bool lying = r->torso_m.z < kFallenTorsoHeightM;
-      if (lying && !a->lying) {
-        ++a->report.monitor_falls;
-        a->lying_since_s = t;
-      } else if (!lying && a->lying) {
-        a->report.monitor_fallen_s += t - a->lying_since_s;
-      }
-      a->lying = lying;
-    }
-  }
-
-  Config config_;
-  SimsparkServerOptions server_;
-  std::vector<std::unique_ptr<AgentLink>> agents_;
-  Connection monitor_;
-  TranscriptWriter monitor_recv_, monitor_sent_;
-  simspark::MonitorScene scene_;
-  TruthTimeline truth_;
-  long long monitor_messages_ = 0, monitor_errors_ = 0, full_state_requests_ = 0;
-  int skipped_since_request_ = 0;
-  std::function<bool()> done_;
-  std::function<Status()> on_clock_;
-  std::function<std::string(const SimsparkAgent&)> reply_;
-};
-
-Status PrepareRecordDir(const SimsparkServerOptions& s) {
-  return s.record_dir.empty() ? Status::Ok() : EnsureDirectory(s.record_dir);
-}
-
-// Cycles an agent runs after its beam before the next robot is made.
-constexpr long long kSettleCyclesPerAgent = 25;  // 0.5 s: the beam acts two messages later; ours
-
-// Once the newest robot stands where it was beamed, starts the game clock
-// unless it runs already (a fresh server waits before kick-off); once.
-Status KickOffWhenSettled(LiveSession& s, const SimsparkAgent& agent, bool* kicked_off) {
-  if (*kicked_off || !s.LastAgentSettled(kSettleCyclesPerAgent)) return Status::Ok();
-  *kicked_off = true;
-  const auto& gs = agent.last().game_state;
-  return gs && gs->game_time_s > 0 ? Status::Ok() : s.StartGameClock();
-}
+using live::AgentLink;
+using live::KickOffWhenSettled;
+using live::kSettleCyclesPerAgent;
+using live::LiveSession;
+using live::PrepareRecordDir;
+using live::WallNow;
 
 // The result of a session: counts, truth, reports, scores.
 SimsparkLiveResult Collect(LiveSession& s, double wall0, const std::string& scenario, std::uint64_t seed,
@@ -320,7 +37,7 @@ SimsparkLiveResult Collect(LiveSession& s, double wall0, const std::string& scen
   r.monitor_errors = s.monitor_errors();
   r.full_state_requests = s.full_state_requests();
   r.placements_s = eval.placements_s;
-  std::vector<const SimsparkAgent*> agents;
+  std::vector<const live::NaoAgent*> agents;
   for (auto& l : s.agents()) agents.push_back(l->agent.get());
   if (!s.has_monitor()) {
     r.not_scored_because = "no monitor port (--monitor-port 0), so no ground truth";
@@ -340,7 +57,7 @@ SimsparkLiveResult Collect(LiveSession& s, double wall0, const std::string& scen
 
 }  // namespace
 
-std::optional<TrackResult> ScoreLiveAgents(const std::vector<const SimsparkAgent*>& agents, const TruthTimeline& truth,
+std::optional<TrackResult> ScoreLiveAgents(const std::vector<const live::NaoAgent*>& agents, const TruthTimeline& truth,
                                            const std::string& scenario, std::uint64_t seed,
                                            const EvaluationOptions& eval, double sim_seconds) {
   if (truth.samples().empty() || agents.empty()) return std::nullopt;
@@ -364,9 +81,12 @@ Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const Simspark
   if (!(opt.seconds > 0)) return Status::Error("--seconds must be positive");
   KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
   const double wall0 = WallNow();
-  LiveSession s(config, opt.server);
+  LiveSession s(opt.server);
   KA_RETURN_IF_ERROR(s.OpenMonitor());
-  KA_RETURN_IF_ERROR(s.AddAgent(opt.unum, {opt.beam_x_m, opt.beam_y_m, opt.beam_rot_deg}));
+  auto agent = MakeNaoAgent(config, opt.behavior, opt.robot_type,
+                            {{opt.beam_x_m, opt.beam_y_m}, opt.beam_rot_deg * kDegToRad});
+  if (!agent.ok()) return agent.status();
+  KA_RETURN_IF_ERROR(s.AddAgent(opt.unum, {opt.beam_x_m, opt.beam_y_m, opt.beam_rot_deg}, opt.robot_type, std::move(agent).value()));
   // run until the simulated time is over (bounded by a wall-clock limit)
   const double wall_limit = 3 * opt.seconds + 60;
   AgentLink& a = *s.agents()[0];
@@ -394,11 +114,17 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const Simspark
   KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
   const StandingScenarioParams& st = config.standing;
   const double wall0 = WallNow();
-  LiveSession s(config, opt.server);
+  LiveSession s(opt.server);
   KA_RETURN_IF_ERROR(s.OpenMonitor());
   // the robots one at a time: each beamed and standing before the next is made
   auto beam = [&](int i) { return Vec3{st.robot_x_m, st.robot_y_m + opt.spacing_m * i, 0}; };
-  KA_RETURN_IF_ERROR(s.AddAgent(1, beam(0)));
+  auto add = [&](int i) -> Status {
+    const Vec3 b = beam(i);
+    auto agent = MakeNaoAgent(config, live::Behavior::kStand, 0, {{b.x, b.y}, 0});
+    if (!agent.ok()) return agent.status();
+    return s.AddAgent(i + 1, b, 0, std::move(agent).value());
+  };
+  KA_RETURN_IF_ERROR(add(0));
 
   // the balls: seeded positions, directions and speeds like passes
   Rng rng = Rng(opt.seed).Split(0x5153);
@@ -410,7 +136,7 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const Simspark
   EvaluationOptions eval;
   eval.exclude_after_placement_s = st.exclude_after_placement_s;
   const double wall_limit = 3 * st.duration_s + 60 + 10.0 * opt.agents;
-  SimsparkAgent& first = *s.agents()[0]->agent;
+  live::NaoAgent& first = *s.agents()[0]->agent;
   // over: duration_s of game time since the kick-off
   auto over = [&first, &st, &game_t0] {
     const auto& gs = first.last().game_state;
@@ -452,8 +178,7 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const Simspark
     KA_RETURN_IF_ERROR(s.Pump());
     // the next robot, once the last one stands where it was beamed
     if (static_cast<int>(s.agents().size()) < opt.agents && s.LastAgentSettled(kSettleCyclesPerAgent)) {
-      const int i = static_cast<int>(s.agents().size());
-      KA_RETURN_IF_ERROR(s.AddAgent(i + 1, beam(i)));
+      KA_RETURN_IF_ERROR(add(static_cast<int>(s.agents().size())));
     }
     if (over()) break;
     if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the game clock in time");
@@ -464,6 +189,150 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const Simspark
   r.kicked_off = kicked_off;
   if (!r.tracking) return Status::Error("the monitor gave no ground truth while the game clock ran");
   return r;
+}
+
+Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const SimsparkSoccerOptions& opt,
+                                             std::vector<SimsparkSoccerRun>* runs) {
+  if (opt.runs < 1) return Status::Error("--runs must be at least 1");
+  if (opt.server.monitor_port == 0) return Status::Error("simspark track needs the monitor port for the trainer and the truth");
+  KA_RETURN_IF_ERROR(config.Validate());
+  auto model = motion::NaoModel::ForType(opt.robot_type);
+  if (!model.ok()) return model.status();
+  KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
+  const SoccerScenarioParams& sc = config.soccer;
+  const double hx = config.sim.field.length_m / 2, hy = config.sim.field.width_m / 2, r = config.sim.ball.radius_m;
+  const double wall0 = WallNow();
+  LiveSession s(opt.server);
+  KA_RETURN_IF_ERROR(s.OpenMonitor());
+  const Vec3 first_beam{sc.robot_x_min_m, 0, 0};
+  auto made = MakeNaoAgent(config, live::Behavior::kSoccer, opt.robot_type, {{first_beam.x, first_beam.y}, 0});
+  if (!made.ok()) return made.status();
+  KA_RETURN_IF_ERROR(s.AddAgent(1, first_beam, opt.robot_type, std::move(made).value()));
+  AgentLink& a = *s.agents()[0];
+  live::NaoAgent& agent = *a.agent;
+
+  // a run's stages: the clock reset asked, the placement made, playing
+  enum class Stage { kReset, kSettle, kPlay, kDone } stage = Stage::kReset;
+  int run = 0;
+  bool kicked_off = false;
+  double stage_since = 0, run_t0 = 0;
+  std::size_t run_first_cycle = 0;
+  long long kicks0 = 0, falls0 = 0, get_ups0 = 0;
+  std::vector<RunOutcome> outcomes;
+  std::vector<EvaluationOptions> evals;
+  EvaluationOptions eval;
+  eval.exclude_after_placement_s = config.standing.exclude_after_placement_s;
+  runs->clear();
+  auto game_time = [&] { return agent.last().game_state ? agent.last().game_state->game_time_s : 0.0; };
+  auto end_run = [&](bool goal) {
+    EvaluationOptions e = eval;
+    e.first_cycle = run_first_cycle;
+    e.end_cycle = agent.cycles().size();
+    RunOutcome o = Evaluate(agent, s.truth(), e);
+    o.goal = goal;
+    o.kicks = agent.motion().kicks() - kicks0;
+    o.falls = agent.motion().falls() - falls0;
+    outcomes.push_back(std::move(o));
+    runs->push_back({goal, game_time() - run_t0, agent.motion().kicks() - kicks0, agent.motion().falls() - falls0,
+                     agent.motion().get_ups() - get_ups0});
+    ++run;
+    stage = run < opt.runs ? Stage::kReset : Stage::kDone;
+  };
+  s.set_done([&] { return stage == Stage::kDone; });
+  s.set_on_clock([&]() -> Status {
+    if (!kicked_off) return Status::Ok();
+    const double now = agent.last().now_s.value_or(0), t = game_time();
+    switch (stage) {
+      case Stage::kReset:
+        // the clock back to 0 (a run may last a half), then wait for the monitor to show it
+        if (stage_since == 0) {
+          KA_RETURN_IF_ERROR(s.SendMonitor("(time 0)"));
+          stage_since = now;
+        } else if (t < 0.5 && s.scene().time_s() < 0.5) {
+          Rng root = Rng(opt.seed).Split(static_cast<std::uint64_t>(run));
+          Rng scen = root.Split(1);
+          const Pose2 start{{scen.Uniform(sc.robot_x_min_m, sc.robot_x_max_m), scen.Uniform(-sc.robot_y_abs_m, sc.robot_y_abs_m)},
+                            scen.Uniform(-kPi / 2, kPi / 2)};
+          const Vec3 ball{scen.Uniform(sc.ball_x_min_m, sc.ball_x_max_m), scen.Uniform(-sc.ball_y_abs_m, sc.ball_y_abs_m), r};
+          // the trainer's move sets the torso upright facing the angle; the Nao's forward axis is its local +y,
+          // so the angle is the heading less 90 degrees (nao-motion-facts.md §5)
+          auto move = simspark::TrainerAgent(simspark::Side::kLeft, 1, {start.p.x, start.p.y, model->torso_height_m + 0.02},
+                                             start.theta / kDegToRad - 90.0);
+          if (!move.ok()) return move.status();
+          KA_RETURN_IF_ERROR(s.SendMonitor(*move));
+          KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerBall(ball, {0, 0, 0})));
+          KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)));
+          s.ResetTruth();
+          agent.StartRun(start);
+          eval.placements_s = {t};
+          run_first_cycle = agent.cycles().size();
+          kicks0 = agent.motion().kicks();
+          falls0 = agent.motion().falls();
+          get_ups0 = agent.motion().get_ups();
+          run_t0 = t;
+          stage = Stage::kSettle;
+          stage_since = now;
+        } else if (now - stage_since > 5.0) {
+          return Status::Error("the server did not set its clock back for the next run (trainer command (time 0))");
+        }
+        break;
+      case Stage::kSettle:
+      case Stage::kPlay: {
+        stage = Stage::kPlay;
+        const auto b = s.scene().Ball();
+        // the referee: a goal ends the run; a ball out is put back in; the clock's end ends it too
+        if (b && b->x > hx + r && std::abs(b->y) < config.sim.field.goal_width_m / 2 && b->z < config.sim.field.goal_height_m) {
+          end_run(true);
+          stage_since = 0;
+        } else if (t - run_t0 >= sc.max_time_s) {
+          end_run(false);
+          stage_since = 0;
+        } else if (b && (std::abs(b->x) > hx + r || std::abs(b->y) > hy + r)) {
+          const double in = sc.out_inset_m;
+          KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerBall(
+              {std::clamp(b->x, -hx + in, hx - in), std::clamp(b->y, -hy + in, hy - in), r}, {0, 0, 0})));
+          KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)));
+          eval.placements_s.push_back(t);
+        } else if (agent.last().game_state && agent.last().game_state->play_mode != simspark::ServerPlayMode::kPlayOn &&
+                   agent.last().game_state->play_mode != simspark::ServerPlayMode::kUnknown) {
+          // the server's own rules stopped play (its referee saw the ball out first): play on
+          KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)));
+        }
+        break;
+      }
+      case Stage::kDone:
+        break;
+    }
+    return Status::Ok();
+  });
+  const double wall_limit = 3 * opt.runs * sc.max_time_s + 60;
+  while (stage != Stage::kDone) {
+    KA_RETURN_IF_ERROR(s.Pump());
+    KA_RETURN_IF_ERROR(KickOffWhenSettled(s, agent, &kicked_off));
+    if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the game clock in time");
+  }
+  s.FinishReports();
+  SimsparkLiveResult res;
+  res.sim_seconds = a.first_now >= 0 ? agent.last().now_s.value_or(0) - a.first_now : 0;
+  res.wall_seconds = WallNow() - wall0;
+  res.monitor_messages = s.monitor_messages();
+  res.monitor_errors = s.monitor_errors();
+  res.full_state_requests = s.full_state_requests();
+  res.kicked_off = kicked_off;
+  TrackResult tr;
+  tr.options.scenario = "simspark-soccer";
+  tr.options.seed = opt.seed;
+  tr.options.runs = opt.runs;
+  tr.trackers = agent.tracker_names();
+  tr.runs = std::move(outcomes);
+  Summarize(tr);
+  tr.sim_seconds = res.sim_seconds;
+  tr.wall_seconds = res.wall_seconds;
+  res.tracking = std::move(tr);
+  res.truth = s.truth();
+  res.reports.push_back(a.report);
+  res.agents.push_back(std::move(a.agent));
+  return res;
 }
 
 namespace {
@@ -485,9 +354,12 @@ Result<BodyProbeResult> RunSimsparkBody(const Config& config, const BodyProbeOpt
   if (!model.ok()) return model.status();
   KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
   const double wall0 = WallNow();
-  LiveSession s(config, opt.server);
+  LiveSession s(opt.server);
   KA_RETURN_IF_ERROR(s.OpenMonitor());
-  KA_RETURN_IF_ERROR(s.AddAgent(1, {opt.beam_x_m, opt.beam_y_m, opt.beam_rot_deg}, opt.robot_type));
+  auto agent = MakeNaoAgent(config, live::Behavior::kStand, opt.robot_type,
+                            {{opt.beam_x_m, opt.beam_y_m}, opt.beam_rot_deg * kDegToRad});
+  if (!agent.ok()) return agent.status();
+  KA_RETURN_IF_ERROR(s.AddAgent(1, {opt.beam_x_m, opt.beam_y_m, opt.beam_rot_deg}, opt.robot_type, std::move(agent).value()));
   AgentLink& a = *s.agents()[0];
   ProbeContext ctx(s);
   motion::BodyController body(*model, config.walk.cycle_s);
@@ -495,7 +367,7 @@ Result<BodyProbeResult> RunSimsparkBody(const Config& config, const BodyProbeOpt
   motion::BodyPose target;
   bool running = true, kicked_off = false;
   Status control_error = Status::Ok();
-  s.set_reply([&](const SimsparkAgent& agent) {
+  s.set_reply([&](const live::NaoAgent& agent) {
     live::ReadBody(agent.last(), &sensed);
     if (running) running = control(sensed, ctx, &target);
     return live::HingeSpeedsMessage(body.hinges(), body.Command(target, sensed.joints));
@@ -558,7 +430,7 @@ Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkW
       res.ik_failures += walk.ik_ok() ? 0 : 1;
       res.min_torso_z_m = std::min(res.min_torso_z_m, robot->torso_m.z);
       // fallen or off the field: the trainer puts it back upright and it stands again
-      const bool fell = robot->torso_m.z < kFallenTorsoHeightM;
+      const bool fell = robot->torso_m.z < live::kFallenTorsoHeightM;
       const bool away = std::abs(robot->torso_m.x) > 12 || std::abs(robot->torso_m.y) > 8;  // the field is 30 x 20 m
       if (fell || away) {
         res.falls += fell ? 1 : 0;
@@ -601,6 +473,10 @@ Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkW
   res.mean_vx_mps = v.p.x;
   res.mean_vy_mps = v.p.y;
   res.mean_omega_rps = v.theta;
+  res.mean_speed_mps = tally.MeanTrueSpeed();
+  res.mean_turn_rps = tally.MeanTrueTurnRate();
+  res.asked_speed_mps = tally.MeanAskedSpeed();
+  res.asked_turn_rps = tally.MeanAskedTurnRate();
   res.odometry_error_m = tally.MeanOdometryErrorM();
   res.odometry_error_per_m = tally.OdometryErrorPerMetre();
   res.odometry_yaw_error_rad = tally.MeanOdometryYawErrorRad();
@@ -614,7 +490,7 @@ nlohmann::json LiveSessionJson(const SimsparkLiveResult& r) {
   long long falls = 0;
   for (std::size_t i = 0; i < r.agents.size(); ++i) {
     const SessionCounts& c = r.agents[i]->counts();
-    const LiveAgentReport rep = i < r.reports.size() ? r.reports[i] : LiveAgentReport{};
+    const live::LiveAgentReport rep = i < r.reports.size() ? r.reports[i] : live::LiveAgentReport{};
     nlohmann::json search = nullptr;
     if (!r.placements_s.empty()) {
       const BallSearchStats b = SearchStats(*r.agents[i], r.truth, r.placements_s);
@@ -681,7 +557,8 @@ nlohmann::json SimsparkAgentSummary(const SimsparkLiveResult& r, const SimsparkA
     j["parse_errors"] = c.parse_errors;
     j["bad_see_objects"] = c.bad_see_objects;
   }
-  for (auto& [k, v] : LiveSessionJson(r).items()) j[k] = v;
+  const nlohmann::json session = LiveSessionJson(r);  // kept alive: items() refers into it
+  for (auto& [k, v] : session.items()) j[k] = v;
   if (r.tracking) {
     j["scored_cycles"] = r.tracking->runs.empty() ? 0 : r.tracking->runs[0].cycles;
     for (const TrackerSummary& s : r.tracking->summary)

@@ -1,13 +1,10 @@
-// The live commands on a running rcssserver3d: `simspark agent` (one Nao
-// that keeps its head on the ball and runs every tracker) and `simspark
-// track` (standing Naos at known beams, the ball rolled by trainer commands
-// through the monitor port, every tracker scored against the monitor's
-// ground truth: Table I on the real server for a standing robot).
-//
-// One thread polls every socket; each server message is recorded (flushed
-// line by line) before it is used, so an error loses nothing recorded.
-// Errors are one line naming what happened (no server, closed connection,
-// malformed frame, oversized length prefix, timeout).
+// The live commands on a running rcssserver3d, on the live runtime
+// (live/session.h, live/nao_agent.h): `simspark agent` (one Nao running the
+// soccer behaviour or standing and following the ball with its head, every
+// tracker on its percepts) and `simspark track` (Table I on the real server:
+// standing Naos at known beams with the ball rolled by the trainer, or the
+// soccer behaviour until a goal, every tracker scored against the
+// monitor's ground truth); and the motion probes (`simspark walk`, ...).
 #pragma once
 
 #include <cstdint>
@@ -21,6 +18,7 @@
 #include "core/status.h"
 #include "exp/config.h"
 #include "exp/simspark_session.h"
+#include "live/session.h"
 #include "exp/track_experiment.h"
 #include "exp/walk_optimize.h"
 #include "motion/body.h"
@@ -29,18 +27,13 @@
 
 namespace ka::exp {
 
-struct SimsparkServerOptions {
-  std::string host = "127.0.0.1";
-  int agent_port = 3100;    // rcssserver3d's agent port (simspark-facts.md §1.1)
-  int monitor_port = 3200;  // its monitor port; 0: no monitor (no ground truth)
-  double timeout_s = 10.0;  // s, the server silent this long is an error
-  bool sync = false;        // agent sync mode: every reply ends with (syn)
-  std::string record_dir;   // transcripts in the fixtures' format; empty: none
-  std::string team = "KeepAway3D";
-};
+// The server to connect to (live/session.h).
+using SimsparkServerOptions = live::ServerOptions;
 
 struct SimsparkAgentOptions {
-  SimsparkServerOptions server;
+  live::ServerOptions server;
+  live::Behavior behavior = live::Behavior::kStand;
+  int robot_type = 0;         // heterogeneous type 0-4
   int unum = 1;               // 0: the server chooses
   double beam_x_m = -3.0;     // own team frame
   double beam_y_m = 0.0;
@@ -49,25 +42,16 @@ struct SimsparkAgentOptions {
 };
 
 struct SimsparkTrackOptions {
-  SimsparkServerOptions server;
+  live::ServerOptions server;
   int agents = 1;             // standing agents, unum 1..N
   double spacing_m = 2.0;     // agents beamed along y from (standing.robot_x_m, standing.robot_y_m)
   std::uint64_t seed = 1;
   double settle_s = 1.0;      // s, wait after the beams before kick-off
 };
 
-// Robots the monitor saw lying (torso centre below kFallenTorsoHeightM).
-inline constexpr double kFallenTorsoHeightM = 0.25;  // m; standing 0.385 (simspark-facts.md 5), lying ~0.1; ours
-
-struct LiveAgentReport {
-  int unum = 0;
-  long long monitor_falls = 0;   // upright -> lying transitions in the monitor's scene
-  double monitor_fallen_s = 0;   // game seconds lying
-};
-
 struct SimsparkLiveResult {
-  std::vector<std::unique_ptr<SimsparkAgent>> agents;
-  std::vector<LiveAgentReport> reports;  // per agent
+  std::vector<std::unique_ptr<live::NaoAgent>> agents;
+  std::vector<live::LiveAgentReport> reports;  // per agent
   TruthTimeline truth;
   long long monitor_messages = 0;
   long long monitor_errors = 0;          // monitor messages that did not fit the scene (skipped)
@@ -83,13 +67,36 @@ struct SimsparkLiveResult {
 // The agents' errors against the monitor's truth, one run per agent, the
 // cycles after each placement left out; the result's simulated time is the
 // world's (`sim_seconds`), not a sum over agents.
-std::optional<TrackResult> ScoreLiveAgents(const std::vector<const SimsparkAgent*>& agents, const TruthTimeline& truth,
+std::optional<TrackResult> ScoreLiveAgents(const std::vector<const live::NaoAgent*>& agents, const TruthTimeline& truth,
                                            const std::string& scenario, std::uint64_t seed,
                                            const EvaluationOptions& eval, double sim_seconds);
 
 // The SimSpark-side parameters (simspark.*, head.*) are the configuration's.
 Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const SimsparkAgentOptions& opt);
 Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const SimsparkTrackOptions& opt);
+
+// `simspark track --scenario soccer`: Table I's soccer setup on the real
+// server. One Nao runs the soccer behaviour until a goal (or
+// soccer.max_time_s), `runs` times: each run the trainer sets the game
+// clock to 0, puts the robot (upright, at rest) and the ball at seeded
+// places drawn as the embedded soccer scenario draws them, and the agent
+// starts afresh from that pose, as after a beam. Every tracker is scored
+// against the monitor's truth with the agent's own pose belief (its
+// self-localisation), as embedded; one RunOutcome per run.
+struct SimsparkSoccerOptions {
+  live::ServerOptions server;
+  int runs = 15;
+  int robot_type = 0;
+  std::uint64_t seed = 1;
+  double settle_s = 0.5;      // s, standing still after each placement before play; ours
+};
+struct SimsparkSoccerRun {
+  bool goal = false;
+  double seconds = 0;         // game seconds played
+  long long kicks = 0, falls = 0, get_ups = 0;
+};
+Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const SimsparkSoccerOptions& opt,
+                                             std::vector<SimsparkSoccerRun>* runs);
 
 // `simspark walk`: one Nao standing `stand_s`, then walking for `seconds`
 // at a fixed command, or with `random_s` > 0 for that long under random
@@ -102,7 +109,7 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const Simspark
 // stands `stand_s` and walks on; a fall is counted, the standing is not
 // walking time.
 struct SimsparkWalkOptions {
-  SimsparkServerOptions server;
+  live::ServerOptions server;
   int robot_type = 0;
   double vx_mps = 0, vy_mps = 0, omega_rps = 0;
   double seconds = 10, stand_s = 1.0;
@@ -119,6 +126,8 @@ struct SimsparkWalkResult {
   long long falls = 0, accelerometer_falls = 0, ik_failures = 0, replacements = 0;
   double walk_seconds = 0;  // walking time scored (standing after a fall left out)
   double mean_vx_mps = 0, mean_vy_mps = 0, mean_omega_rps = 0;  // true, over all segments
+  double mean_speed_mps = 0, mean_turn_rps = 0;  // true path speed and |turn rate|, over all segments
+  double asked_speed_mps = 0, asked_turn_rps = 0;  // what the commands asked, the same way
   double odometry_error_m = 0, odometry_error_per_m = 0, odometry_yaw_error_rad = 0;  // per segment
   std::vector<WalkSegment> segments;
   double sim_seconds = 0, wall_seconds = 0;
@@ -131,7 +140,7 @@ Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkW
 // target; it returns false to end the run. The robot is made, beamed and
 // the game clock started as for `simspark agent`; the monitor is required.
 struct BodyProbeOptions {
-  SimsparkServerOptions server;
+  live::ServerOptions server;
   int robot_type = 0;
   double beam_x_m = -4, beam_y_m = 0, beam_rot_deg = 0;  // own team frame
   double max_seconds = 60;  // simulated seconds from the first message

@@ -359,12 +359,12 @@ TEST(SimsparkLive, TrackPlacesBallsWithinTheConfiguredBearing) {
 
 // Two agents fed the same recorded stream, scored against its monitor.
 struct TwoAgents {
-  std::vector<std::unique_ptr<SimsparkAgent>> agents;
+  std::vector<std::unique_ptr<live::NaoAgent>> agents;
   TruthTimeline truth;
   TwoAgents() {
     Fixture f;
     for (int i = 0; i < 2; ++i) {
-      auto a = SimsparkAgent::Make(Config{});
+      auto a = MakeNaoAgent(Config{});
       EXPECT_TRUE(a.ok());
       agents.push_back(std::move(a).value());
       for (auto l : f.agent_lines) EXPECT_TRUE(agents.back()->OnMessage(l).ok());
@@ -375,7 +375,7 @@ struct TwoAgents {
       truth.Add(scene);
     }
   }
-  std::vector<const SimsparkAgent*> view() const { return {agents[0].get(), agents[1].get()}; }
+  std::vector<const live::NaoAgent*> view() const { return {agents[0].get(), agents[1].get()}; }
 };
 
 TEST(SimsparkLive, AgentsInOneWorldShareItsTime) {
@@ -413,8 +413,8 @@ TEST(SimsparkLive, CyclesJustAfterAPlacementAreNotScored) {
 TEST(SimsparkLive, TheConfiguredCameraGeometryPlacesThePercepts) {
   Config neck;
   neck.sim.camera.pitch_axis_below_head_m = 0.065;
-  auto a = SimsparkAgent::Make(Config{});
-  auto b = SimsparkAgent::Make(neck);
+  auto a = MakeNaoAgent(Config{});
+  auto b = MakeNaoAgent(neck);
   ASSERT_TRUE(a.ok() && b.ok());
   const char* msg = "(time (now 1.00))(HJ (n hj1) (ax 0.00))(HJ (n hj2) (ax -20.00))(See (B (pol 2.00 0.00 -10.00)))";
   ASSERT_TRUE((*a)->OnMessage(msg).ok());
@@ -425,7 +425,7 @@ TEST(SimsparkLive, TheConfiguredCameraGeometryPlacesThePercepts) {
 }
 
 TEST(SimsparkLive, TheAgentsAccelerometerCountsFalls) {
-  auto a = SimsparkAgent::Make(Config{});
+  auto a = MakeNaoAgent(Config{});
   ASSERT_TRUE(a.ok());
   ASSERT_TRUE((*a)->OnMessage("(time (now 1.00))(ACC (n torso) (a 0.00 0.00 9.81))").ok());
   ASSERT_TRUE((*a)->OnMessage("(time (now 1.02))(ACC (n torso) (a 0.00 9.81 0.00))").ok());

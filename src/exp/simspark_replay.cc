@@ -29,9 +29,9 @@ Result<SimsparkReplayResult> RunSimsparkReplay(const Config& config, const Simsp
   }
 
   // the agent's messages, each through the agent
-  auto agent = SimsparkAgent::Make(config);
+  auto agent = MakeNaoAgent(config);
   if (!agent.ok()) return agent.status();
-  SimsparkAgent& a = **agent;
+  live::NaoAgent& a = **agent;
   long long line_no = 0;
   for (std::string_view line : simspark::TranscriptLines(in.transcript_text)) {
     ++line_no;

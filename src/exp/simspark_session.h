@@ -1,13 +1,13 @@
-// The agent side of a SimSpark session, shared by replay and the live
-// commands: decode each server message into the simulator's percept types,
-// run every tracker on the ball percepts, keep the head on the ball, and
-// keep a per-cycle record; plus the monitor's ground truth over time and the
-// evaluation of the trackers against it in the `track` form.
+// The experiment side of a SimSpark session, shared by replay and the live
+// commands: the live agent built from the configuration, and the
+// evaluation of its trackers against the monitor's ground truth in the
+// `track` form.
 //
-// Frames: the trackers live in the torso (walking) frame of a standing robot
-// (odometry zero). For scoring, estimates are taken to the field frame with
-// the robot's TRUE pose from the monitor — not a self-localisation — so the
-// errors are the trackers' own.
+// Frames: the trackers live in the agent's torso (walking) frame. A
+// standing robot's estimates are taken to the field frame with its TRUE
+// pose from the monitor, so the errors are the trackers' own; a soccer
+// robot's with its own belief of its pose (its self-localisation), as in
+// the embedded soccer scenario.
 #pragma once
 
 #include <array>
@@ -21,8 +21,9 @@
 #include "core/params.h"
 #include "core/status.h"
 #include "exp/config.h"
-#include "exp/simspark_head.h"
 #include "exp/track_experiment.h"
+#include "live/nao_agent.h"
+#include "live/records.h"
 #include "simspark/monitor.h"
 #include "simspark/perceptors.h"
 #include "simspark/sim_percepts.h"
@@ -31,103 +32,18 @@
 namespace ka::exp {
 
 
-// One agent cycle, as the trackers saw it.
-struct CycleRecord {
-  double now_s = 0;        // simulation time, (time (now ...))
-  double game_time_s = 0;  // game clock, GS t
-  bool seen = false;       // a ball percept this cycle
-  bool in_view = false;    // the latest camera frame (at most one frame period old) saw the ball
-  bool scoring = false;    // from the first sighting on
-  Vec2 meas_m;             // the measurement, torso frame (when seen)
-  std::vector<Vec2> est_m; // per tracker, torso frame (0,0 while invalid)
-};
+using live::CycleRecord;
+using live::SessionCounts;
+using live::TruthTimeline;
 
-// Counts of what the server sent.
-struct SessionCounts {
-  long long messages = 0, see_messages = 0, ball_percepts = 0, hear_messages = 0, parse_errors = 0;
-  long long unknown_predicates = 0;
-  long long bad_see_objects = 0;  // See objects of the wrong form (the server's nan lines), skipped
-  long long fallen_cycles = 0;    // cycles the robot's own accelerometer said it was lying
-  long long falls = 0;            // times it went from upright to lying
-};
-
-class SimsparkAgent {
- public:
-  // Every tracker of track::TrackerNames() with the configuration's
-  // parameters; the percept conversion and the neck control are the
-  // configuration's `simspark.*` and `head.*`.
-  static Result<std::unique_ptr<SimsparkAgent>> Make(const Config& config);
-
-  // Takes one server message. A message that does not decode is counted
-  // and returns its error; the agent's state is unchanged by it, and the
-  // caller may go on (the next reply repeats the last good state's).
-  Status OnMessage(std::string_view message);
-
-  // The effector reply to the last message: neck joint speeds (and (syn)).
-  std::string Reply(bool sync) const;
-
-  const std::vector<std::string>& tracker_names() const { return names_; }
-  const SessionCounts& counts() const { return counts_; }
-  const std::vector<CycleRecord>& cycles() const { return cycles_; }
-  const simspark::AgentMessage& last() const { return msg_; }
-  const sim::Percepts& percepts() const { return percepts_; }
-  // From the first GS that names them.
-  simspark::Side side() const { return side_; }
-  int unum() const { return unum_; }
-  std::vector<long long> divergence_resets() const;
-  std::vector<long long> jump_resets() const;
-  std::vector<long long> rejected() const;
-  // Own team name, for the teammate flags of players and hear (optional).
-  void set_team(std::string team) { team_ = std::move(team); }
-  // Ball percepts as sent, for percepts.csv: now, distance, horizontal, vertical.
-  const std::vector<std::array<std::string, 4>>& ball_rows() const { return ball_rows_; }
-
- private:
-  SimsparkAgent() = default;
-
-  Config config_;
-  std::vector<std::string> names_;
-  std::vector<std::unique_ptr<track::BallTracker>> trackers_;
-  simspark::SexpDoc doc_;
-  simspark::AgentMessage msg_, scratch_;
-  sim::Percepts percepts_;
-  SessionCounts counts_;
-  std::vector<CycleRecord> cycles_;
-  std::vector<std::array<std::string, 4>> ball_rows_;
-  std::string team_;
-  simspark::Side side_ = simspark::Side::kNone;
-  int unum_ = 0;
-  std::optional<double> last_now_;
-  double last_frame_s_ = -1e9, last_seen_s_ = -1e9;
-  bool in_view_ = false, scoring_ = false;
-  // the ball direction in the torso frame at the last sighting (for the neck)
-  double seen_yaw_rad_ = 0, seen_pitch_rad_ = 0;
-};
-
-// The monitor's ground truth over game time.
-class TruthTimeline {
- public:
-  struct Sample {
-    double time_s = 0;  // game clock
-    Vec3 ball;
-    std::vector<simspark::RobotTruth> robots;
-  };
-  // Records the scene's state after a monitor message (the game clock must
-  // run: samples at time 0, before kick-off, cannot be placed in time and
-  // are skipped; a repeated time replaces the earlier sample).
-  void Add(const simspark::MonitorScene& scene) { Add(scene, scene.Robots()); }
-  // The same with the scene's robots already found.
-  void Add(const simspark::MonitorScene& scene, std::vector<simspark::RobotTruth> robots);
-  const std::vector<Sample>& samples() const { return samples_; }
-  // The ball at `t`, linearly interpolated between neighbouring samples at
-  // most `max_gap_s` apart; nullopt outside.
-  std::optional<Vec3> BallAt(double t, double max_gap_s = 0.1) const;
-  // The robot's pose in the sample nearest to `t` (within max_gap_s).
-  std::optional<Pose2> RobotAt(simspark::Side side, int unum, double t, double max_gap_s = 0.1) const;
-
- private:
-  std::vector<Sample> samples_;
-};
+// The live agent the configuration describes: every tracker of
+// track::TrackerNames() (the behaviour acting on `control_tracker`), the
+// percept conversion (simspark.*), the world model, the skills (skill.*),
+// the walk and the motion engine (walk.*, motion.*), beamed at `start`
+// (field frame). The soccer behaviour kicks at the right-hand goal.
+Result<std::unique_ptr<live::NaoAgent>> MakeNaoAgent(const Config& config, live::Behavior behavior = live::Behavior::kStand,
+                                                     int robot_type = 0, Pose2 start = {},
+                                                     const std::string& control_tracker = "ekf");
 
 struct EvaluationOptions {
   // s, added to an agent's game time to find the monitor sample describing
@@ -140,6 +56,8 @@ struct EvaluationOptions {
   // ball yet (standing.exclude_after_placement_s).
   std::vector<double> placements_s;
   double exclude_after_placement_s = 0.0;
+  // The agent's cycles scored: [first_cycle, end_cycle) (one run of several).
+  std::size_t first_cycle = 0, end_cycle = static_cast<std::size_t>(-1);
 };
 
 // True when game time `t` falls in a window after one of the ascending
@@ -153,10 +71,10 @@ struct BallSearchStats {
   long long placed = 0, found = 0;
   double mean_s = 0, median_s = 0, max_s = 0;  // over the balls found
 };
-BallSearchStats SearchStats(const SimsparkAgent& agent, const TruthTimeline& truth, const std::vector<double>& placements_s);
+BallSearchStats SearchStats(const live::NaoAgent& agent, const TruthTimeline& truth, const std::vector<double>& placements_s);
 
 // Scores every tracker of `agent` against the truth: one RunOutcome in the
 // form of `track` (global errors with the true robot pose; in-view errors).
-RunOutcome Evaluate(const SimsparkAgent& agent, const TruthTimeline& truth, const EvaluationOptions& opt);
+RunOutcome Evaluate(const live::NaoAgent& agent, const TruthTimeline& truth, const EvaluationOptions& opt);
 
 }  // namespace ka::exp

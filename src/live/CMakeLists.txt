@@ -1,1 +1,1 @@
-ka_module(live DEPS simspark motion core)
+ka_module(live DEPS simspark motion agent track sim_io core)

@@ -1,0 +1,127 @@
+#include "motion/engine.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace ka::motion {
+
+Status EngineParams::Validate() const {
+  if (!(blend_s >= 0 && still_gyro_rps > 0 && still_for_s >= 0 && max_lying_wait_s >= still_for_s))
+    return Status::Error("motion.* must be positive, with max_lying_wait_s at least still_for_s");
+  return Status::Ok();
+}
+
+void Describe(EngineParams& p, ParamRegistry& r) {
+  ParamRegistry::Scope s(r, "motion");
+  r.Add("blend_s", &p.blend_s, "s", "from a skill's last pose back into the walk's stance", "ours", {0, 5});
+  r.Add("still_gyro_rps", &p.still_gyro_rps, "rad/s", "every gyro axis below this counts as lying still",
+        "ours; UT Austin Villa waits for |gyro| < 0.5 (nao-motion-facts.md 2.1)", {1e-3, 20});
+  r.Add("still_for_s", &p.still_for_s, "s", "lying still this long starts the get-up", "ours", {0, 5});
+  r.Add("max_lying_wait_s", &p.max_lying_wait_s, "s", "the get-up starts after this even if never still", "ours", {0, 30});
+}
+
+BodyPose StanceUpperBody() {
+  BodyPose p;
+  // arms down (UT Austin Villa's -90 degree shoulder pitch, nao-motion-facts.md 1.5), a little
+  // away from the body; ours
+  p.up(kLeftShoulderPitch) = p.up(kRightShoulderPitch) = -std::numbers::pi / 2;
+  p.up(kLeftShoulderRoll) = 0.15;
+  p.up(kRightShoulderRoll) = -0.15;
+  return p;
+}
+
+MotionEngine::MotionEngine(const NaoModel& model, const WalkParams& walk, const ImuParams& imu, const EngineParams& p)
+    : model_(model), walk_params_(walk), p_(p), walk_(model_, walk), torso_(imu), targets_(StanceUpperBody()) {
+  targets_.legs = walk_.legs();
+}
+
+void MotionEngine::WalkPose() {
+  const BodyPose upper = StanceUpperBody();
+  const double neck_yaw = targets_.up(kNeckYaw), neck_pitch = targets_.up(kNeckPitch);
+  targets_.upper = upper.upper;
+  targets_.up(kNeckYaw) = neck_yaw;
+  targets_.up(kNeckPitch) = neck_pitch;
+  targets_.legs = walk_.legs();
+  targets_.toes = {0, 0};
+  if (blend_left_s_ > 0 && p_.blend_s > 0) {
+    targets_ = Blend(targets_, blend_from_, blend_left_s_ / p_.blend_s);
+  }
+}
+
+void MotionEngine::StartSkill(std::unique_ptr<Skill> s, const BodySensors& sensed) {
+  skill_ = std::move(s);
+  skill_->Start(sensed, targets_);
+  state_ = State::kSkill;
+}
+
+void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request, double dt) {
+  // the torso estimator takes the server's frame and units
+  const Eigen::Vector3d gyr_dps(-sensed.gyro_rps.y(), sensed.gyro_rps.x(), sensed.gyro_rps.z());
+  const Eigen::Vector3d acc(-sensed.acc_mps2.y(), sensed.acc_mps2.x(), sensed.acc_mps2.z());
+  torso_.Update(gyr_dps * (180.0 / std::numbers::pi), acc, dt);
+  odo_ = {};
+  const bool was_fallen = fallen_;
+  fallen_ = is_fallen_ ? is_fallen_(sensed, torso_) : torso_.fallen();
+  if (fallen_ && !was_fallen) ++falls_;
+
+  // a fall ends whatever runs, except a get-up (which starts lying)
+  const bool getting_up = state_ == State::kSkill && skill_is_get_up_;
+  if (fallen_ && state_ != State::kLying && !getting_up) {
+    skill_.reset();
+    state_ = State::kLying;
+    lying_s_ = still_s_ = 0;
+  }
+
+  switch (state_) {
+    case State::kLying: {
+      lying_s_ += dt;
+      const bool still = sensed.gyro_rps.cwiseAbs().maxCoeff() < p_.still_gyro_rps;
+      still_s_ = still ? still_s_ + dt : 0;
+      // hold the pose it fell in until still; then get up, front or back
+      if (!fallen_) {
+        state_ = State::kWalk;  // it came to rest upright
+        walk_ = Walk(model_, walk_params_);
+        blend_from_ = sensed.joints;
+        blend_left_s_ = p_.blend_s;
+      } else if ((still_s_ >= p_.still_for_s || lying_s_ >= p_.max_lying_wait_s)) {
+        const SkillFactory& f = torso_.face_down() ? get_up_front_ : get_up_back_;
+        if (f) {
+          StartSkill(f(), sensed);
+          skill_is_get_up_ = true;
+          ++get_ups_;
+        }
+      }
+      break;
+    }
+    case State::kSkill: {
+      if (!skill_->Step(sensed, &targets_)) {
+        // the skill ended: back to the walk's stance from its last pose
+        skill_.reset();
+        skill_is_get_up_ = false;
+        state_ = State::kWalk;
+        walk_ = Walk(model_, walk_params_);
+        blend_from_ = targets_;
+        blend_left_s_ = p_.blend_s;
+      }
+      break;
+    }
+    case State::kWalk: {
+      if (request.kick && make_kick_) {
+        if (auto k = make_kick_(*request.kick)) {
+          StartSkill(std::move(k), sensed);
+          skill_is_get_up_ = false;
+          ++kicks_;
+          if (skill_->Step(sensed, &targets_)) break;
+          state_ = State::kWalk;  // a kick that ends at once
+        }
+      }
+      walk_.Step(request.walk);
+      odo_ = walk_.odometry();
+      blend_left_s_ = std::max(0.0, blend_left_s_ - dt);
+      WalkPose();
+      break;
+    }
+  }
+}
+
+}  // namespace ka::motion
