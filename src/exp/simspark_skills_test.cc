@@ -1,0 +1,80 @@
+// The get-up and the kick on a real rcssserver3d (scripts/rcssserver3d.sh,
+// a private server on free ports in sync mode); skipped when none is
+// installed.
+#include "exp/simspark_skills.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace ka::exp {
+namespace {
+
+// The script prints "pid agent_port monitor_port"; exit status 2: no server installed.
+struct PrivateServer {
+  int pid = -1, status = -1;
+  SimsparkServerOptions options;
+  std::string home;
+  explicit PrivateServer(const std::string& name)
+      : home((std::filesystem::temp_directory_path() / ("ka_skills_" + std::to_string(::getpid()) + "_" + name)).string()) {
+    std::filesystem::create_directories(home);
+    const std::string script = std::string(KA_SOURCE_DIR) + "/scripts/rcssserver3d.sh";
+    FILE* f = ::popen(("bash '" + script + "' start --sync --home '" + home + "' 2>/dev/null").c_str(), "r");
+    if (f == nullptr) return;
+    char line[128] = {};
+    const bool got = std::fgets(line, sizeof line, f) != nullptr;
+    status = ::pclose(f);
+    if (got) std::sscanf(line, "%d %d %d", &pid, &options.agent_port, &options.monitor_port);
+    options.sync = true;
+    options.timeout_s = 20;
+  }
+  ~PrivateServer() {
+    if (pid > 0) (void)std::system(("bash '" + std::string(KA_SOURCE_DIR) + "/scripts/rcssserver3d.sh' stop " + std::to_string(pid)).c_str());
+    std::filesystem::remove_all(home);
+  }
+  bool missing() const { return WIFEXITED(status) && WEXITSTATUS(status) == 2; }
+};
+
+// One honest fall forwards: the detector notices and the robot stands again
+// within the 4 s target (the server's rule: torso >= 0.25 m for 0.5 s).
+TEST(SimsparkSkills, RealServerGetsUpFromTheFront) {
+  PrivateServer srv("getup");
+  if (srv.missing()) GTEST_SKIP() << "no rcssserver3d installed";
+  ASSERT_GT(srv.pid, 0);
+  GetUpProbeOptions o;
+  o.server = srv.options;
+  o.from = motion::GetUpFrom::kFront;
+  o.trials = 1;
+  auto r = RunGetUpProbe(Config{}, o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_EQ(r->trials.size(), 1u);
+  const GetUpTrial& t = r->trials[0];
+  EXPECT_TRUE(t.fell);
+  EXPECT_EQ(t.detected, "front");
+  EXPECT_TRUE(t.stood);
+  EXPECT_LE(t.time_to_stand_s, 4.0);
+}
+
+// One kick from the zone's centre moves the ball at least 1.5 m.
+TEST(SimsparkSkills, RealServerKicksTheBall) {
+  PrivateServer srv("kick");
+  if (srv.missing()) GTEST_SKIP() << "no rcssserver3d installed";
+  ASSERT_GT(srv.pid, 0);
+  KickProbeOptions o;
+  o.server = srv.options;
+  o.trials = 1;
+  auto r = RunKickProbe(Config{}, o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_EQ(r->trials.size(), 1u);
+  EXPECT_GE(r->trials[0].distance_m, 1.5);
+  EXPECT_FALSE(r->trials[0].fell);
+}
+
+}  // namespace
+}  // namespace ka::exp

@@ -1,0 +1,65 @@
+// Getting up after a fall: key-frame get-ups from the front and from the
+// back (our own poses, designed on rcssserver3d 0.7.2, docs/motion.md), and
+// the choice of one by how the robot lies. A robot on its side is rolled
+// onto its back first (as UT Austin Villa treats a side fall as a back
+// fall, nao-motion-facts.md 2.1).
+//
+// The get-up decides from the robot's own sensors only: ACC at its start
+// for the side it lies on (FallDetector's Classify).
+#pragma once
+
+#include <memory>
+
+#include "core/params.h"
+#include "core/status.h"
+#include "motion/fall.h"
+#include "motion/keyframe.h"
+
+namespace ka::motion {
+
+struct GetUpParams {
+  double time_scale = 1.0;     // every frame's move and hold time multiplied by this; ours
+  double settle_max_s = 0.6;   // s, the longest a get-up waits for rest before its last rise; ours
+  Status Validate() const;
+};
+void Describe(GetUpParams& p, ParamRegistry& r);  // keys "getup.<field>"
+
+// The stand every get-up ends in and the kick starts from: legs bent
+// (hip 20, knee -40, ankle 20 deg), arms down a little away from the body; ours.
+PoseDeg StandPose();
+
+enum class GetUpFrom { kFront = 0, kBack };
+const char* GetUpName(GetUpFrom f);
+// Face down: from the front; on the back or a side: from the back.
+GetUpFrom ChooseGetUp(Lying l);
+
+// The key frames (ours, designed on rcssserver3d 0.7.2, docs/motion.md).
+KeyframeMotion GetUpFrontMotion(const GetUpParams& p = {});
+KeyframeMotion GetUpBackMotion(const GetUpParams& p = {});
+// From a side onto the back: the upper arm swung across and the legs opened; ours.
+KeyframeMotion RollToBackMotion(Lying side, const GetUpParams& p = {});
+
+// The get-up for how the robot lies at Start (from ACC): a side first rolls
+// onto the back, then the back get-up runs; upright, it only stands.
+class GetUp : public Skill {
+ public:
+  GetUp(const NaoModel& model, const GetUpParams& p = {}, double cycle_s = 0.02);
+  void Start(const BodySensors& sensed, const BodyPose& last_targets) override;
+  bool Step(const BodySensors& sensed, BodyPose* targets) override;
+
+  Lying lying_at_start() const { return lying_; }
+  GetUpFrom chosen() const { return chosen_; }
+  // s, the longest the chosen get-up can take (with every wait)
+  double max_s() const;
+
+ private:
+  NaoModel model_;
+  GetUpParams p_;
+  double cycle_s_;
+  Lying lying_ = Lying::kUpright;
+  GetUpFrom chosen_ = GetUpFrom::kBack;
+  std::unique_ptr<KeyframePlayer> roll_, main_;
+  bool rolling_ = false;
+};
+
+}  // namespace ka::motion

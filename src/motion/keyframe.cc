@@ -1,0 +1,135 @@
+#include "motion/keyframe.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace ka::motion {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// One arm's hinges: the right side's rolls and elbow yaw have the opposite
+// sign (the roll axes point the same way on both sides, nao-motion-facts.md 1.5).
+void PutArm(const ArmDeg& a, double side, UpperJoint first, BodyPose* p) {
+  p->upper[static_cast<std::size_t>(first)] = a.shoulder_pitch * kDeg;
+  p->upper[static_cast<std::size_t>(first + 1)] = side * a.shoulder_roll * kDeg;
+  p->upper[static_cast<std::size_t>(first + 2)] = side * a.elbow_yaw * kDeg;
+  // the left elbow roll bends at < 0 (range -90..1), the right at > 0
+  p->upper[static_cast<std::size_t>(first + 3)] = -side * a.elbow_roll * kDeg;
+}
+
+void PutLeg(const LegDeg& l, double side, Side s, BodyPose* p) {
+  p->leg(s, kHipYawPitch) = l.hip_yaw_pitch * kDeg;
+  p->leg(s, kHipRoll) = side * l.hip_roll * kDeg;
+  p->leg(s, kHipPitch) = l.hip_pitch * kDeg;
+  p->leg(s, kKnee) = l.knee * kDeg;
+  p->leg(s, kAnklePitch) = l.ankle_pitch * kDeg;
+  p->leg(s, kAnkleRoll) = side * l.ankle_roll * kDeg;
+}
+
+double Smooth(double w) { return 0.5 - 0.5 * std::cos(std::numbers::pi * std::clamp(w, 0.0, 1.0)); }
+
+}  // namespace
+
+PoseDeg Symmetric(const ArmDeg& arm, const LegDeg& leg, double neck_pitch_deg) {
+  PoseDeg p;
+  p.neck_pitch = neck_pitch_deg;
+  p.left_arm = p.right_arm = arm;
+  p.left_leg = p.right_leg = leg;
+  return p;
+}
+
+BodyPose ToBodyPose(const PoseDeg& d) {
+  BodyPose p;
+  p.up(kNeckYaw) = d.neck_yaw * kDeg;
+  p.up(kNeckPitch) = d.neck_pitch * kDeg;
+  // left: + roll is away from the body; right: mirrored
+  PutArm(d.left_arm, 1.0, kLeftShoulderPitch, &p);
+  PutArm(d.right_arm, -1.0, kRightShoulderPitch, &p);
+  PutLeg(d.left_leg, 1.0, Side::kLeft, &p);
+  PutLeg(d.right_leg, -1.0, Side::kRight, &p);
+  return p;
+}
+
+BodyPose ClampToRanges(const BodyPose& p, const NaoModel& model) {
+  BodyPose out = p;
+  for (const HingeRef& h : Hinges(model)) h.in(out) = std::clamp(h.in(p), h.spec->min_rad, h.spec->max_rad);
+  return out;
+}
+
+double KeyframeMotion::nominal_s() const {
+  double t = 0;
+  for (const KeyFrame& f : frames) t += f.move_s + f.hold_s;
+  return t;
+}
+
+double KeyframeMotion::max_s() const {
+  double t = nominal_s();
+  for (const KeyFrame& f : frames) t += f.wait_stable_max_s;
+  return t;
+}
+
+KeyframePlayer::KeyframePlayer(const NaoModel& model, KeyframeMotion motion, double cycle_s)
+    : model_(model), motion_(std::move(motion)), cycle_s_(cycle_s) {
+  for (const KeyFrame& f : motion_.frames) poses_.push_back(ClampToRanges(ToBodyPose(f.pose), model_));
+}
+
+void KeyframePlayer::Start(const BodySensors& sensed, const BodyPose& /*last_targets*/) {
+  from_ = ClampToRanges(sensed.joints, model_);
+  t_ = frame_t_ = 0;
+  frame_ = 0;
+  still_cycles_ = 0;
+  done_ = false;
+}
+
+bool KeyframePlayer::Step(const BodySensors& sensed, BodyPose* targets) {
+  const int n = static_cast<int>(poses_.size());
+  if (!done_) {
+    t_ += cycle_s_;
+    frame_t_ += cycle_s_;
+  }
+  // the frames whose time is up, a wait for rest ending when the gyro is still
+  constexpr double kEps = 1e-9;
+  while (!done_ && frame_ < n) {
+    const KeyFrame& f = motion_.frames[static_cast<std::size_t>(frame_)];
+    const double end = f.move_s + f.hold_s;
+    if (frame_t_ + kEps < end) break;
+    if (f.wait_stable_max_s > 0) {
+      const bool still = sensed.gyro_rps.cwiseAbs().maxCoeff() < motion_.stable_gyro_rps;
+      still_cycles_ = still ? still_cycles_ + 1 : 0;
+      if (still_cycles_ < motion_.stable_cycles && frame_t_ + kEps < end + f.wait_stable_max_s) break;
+      frame_t_ = 0;
+    } else {
+      frame_t_ -= end;
+    }
+    still_cycles_ = 0;
+    ++frame_;
+  }
+  if (done_ || frame_ >= n) {
+    done_ = true;
+    *targets = n > 0 ? poses_.back() : from_;
+    return false;
+  }
+  const KeyFrame& f = motion_.frames[static_cast<std::size_t>(frame_)];
+  const BodyPose& prev = frame_ == 0 ? from_ : poses_[static_cast<std::size_t>(frame_ - 1)];
+  const double w = f.move_s > 0 ? Smooth(frame_t_ / f.move_s) : 1.0;
+  *targets = Blend(prev, poses_[static_cast<std::size_t>(frame_)], w);
+  return true;
+}
+
+BodyPose KeyframePlayer::At(double t) const {
+  double start = 0;
+  for (std::size_t i = 0; i < poses_.size(); ++i) {
+    const KeyFrame& f = motion_.frames[i];
+    if (t < start + f.move_s + f.hold_s) {
+      const BodyPose& prev = i == 0 ? from_ : poses_[i - 1];
+      return Blend(prev, poses_[i], f.move_s > 0 ? Smooth((t - start) / f.move_s) : 1.0);
+    }
+    start += f.move_s + f.hold_s;
+  }
+  return poses_.empty() ? from_ : poses_.back();
+}
+
+}  // namespace ka::motion

@@ -1,0 +1,98 @@
+// Key-frame motions: a sequence of whole-body poses, each reached over a
+// duration from where the body is and optionally held, with an optional
+// wait until the gyro says the body has come to rest. The get-ups and the
+// kick are key-frame motions (getup.h, kick.h).
+//
+// Poses are written in degrees with mirrored roll signs (`PoseDeg`), so a
+// motion reads like a table of joint angles: for both sides, a roll or an
+// elbow angle > 0 moves the limb away from the body's midline; pitch angles
+// have the server's signs (nao-motion-facts.md 1.5): shoulder pitch + raises
+// the arm forward (-90 is down), hip pitch + swings the thigh forward, knee -
+// flexes, ankle pitch + lifts the toes. `ToBodyPose` turns them into the
+// server's hinge angles (radians).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "motion/body.h"
+#include "motion/nao_model.h"
+
+namespace ka::motion {
+
+struct ArmDeg {
+  double shoulder_pitch = -90;  // deg, + raises the arm forward; -90 down along the body
+  double shoulder_roll = 0;     // deg, + away from the body
+  double elbow_yaw = 0;         // deg, the forearm's twist (mirrored)
+  double elbow_roll = 0;        // deg, + bends the elbow (forearm towards the midline)
+};
+struct LegDeg {
+  double hip_yaw_pitch = 0;  // deg, -90..1: < 0 turns the toes out and the thigh forward-out
+  double hip_roll = 0;       // deg, + the leg away from the midline
+  double hip_pitch = 0;      // deg, + thigh forward
+  double knee = 0;           // deg, - flexes
+  double ankle_pitch = 0;    // deg, + toes up
+  double ankle_roll = 0;     // deg, + the sole turned to face outward (mirrored as hip_roll)
+};
+struct PoseDeg {
+  double neck_yaw = 0, neck_pitch = 0;  // deg
+  ArmDeg left_arm, right_arm;
+  LegDeg left_leg, right_leg;
+};
+// Both sides alike.
+PoseDeg Symmetric(const ArmDeg& arm, const LegDeg& leg, double neck_pitch_deg = 0);
+// The server's hinge angles (rad) of a pose; the toes of type 4 at 0.
+BodyPose ToBodyPose(const PoseDeg& p);
+// Every hinge of `p` clipped into its range on `model`.
+BodyPose ClampToRanges(const BodyPose& p, const NaoModel& model);
+
+struct KeyFrame {
+  PoseDeg pose;
+  double move_s = 0.2;  // s, to reach the pose from the one before (from the body's own pose for the first)
+  double hold_s = 0;    // s, held after it is reached
+  // s; > 0: after the hold, wait until every gyro axis is below the motion's
+  // stable_gyro_rps for stable_cycles cycles, at most this long
+  double wait_stable_max_s = 0;
+};
+
+struct KeyframeMotion {
+  std::string name;
+  std::string source;  // where the angles come from
+  std::vector<KeyFrame> frames;
+  double stable_gyro_rps = 0.35;  // rad/s (20 deg/s), at rest for wait_stable_max_s; ours
+  int stable_cycles = 3;          // consecutive cycles at rest; ours
+  // s, the motion's length without its waits for rest
+  double nominal_s() const;
+  // s, the longest it can take (every wait to its end)
+  double max_s() const;
+};
+
+// Plays a KeyframeMotion: each frame's pose reached at the end of its
+// move_s on a smooth (1 - cos)/2 blend from the previous frame's (the first
+// from the sensed pose), every target clipped into the joint's range.
+class KeyframePlayer : public Skill {
+ public:
+  KeyframePlayer(const NaoModel& model, KeyframeMotion motion, double cycle_s = 0.02);
+  void Start(const BodySensors& sensed, const BodyPose& last_targets) override;
+  bool Step(const BodySensors& sensed, BodyPose* targets) override;
+
+  // The targets at `t` s after the start with no waits for rest (for tests).
+  BodyPose At(double t) const;
+  const KeyframeMotion& motion() const { return motion_; }
+  double elapsed_s() const { return t_; }
+  int frame() const { return frame_; }  // the frame being played, frames().size() when done
+
+ private:
+  NaoModel model_;
+  KeyframeMotion motion_;
+  std::vector<BodyPose> poses_;  // the frames' poses, clipped
+  double cycle_s_;
+  BodyPose from_;                // the body's pose at the start
+  double t_ = 0;                 // s since the start
+  double frame_t_ = 0;           // s into the current frame
+  int frame_ = 0;
+  int still_cycles_ = 0;
+  bool done_ = true;
+};
+
+}  // namespace ka::motion

@@ -1,0 +1,138 @@
+#include "motion/keyframe.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "motion/getup.h"
+#include "motion/kick.h"
+
+namespace ka::motion {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+NaoModel Model(int type = 0) { return *NaoModel::ForType(type); }
+
+double MaxDiff(const BodyPose& a, const BodyPose& b) {
+  double m = 0;
+  for (std::size_t s = 0; s < 2; ++s)
+    for (std::size_t j = 0; j < static_cast<std::size_t>(kNumLegJoints); ++j) m = std::max(m, std::abs(a.legs[s][j] - b.legs[s][j]));
+  for (std::size_t j = 0; j < a.upper.size(); ++j) m = std::max(m, std::abs(a.upper[j] - b.upper[j]));
+  return m;
+}
+
+KeyframeMotion TwoFrames() {
+  KeyframeMotion m{"test", "test", {}};
+  m.frames.push_back({Symmetric({.shoulder_pitch = 30}, {.hip_pitch = 40, .knee = -80, .ankle_pitch = 40}), 0.4, 0.2});
+  m.frames.push_back({Symmetric({.shoulder_pitch = -90, .shoulder_roll = 20}, {.hip_pitch = 10, .knee = -20, .ankle_pitch = 10}), 0.3, 0.1});
+  return m;
+}
+
+TEST(Keyframe, MirroredRollsHaveTheServersSigns) {
+  PoseDeg p = Symmetric({.shoulder_roll = 30, .elbow_roll = 40}, {.hip_roll = 10, .ankle_roll = 5});
+  const BodyPose b = ToBodyPose(p);
+  // away from the body: the left shoulder roll > 0 (range -1..95), the right < 0 (-95..1)
+  EXPECT_NEAR(b.up(kLeftShoulderRoll), 30 * kDeg, 1e-12);
+  EXPECT_NEAR(b.up(kRightShoulderRoll), -30 * kDeg, 1e-12);
+  // a bent elbow: left < 0 (range -90..1), right > 0
+  EXPECT_LT(b.up(kLeftElbowRoll), 0);
+  EXPECT_GT(b.up(kRightElbowRoll), 0);
+  EXPECT_NEAR(b.leg(Side::kLeft, kHipRoll), -b.leg(Side::kRight, kHipRoll), 1e-12);
+  EXPECT_GT(b.leg(Side::kLeft, kHipRoll), 0);
+}
+
+// Each frame's pose is reached at the end of its move and held; the targets
+// never jump between cycles.
+TEST(Keyframe, ReachesEachFrameAtItsTimeAndIsContinuous) {
+  const NaoModel model = Model();
+  KeyframePlayer player(model, TwoFrames());
+  BodySensors s;
+  s.joints = ToBodyPose(StandPose());
+  player.Start(s, s.joints);
+  const BodyPose f0 = ClampToRanges(ToBodyPose(TwoFrames().frames[0].pose), model);
+  const BodyPose f1 = ClampToRanges(ToBodyPose(TwoFrames().frames[1].pose), model);
+  BodyPose prev = s.joints, t;
+  int cycles = 0;
+  bool running = true;
+  while (running && cycles < 1000) {
+    running = player.Step(s, &t);
+    ++cycles;
+    // continuous: at most the largest change (the shoulder's 120 deg in 0.3 s) at the (1 - cos)/2 blend's peak rate pi/2
+    EXPECT_LT(MaxDiff(prev, t), std::numbers::pi / 2 * (120 * kDeg) / 0.3 * 0.02 + 1e-9) << "cycle " << cycles;
+    prev = t;
+    if (cycles == 20) EXPECT_LT(MaxDiff(t, f0), 1e-9) << "frame 0 reached at 0.4 s";
+    if (cycles == 30) EXPECT_LT(MaxDiff(t, f0), 1e-9) << "frame 0 held to 0.6 s";
+    if (cycles == 45) EXPECT_LT(MaxDiff(t, f1), 1e-9) << "frame 1 reached at 0.9 s";
+    if (cycles == 10) EXPECT_GT(MaxDiff(t, f0), 0.1) << "half way, not there yet";
+  }
+  // ends after its nominal 1.0 s: 50 cycles, the last one returning false with the final pose
+  EXPECT_EQ(cycles, 50);
+  EXPECT_LT(MaxDiff(t, f1), 1e-12);
+  EXPECT_FALSE(player.Step(s, &t));
+  EXPECT_NEAR(TwoFrames().nominal_s(), 1.0, 1e-12);
+}
+
+TEST(Keyframe, AtMatchesStepAndStartsFromTheBody) {
+  const NaoModel model = Model();
+  KeyframePlayer player(model, TwoFrames());
+  BodySensors s;
+  s.joints = ToBodyPose(StandPose());
+  player.Start(s, {});
+  EXPECT_LT(MaxDiff(player.At(0), s.joints), 1e-12);
+  BodyPose t;
+  for (int k = 1; k <= 37; ++k) player.Step(s, &t);
+  EXPECT_LT(MaxDiff(player.At(37 * 0.02), t), 1e-9);
+}
+
+// A wait for rest holds the pose until the gyro is quiet, at most wait_stable_max_s.
+TEST(Keyframe, WaitsForRestAtMostItsLimit) {
+  const NaoModel model = Model();
+  KeyframeMotion m{"wait", "test", {}};
+  m.frames.push_back({StandPose(), 0.1, 0.0, 0.5});
+  m.frames.push_back({StandPose(), 0.1, 0.0});
+  BodySensors shaking, still;
+  shaking.gyro_rps = {1.0, 0, 0};
+  BodyPose t;
+  KeyframePlayer a(model, m);
+  a.Start(shaking, {});
+  int n = 0;
+  while (a.Step(shaking, &t) && n < 1000) ++n;
+  EXPECT_NEAR((n + 1) * 0.02, m.max_s() + 0.02, 0.021);  // the wait ran out
+  KeyframePlayer b(model, m);
+  b.Start(still, {});
+  n = 0;
+  while (b.Step(still, &t) && n < 1000) ++n;
+  EXPECT_LE((n + 1) * 0.02, m.nominal_s() + 0.02 * (m.stable_cycles + 2));
+}
+
+// Every built-in motion keeps its targets in the joints' ranges, for every
+// type, and ends within its longest duration.
+TEST(Keyframe, BuiltInMotionsStayInRangeAndEnd) {
+  for (int type = 0; type <= 4; ++type) {
+    const NaoModel model = Model(type);
+    std::vector<KeyframeMotion> motions = {GetUpFrontMotion(), GetUpBackMotion(), RollToBackMotion(Lying::kLeftSide),
+                                           RollToBackMotion(Lying::kRightSide), KickMotion(Side::kLeft), KickMotion(Side::kRight)};
+    for (const KeyframeMotion& m : motions) {
+      SCOPED_TRACE(m.name + " type " + std::to_string(type));
+      KeyframePlayer p(model, m);
+      BodySensors s;
+      s.gyro_rps = {2, 2, 2};  // never at rest: every wait runs to its end
+      p.Start(s, {});
+      BodyPose t;
+      int n = 0;
+      while (p.Step(s, &t) && n < 10000) {
+        ++n;
+        for (const HingeRef& h : Hinges(model)) {
+          ASSERT_GE(h.in(t), h.spec->min_rad - 1e-12) << h.spec->perceptor;
+          ASSERT_LE(h.in(t), h.spec->max_rad + 1e-12) << h.spec->perceptor;
+        }
+      }
+      EXPECT_LE((n + 1) * 0.02, m.max_s() + 0.021);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ka::motion
