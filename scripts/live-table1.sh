@@ -7,7 +7,7 @@
 #   scripts/live-table1.sh [--seconds 120] [--out out/live] [--modes "sync realtime"]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-bin="$root/build/src/apps/keepaway3d"
+bin="${KA_BIN:-$root/build/src/apps/keepaway3d}"  # KA_BIN: another build
 seconds=120 out=out/live modes="sync realtime"
 while [ $# -gt 0 ]; do
   case "$1" in
