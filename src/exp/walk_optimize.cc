@@ -73,6 +73,32 @@ Pose2 WalkTally::MeanTrueVelocity() const {
   return {{v.p.x / t, v.p.y / t}, v.theta / t};
 }
 
+namespace {
+// The time-weighted mean of f over the segments.
+template <typename F>
+double TimeMean(const std::vector<WalkSegment>& segments, F f) {
+  double t = 0, sum = 0;
+  for (const WalkSegment& s : segments) {
+    t += s.seconds;
+    sum += f(s);
+  }
+  return t > 0 ? sum / t : 0;
+}
+}  // namespace
+
+double WalkTally::MeanTrueSpeed() const {
+  return TimeMean(segments_, [](const WalkSegment& s) { return s.true_path_m; });
+}
+double WalkTally::MeanTrueTurnRate() const {
+  return TimeMean(segments_, [](const WalkSegment& s) { return std::abs(s.truth.theta); });
+}
+double WalkTally::MeanAskedSpeed() const {
+  return TimeMean(segments_, [](const WalkSegment& s) { return std::hypot(s.command.vx_mps, s.command.vy_mps) * s.seconds; });
+}
+double WalkTally::MeanAskedTurnRate() const {
+  return TimeMean(segments_, [](const WalkSegment& s) { return std::abs(s.command.omega_rps) * s.seconds; });
+}
+
 double WalkTally::MeanOdometryErrorM() const {
   if (segments_.empty()) return 0;
   double e = 0;

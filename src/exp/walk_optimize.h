@@ -47,6 +47,12 @@ class WalkTally {
   double seconds() const;
   // Mean true body velocity (each segment's displacement over its time, time-weighted), torso frame.
   Pose2 MeanTrueVelocity() const;
+  // Mean true speed along the path and mean |turn rate|, over all segments;
+  // and the same asked by the commands.
+  double MeanTrueSpeed() const;
+  double MeanTrueTurnRate() const;
+  double MeanAskedSpeed() const;
+  double MeanAskedTurnRate() const;
   // Mean |odometry - truth| of a segment's end position, per metre walked.
   double OdometryErrorPerMetre() const;
   double MeanOdometryErrorM() const;

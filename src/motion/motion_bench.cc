@@ -1,10 +1,13 @@
 // The motion layer's cost per cycle: leg IK seeded with the last cycle's
-// solution, as a walk calls it (two legs per robot per cycle).
+// solution, as a walk calls it (two legs per robot per cycle), and the
+// whole walk's cycle.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
+#include "core/rng.h"
 #include "motion/leg_kinematics.h"
+#include "motion/walk.h"
 
 namespace ka::motion {
 namespace {
@@ -37,6 +40,24 @@ void BM_LegForward(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LegForward);
+
+// One robot's walk per cycle: the gait plan and both legs' IK, under
+// commands that change every second (omnidirectional, with the gyro fed back).
+void BM_WalkStep(benchmark::State& state) {
+  const NaoModel model = *NaoModel::ForType(0);
+  Walk w(model, WalkParams{});
+  Rng rng(1);
+  BodySensors b;
+  WalkRequest r;
+  int k = 0;
+  for (auto _ : state) {
+    if (k++ % 50 == 0) r = {rng.Uniform(-0.25, 0.5), rng.Uniform(-0.2, 0.2), rng.Uniform(-1.5, 1.5)};
+    b.gyro_rps.z() = 0.8 * r.omega_rps;
+    w.Step(r, &b);
+    benchmark::DoNotOptimize(w.legs());
+  }
+}
+BENCHMARK(BM_WalkStep);
 
 }  // namespace
 }  // namespace ka::motion

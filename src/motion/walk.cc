@@ -52,13 +52,15 @@ void Describe(WalkParams& p, ParamRegistry& r) {
   r.Add("torso_pitch_rad", &p.torso_pitch_rad, "rad", "torso leaned forward over the feet", "ours", {-0.5, 0.5});
   r.Add("max_step_x_m", &p.max_step_x_m, "m", "body advance per step forward", "ours", {0, 0.3});
   r.Add("max_step_back_m", &p.max_step_back_m, "m", "body advance per step backwards", "ours", {0, 0.3});
-  r.Add("max_step_y_m", &p.max_step_y_m, "m", "body move per step sideways", "ours", {0, 0.2});
-  r.Add("max_turn_rad", &p.max_turn_rad, "rad", "body turn per step", "ours", {0, 1.5});
+  r.Add("max_step_y_m", &p.max_step_y_m, "m", "body move per step sideways",
+        "ours, raised from 0.035 after live runs on rcssserver3d 0.7.2 sync mode (docs/motion.md)", {0, 0.2});
+  r.Add("max_turn_rad", &p.max_turn_rad, "rad", "body turn per step",
+        "ours, raised from 0.25 after live runs on rcssserver3d 0.7.2 sync mode (docs/motion.md)", {0, 1.5});
   r.Add("accel_x_m", &p.accel_x_m, "m", "largest change of the forward step between steps", "ours", {1e-4, 0.3});
   r.Add("accel_y_m", &p.accel_y_m, "m", "largest change of the sideways step between steps", "ours", {1e-4, 0.2});
   r.Add("accel_turn_rad", &p.accel_turn_rad, "rad", "largest change of the turn between steps", "ours", {1e-4, 1.5});
   r.Add("yaw_feedback", &p.yaw_feedback, "1/step", "share of the heading lost (gyro) added to the next step's turn",
-        "ours", {0, 2});
+        "ours, 0.5 after live turning runs on rcssserver3d 0.7.2 sync mode (docs/motion.md)", {0, 2});
   r.Add("max_yaw_correction_rad", &p.max_yaw_correction_rad, "rad", "most the heading controller adds to a step's turn",
         "ours", {0, 1});
   r.Add("cycle_s", &p.cycle_s, "s", "control cycle", "SimSpark SetSimStep(0.02) (simspark-facts.md 2.1)", {0.001, 1});

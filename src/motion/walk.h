@@ -52,12 +52,12 @@ struct WalkParams {
   double torso_pitch_rad = 0.0;   // rad, the torso leaned forward over the feet; ours
   double max_step_x_m = 0.1;      // m, body advance per step forward (0.5 m/s at 0.2 s); ours
   double max_step_back_m = 0.05;  // m, backwards; ours
-  double max_step_y_m = 0.035;    // m, body move per step sideways; ours
-  double max_turn_rad = 0.25;     // rad, body turn per step; ours
+  double max_step_y_m = 0.04;     // m, body move per step sideways (0.2 m/s at 0.2 s); ours, raised from 0.035 after live runs (docs/motion.md)
+  double max_turn_rad = 0.3;      // rad, body turn per step (1.5 rad/s at 0.2 s); ours, raised from 0.25 after live runs (docs/motion.md)
   double accel_x_m = 0.02;        // m, the largest change of the forward step from one step to the next; ours
   double accel_y_m = 0.015;       // m, sideways; ours
   double accel_turn_rad = 0.1;    // rad, turning; ours
-  double yaw_feedback = 0.0;      // 1/step, share of the heading lost (gyro) added to the next step's turn; ours
+  double yaw_feedback = 0.5;      // 1/step, share of the heading lost (gyro) added to the next step's turn; ours, on after live turning runs (docs/motion.md)
   double max_yaw_correction_rad = 0.15;  // rad, the most the heading controller adds to a step's turn; ours
   double cycle_s = 0.02;          // s, SimSpark's step (simspark-facts.md 2.1)
   Status Validate() const;
