@@ -10,7 +10,6 @@
 #include "exp/simspark_live.h"
 #include "exp/simspark_replay.h"
 #include "exp/simspark_skills.h"
-#include "exp/simspark_skills.h"
 #include "exp/track_output.h"
 
 namespace ka::apps {
@@ -433,127 +432,6 @@ void RegisterKick(CLI::App* parent, Context& ctx) {
   });
 }
 
-// A --motion file of key frames, read before the server is touched.
-Status ReadMotionFile(const std::string& path, std::optional<motion::KeyframeMotion>* out) {
-  if (path.empty()) return Status::Ok();
-  auto text = ReadFile(path);
-  if (!text.ok()) return text.status();
-  auto m = exp::KeyframeMotionFromJson(*text);
-  if (!m.ok()) return Status::Error(path + ": " + m.status().message());
-  *out = std::move(m).value();
-  return Status::Ok();
-}
-
-Status WriteSummary(const std::string& dir, const nlohmann::json& j) {
-  Status w = EnsureDirectory(dir);
-  if (w.ok()) w = WriteFileAtomic(dir + "/summary.json", j.dump(2) + "\n");
-  return w;
-}
-
-void RegisterGetUp(CLI::App* parent, Context& ctx) {
-  auto* cmd = parent->add_subcommand("getup", "honest falls (a leaning pose) and the get-up, timed by the monitor's truth");
-  static CommonOptions opts;
-  static exp::GetUpProbeOptions go;
-  static std::string from = "front", motion_file;
-  AddCommonOptions(cmd, &opts);
-  AddServerOptions(cmd, &go.server);
-  cmd->add_option("--from", from, "the side it falls to and gets up from: front or back")->capture_default_str();
-  cmd->add_option("--trials", go.trials, "falls")->capture_default_str()->check(CLI::Range(1, 100000));
-  cmd->add_option("--type", go.robot_type, "robot type 0-4")->capture_default_str();
-  cmd->add_option("--trial-timeout", go.timeout_s, "seconds after a fall without standing: a failed trial")->capture_default_str()
-      ->check(CLI::Range(1.0, 600.0));
-  cmd->add_option("--motion", motion_file, "key frames (JSON) to run instead of the built-in get-up");
-  cmd->add_flag("--trace", go.trace, "one line a cycle on stderr: phase, the monitor's torso height, ACC");
-  cmd->callback([&ctx] {
-    auto all = LoadConfig(opts);
-    if (!all.ok()) {
-      ctx.exit_code = BadInput(all.status());
-      return;
-    }
-    if (from != "front" && from != "back") {
-      ctx.exit_code = BadInput("--from must be front or back, not '" + from + "'");
-      return;
-    }
-    go.from = from == "front" ? motion::GetUpFrom::kFront : motion::GetUpFrom::kBack;
-    if (auto m = motion::NaoModel::ForType(go.robot_type); !m.ok()) {
-      ctx.exit_code = BadInput(m.status());
-      return;
-    }
-    if (Status s = ReadMotionFile(motion_file, &go.motion); !s.ok()) {
-      ctx.exit_code = BadInput(s);
-      return;
-    }
-    auto r = exp::RunGetUpProbe(all->config, go);
-    if (!r.ok()) {
-      ctx.exit_code = BadInput(r.status());
-      return;
-    }
-    nlohmann::json j = exp::RunMetadata("simspark getup", 0, all->overrides);
-    j.erase("seed");
-    j.update(exp::GetUpProbeJson(*r, go));
-    if (Status w = WriteSummary(opts.out, j); !w.ok()) {
-      ctx.exit_code = BadInput(w);
-      return;
-    }
-    std::printf("%s", exp::FormatGetUpProbe(*r).c_str());
-    std::printf("outputs in %s\n", opts.out.c_str());
-  });
-}
-
-void RegisterKick(CLI::App* parent, Context& ctx) {
-  auto* cmd = parent->add_subcommand("kick", "the kick from a stand, the ball put in the kick zone; distance and direction from the monitor");
-  static CommonOptions opts;
-  static exp::KickProbeOptions ko;
-  static std::string foot = "right", motion_file;
-  static std::vector<double> offset = {0, 0};
-  AddCommonOptions(cmd, &opts);
-  AddServerOptions(cmd, &ko.server);
-  cmd->add_option("--trials", ko.trials, "kicks")->capture_default_str()->check(CLI::Range(1, 100000));
-  cmd->add_option("--type", ko.robot_type, "robot type 0-4")->capture_default_str();
-  cmd->add_option("--foot", foot, "kicking foot: left or right")->capture_default_str();
-  cmd->add_option("--offset", offset, "dx,dy: the ball off the kick zone's centre, torso frame (m)")
-      ->expected(2)->delimiter(',')->capture_default_str();
-  cmd->add_option("--motion", motion_file, "key frames (JSON) to run instead of the built-in kick");
-  cmd->callback([&ctx] {
-    auto all = LoadConfig(opts);
-    if (!all.ok()) {
-      ctx.exit_code = BadInput(all.status());
-      return;
-    }
-    if (foot != "left" && foot != "right") {
-      ctx.exit_code = BadInput("--foot must be left or right, not '" + foot + "'");
-      return;
-    }
-    ko.foot = foot == "left" ? motion::Side::kLeft : motion::Side::kRight;
-    ko.offset_x_m = offset[0];
-    ko.offset_y_m = offset[1];
-    if (auto m = motion::NaoModel::ForType(ko.robot_type); !m.ok()) {
-      ctx.exit_code = BadInput(m.status());
-      return;
-    }
-    if (Status s = ReadMotionFile(motion_file, &ko.motion); !s.ok()) {
-      ctx.exit_code = BadInput(s);
-      return;
-    }
-    auto r = exp::RunKickProbe(all->config, ko);
-    if (!r.ok()) {
-      ctx.exit_code = BadInput(r.status());
-      return;
-    }
-    nlohmann::json j = exp::RunMetadata("simspark kick", 0, all->overrides);
-    j.erase("seed");
-    j.update(exp::KickProbeJson(*r, ko));
-    const motion::KickZone zone = motion::ZoneFor(ko.foot, all->config.kick);
-    j["kick_zone_m"] = {{"x", zone.x_m}, {"y", zone.y_m}, {"half_x", zone.half_x_m}, {"half_y", zone.half_y_m}};
-    if (Status w = WriteSummary(opts.out, j); !w.ok()) {
-      ctx.exit_code = BadInput(w);
-      return;
-    }
-    std::printf("%s", exp::FormatKickProbe(*r).c_str());
-    std::printf("outputs in %s\n", opts.out.c_str());
-  });
-}
-
 }  // namespace
 
 void RegisterSimspark(CLI::App& app, Context& ctx) {
@@ -563,8 +441,6 @@ void RegisterSimspark(CLI::App& app, Context& ctx) {
   RegisterAgent(cmd, ctx);
   RegisterLiveTrack(cmd, ctx);
   RegisterWalk(cmd, ctx);
-  RegisterGetUp(cmd, ctx);
-  RegisterKick(cmd, ctx);
   RegisterGetUp(cmd, ctx);
   RegisterKick(cmd, ctx);
 }

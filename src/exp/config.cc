@@ -23,9 +23,6 @@ Status Config::Validate() const {
   KA_RETURN_IF_ERROR(fall.Validate());
   KA_RETURN_IF_ERROR(getup.Validate());
   KA_RETURN_IF_ERROR(kick.Validate());
-  KA_RETURN_IF_ERROR(fall.Validate());
-  KA_RETURN_IF_ERROR(getup.Validate());
-  KA_RETURN_IF_ERROR(kick.Validate());
   KA_RETURN_IF_ERROR(keepaway.Validate());
   // across sections: the keepaway region, its robots and the field
   KA_RETURN_IF_ERROR(keepaway::ValidateRegion(keepaway, sim.robot.body_radius_m));
@@ -48,9 +45,6 @@ void Describe(Config& c, ParamRegistry& r) {
   simspark::Describe(c.simspark, r);
   motion::Describe(c.motion, r);
   motion::Describe(c.walk, r);
-  motion::Describe(c.fall, r);
-  motion::Describe(c.getup, r);
-  motion::Describe(c.kick, r);
   motion::Describe(c.fall, r);
   motion::Describe(c.getup, r);
   motion::Describe(c.kick, r);

@@ -16,9 +16,6 @@
 #include "motion/fall.h"
 #include "motion/getup.h"
 #include "motion/kick.h"
-#include "motion/fall.h"
-#include "motion/getup.h"
-#include "motion/kick.h"
 #include "motion/walk.h"
 #include "sim/simulator.h"
 #include "simspark/sim_percepts.h"
@@ -39,9 +36,6 @@ struct Config {
   simspark::PerceptOptions simspark;  // the SimSpark client's percept conversion
   motion::EngineParams motion;        // the real-server Nao's motion engine (motion/engine.h)
   motion::WalkParams walk;            // the real-server Nao's walk (motion/walk.h)
-  motion::FallParams fall;            // its fall detection (motion/fall.h)
-  motion::GetUpParams getup;          // its get-ups (motion/getup.h)
-  motion::KickParams kick;            // its kick (motion/kick.h)
   motion::FallParams fall;            // its fall detection (motion/fall.h)
   motion::GetUpParams getup;          // its get-ups (motion/getup.h)
   motion::KickParams kick;            // its kick (motion/kick.h)
