@@ -20,6 +20,9 @@ Result<std::unique_ptr<live::NaoAgent>> MakeNaoAgent(const Config& config, live:
   s.robot_type = robot_type;
   s.walk = config.walk;
   s.engine = config.motion;
+  s.fall = config.fall;
+  s.get_up = config.getup;
+  s.kick = config.kick;
   s.percepts = config.simspark;
   s.world = MakeWorldModelConfig(config);
   s.skills = config.skill;

@@ -30,6 +30,9 @@ Result<std::unique_ptr<NaoAgent>> NaoAgent::Make(const NaoAgentSetup& setup,
   KA_RETURN_IF_ERROR(setup.walk.Validate());
   KA_RETURN_IF_ERROR(setup.imu.Validate());
   KA_RETURN_IF_ERROR(setup.engine.Validate());
+  KA_RETURN_IF_ERROR(setup.fall.Validate());
+  KA_RETURN_IF_ERROR(setup.get_up.Validate());
+  KA_RETURN_IF_ERROR(setup.kick.Validate());
   KA_RETURN_IF_ERROR(setup.percepts.Validate());
   KA_RETURN_IF_ERROR(setup.skills.Validate());
   if (trackers.size() != setup.tracker_names.size() || trackers.empty())
@@ -47,8 +50,22 @@ NaoAgent::NaoAgent(const NaoAgentSetup& s, const motion::NaoModel& model, agent:
       model_(model),
       wm_(std::move(wm)),
       soccer_(s.skills, s.goal_centre, s.kick_distance_m),
-      engine_(model_, s.walk, s.imu, s.engine),
-      body_(model_, s.walk.cycle_s) {}
+      engine_(model_, s.walk, s.imu, s.fall, s.engine),
+      body_(model_, s.walk.cycle_s) {
+  // the kick and the get-up (motion/kick.h, motion/getup.h)
+  const motion::NaoModel model_copy = model_;
+  const motion::KickParams kick = s.kick;
+  const motion::GetUpParams get_up = s.get_up;
+  const double cycle_s = s.walk.cycle_s;
+  engine_.set_kick([model_copy, kick, cycle_s](const motion::KickRequest& r) {
+    auto k = std::make_unique<motion::Kick>(model_copy, kick, cycle_s);
+    k->Request(r);
+    return std::unique_ptr<motion::Skill>(std::move(k));
+  });
+  engine_.set_get_up([model_copy, get_up, cycle_s] {
+    return std::unique_ptr<motion::Skill>(std::make_unique<motion::GetUp>(model_copy, get_up, cycle_s));
+  });
+}
 
 void NaoAgent::StartRun(const Pose2& start) {
   setup_.start_pose = start;

@@ -24,6 +24,8 @@
 #include "live/records.h"
 #include "motion/body.h"
 #include "motion/engine.h"
+#include "motion/getup.h"
+#include "motion/kick.h"
 #include "simspark/perceptors.h"
 #include "simspark/sexp.h"
 #include "simspark/sim_percepts.h"
@@ -41,6 +43,9 @@ struct NaoAgentSetup {
   motion::WalkParams walk;
   motion::ImuParams imu;
   motion::EngineParams engine;
+  motion::FallParams fall;
+  motion::GetUpParams get_up;
+  motion::KickParams kick;
   simspark::PerceptOptions percepts;
   agent::WorldModel::Config world;  // `localize` is set from the behaviour: a standing robot knows its beam
   agent::SkillParams skills;

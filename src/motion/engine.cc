@@ -6,18 +6,14 @@
 namespace ka::motion {
 
 Status EngineParams::Validate() const {
-  if (!(blend_s >= 0 && still_gyro_rps > 0 && still_for_s >= 0 && max_lying_wait_s >= still_for_s))
-    return Status::Error("motion.* must be positive, with max_lying_wait_s at least still_for_s");
+  if (!(blend_s >= 0 && max_lying_wait_s >= 0)) return Status::Error("motion.blend_s and motion.max_lying_wait_s must not be negative");
   return Status::Ok();
 }
 
 void Describe(EngineParams& p, ParamRegistry& r) {
   ParamRegistry::Scope s(r, "motion");
   r.Add("blend_s", &p.blend_s, "s", "from a skill's last pose back into the walk's stance", "ours", {0, 5});
-  r.Add("still_gyro_rps", &p.still_gyro_rps, "rad/s", "every gyro axis below this counts as lying still",
-        "ours; UT Austin Villa waits for |gyro| < 0.5 (nao-motion-facts.md 2.1)", {1e-3, 20});
-  r.Add("still_for_s", &p.still_for_s, "s", "lying still this long starts the get-up", "ours", {0, 5});
-  r.Add("max_lying_wait_s", &p.max_lying_wait_s, "s", "the get-up starts after this even if never still", "ours", {0, 30});
+  r.Add("max_lying_wait_s", &p.max_lying_wait_s, "s", "the get-up starts after this lying even if never at rest", "ours", {0, 30});
 }
 
 BodyPose StanceUpperBody() {
@@ -30,8 +26,10 @@ BodyPose StanceUpperBody() {
   return p;
 }
 
-MotionEngine::MotionEngine(const NaoModel& model, const WalkParams& walk, const ImuParams& imu, const EngineParams& p)
-    : model_(model), walk_params_(walk), p_(p), walk_(model_, walk), torso_(imu), targets_(StanceUpperBody()) {
+MotionEngine::MotionEngine(const NaoModel& model, const WalkParams& walk, const ImuParams& imu, const FallParams& fall,
+                           const EngineParams& p)
+    : model_(model), walk_params_(walk), p_(p), walk_(model_, walk), torso_(imu), fall_(fall, walk.cycle_s),
+      targets_(StanceUpperBody()) {
   targets_.legs = walk_.legs();
 }
 
@@ -61,7 +59,8 @@ void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request,
   torso_.Update(gyr_dps * (180.0 / std::numbers::pi), acc, dt);
   odo_ = {};
   const bool was_fallen = fallen_;
-  fallen_ = is_fallen_ ? is_fallen_(sensed, torso_) : torso_.fallen();
+  fall_.Update(sensed);
+  fallen_ = fall_.fallen();
   if (fallen_ && !was_fallen) ++falls_;
 
   // a fall ends whatever runs, except a get-up (which starts lying)
@@ -69,24 +68,21 @@ void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request,
   if (fallen_ && state_ != State::kLying && !getting_up) {
     skill_.reset();
     state_ = State::kLying;
-    lying_s_ = still_s_ = 0;
+    lying_s_ = 0;
   }
 
   switch (state_) {
     case State::kLying: {
       lying_s_ += dt;
-      const bool still = sensed.gyro_rps.cwiseAbs().maxCoeff() < p_.still_gyro_rps;
-      still_s_ = still ? still_s_ + dt : 0;
-      // hold the pose it fell in until still; then get up, front or back
+      // hold the pose it fell in until at rest; then get up, front or back
       if (!fallen_) {
         state_ = State::kWalk;  // it came to rest upright
         walk_ = Walk(model_, walk_params_);
         blend_from_ = sensed.joints;
         blend_left_s_ = p_.blend_s;
-      } else if ((still_s_ >= p_.still_for_s || lying_s_ >= p_.max_lying_wait_s)) {
-        const SkillFactory& f = torso_.face_down() ? get_up_front_ : get_up_back_;
-        if (f) {
-          StartSkill(f(), sensed);
+      } else if (fall_.at_rest() || lying_s_ >= p_.max_lying_wait_s) {
+        if (make_get_up_) {
+          StartSkill(make_get_up_(), sensed);
           skill_is_get_up_ = true;
           ++get_ups_;
         }

@@ -5,9 +5,9 @@
 // orientation estimate, and whether a motion the agent cannot interrupt runs.
 //
 // States: walking (also standing, with a zero command); a skill (a kick or a
-// get-up) running to its end; lying (fallen, waiting to be still before the
-// get-up). A fall ends whatever runs. After a skill the legs blend back into
-// the walk's stance over `blend_s`.
+// get-up) running to its end; lying (fallen by the FallDetector, waiting to be
+// at rest before the get-up). A fall ends whatever runs but a get-up. After a
+// skill the legs blend back into the walk's stance over `blend_s`.
 //
 // The kick and the get-ups are Skills made by factories the owner sets, so
 // the engine knows only the Skill interface (body.h).
@@ -20,6 +20,7 @@
 #include "core/params.h"
 #include "core/status.h"
 #include "motion/body.h"
+#include "motion/fall.h"
 #include "motion/imu.h"
 #include "motion/kick.h"
 #include "motion/walk.h"
@@ -33,9 +34,7 @@ struct MotionRequest {
 
 struct EngineParams {
   double blend_s = 0.2;          // s, from a skill's last pose back into the walk's stance; ours
-  double still_gyro_rps = 0.5;   // rad/s, lying still enough to start a get-up: every gyro axis below this; ours
-  double still_for_s = 0.2;      // s, that long; ours (UT waits until |gyro| < 0.5 rad/s, nao-motion-facts.md 2.1)
-  double max_lying_wait_s = 2.0; // s, the get-up starts after this even if never still; ours
+  double max_lying_wait_s = 2.0; // s, the get-up starts after this even if never at rest (fall.rest_*); ours
   Status Validate() const;
 };
 void Describe(EngineParams& p, ParamRegistry& r);  // keys "motion.<field>"
@@ -46,16 +45,13 @@ class MotionEngine {
   using SkillFactory = std::function<std::unique_ptr<Skill>()>;
   using KickFactory = std::function<std::unique_ptr<Skill>(const KickRequest&)>;
 
-  MotionEngine(const NaoModel& model, const WalkParams& walk, const ImuParams& imu, const EngineParams& p = {});
+  MotionEngine(const NaoModel& model, const WalkParams& walk, const ImuParams& imu, const FallParams& fall,
+               const EngineParams& p = {});
 
   // The skills; without them a kick request is ignored and a fallen robot lies.
   void set_kick(KickFactory f) { make_kick_ = std::move(f); }
-  void set_get_up(SkillFactory from_front, SkillFactory from_back) {
-    get_up_front_ = std::move(from_front);
-    get_up_back_ = std::move(from_back);
-  }
-  // Whether the robot lies, from the sensors (default: the torso estimate's fallen()).
-  void set_fall_detector(std::function<bool(const BodySensors&, const TorsoEstimator&)> f) { is_fallen_ = std::move(f); }
+  // The get-up, made when the robot lies at rest; it chooses how to rise from how it lies.
+  void set_get_up(SkillFactory f) { make_get_up_ = std::move(f); }
 
   // One cycle, dt after the last.
   void Step(const BodySensors& sensed, const MotionRequest& request, double dt);
@@ -63,6 +59,7 @@ class MotionEngine {
   const BodyPose& targets() const { return targets_; }
   const WalkOdometry& odometry() const { return odo_; }  // this cycle's, zero unless walking
   const TorsoEstimator& torso() const { return torso_; }
+  const FallDetector& fall() const { return fall_; }
   State state() const { return state_; }
   bool busy() const { return state_ != State::kWalk; }  // the agent's walk commands are not followed
   bool fallen() const { return fallen_; }
@@ -79,14 +76,14 @@ class MotionEngine {
   EngineParams p_;
   Walk walk_;
   TorsoEstimator torso_;
+  FallDetector fall_;
   std::unique_ptr<Skill> skill_;
   KickFactory make_kick_;
-  SkillFactory get_up_front_, get_up_back_;
-  std::function<bool(const BodySensors&, const TorsoEstimator&)> is_fallen_;
+  SkillFactory make_get_up_;
   State state_ = State::kWalk;
   BodyPose targets_, blend_from_;
   WalkOdometry odo_;
-  double blend_left_s_ = 0, lying_s_ = 0, still_s_ = 0;
+  double blend_left_s_ = 0, lying_s_ = 0;
   bool fallen_ = false, skill_is_get_up_ = false;
   long long falls_ = 0, kicks_ = 0, get_ups_ = 0;
 };

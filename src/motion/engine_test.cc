@@ -1,0 +1,101 @@
+#include "motion/engine.h"
+
+#include <gtest/gtest.h>
+
+namespace ka::motion {
+namespace {
+
+// A skill that runs a fixed number of cycles, bending the right knee.
+class CountingSkill : public Skill {
+ public:
+  CountingSkill(int cycles, int* started) : left_(cycles), started_(started) {}
+  void Start(const BodySensors&, const BodyPose&) override { ++*started_; }
+  bool Step(const BodySensors&, BodyPose* t) override {
+    t->leg(Side::kRight, kKnee) = -1.0;
+    return --left_ > 0;
+  }
+
+ private:
+  int left_;
+  int* started_;
+};
+
+BodySensors Upright() {
+  BodySensors s;
+  s.acc_mps2 = {0, 0, 9.81};
+  return s;
+}
+
+BodySensors LyingOnTheBack() {
+  BodySensors s;
+  s.acc_mps2 = {9.81, 0, 0};  // gravity along the torso's forward axis: face up
+  return s;
+}
+
+MotionEngine Engine(int* kicks, int* get_ups) {
+  auto model = NaoModel::ForType(0);
+  MotionEngine e(*model, WalkParams{}, ImuParams{}, FallParams{});
+  e.set_kick([kicks](const KickRequest&) { return std::unique_ptr<Skill>(std::make_unique<CountingSkill>(10, kicks)); });
+  e.set_get_up([get_ups] { return std::unique_ptr<Skill>(std::make_unique<CountingSkill>(20, get_ups)); });
+  return e;
+}
+
+TEST(MotionEngine, AKickRunsToItsEndThenTheWalkResumes) {
+  int kicks = 0, get_ups = 0;
+  MotionEngine e = Engine(&kicks, &get_ups);
+  MotionRequest walk;
+  walk.walk.vx_mps = 0.2;
+  for (int i = 0; i < 20; ++i) e.Step(Upright(), walk, 0.02);
+  EXPECT_FALSE(e.busy());
+  MotionRequest kick = walk;
+  kick.kick = KickRequest{};
+  e.Step(Upright(), kick, 0.02);
+  EXPECT_EQ(kicks, 1);
+  EXPECT_TRUE(e.busy());
+  EXPECT_DOUBLE_EQ(e.targets().leg(Side::kRight, kKnee), -1.0);
+  // while it runs, walk commands and further kicks are not followed, and nothing is odometry
+  for (int i = 0; i < 8; ++i) {
+    e.Step(Upright(), kick, 0.02);
+    EXPECT_EQ(e.odometry().dx_m, 0.0);
+  }
+  EXPECT_EQ(kicks, 1);
+  e.Step(Upright(), walk, 0.02);  // its last cycle
+  EXPECT_FALSE(e.busy());
+  for (int i = 0; i < 30; ++i) e.Step(Upright(), walk, 0.02);
+  EXPECT_EQ(e.state(), MotionEngine::State::kWalk);
+  EXPECT_EQ(e.kicks(), 1);
+}
+
+TEST(MotionEngine, AFallWaitsForRestThenGetsUpAndRetries) {
+  int kicks = 0, get_ups = 0;
+  MotionEngine e = Engine(&kicks, &get_ups);
+  for (int i = 0; i < 10; ++i) e.Step(Upright(), {}, 0.02);
+  for (int i = 0; i < 20; ++i) e.Step(LyingOnTheBack(), {}, 0.02);
+  EXPECT_TRUE(e.fallen());
+  EXPECT_EQ(e.falls(), 1);
+  EXPECT_TRUE(e.busy());
+  // a lying robot at rest starts its get-up, which still lying does not end
+  EXPECT_EQ(get_ups, 1);
+  EXPECT_EQ(e.state(), MotionEngine::State::kSkill);
+  // the get-up (20 cycles) ended lying: the engine tries once more
+  for (int i = 0; i < 25; ++i) e.Step(LyingOnTheBack(), {}, 0.02);
+  EXPECT_EQ(get_ups, 2);
+  EXPECT_EQ(e.falls(), 1);  // one fall, two tries
+  // upright again: the fall clears and the walk resumes after the get-up ends
+  for (int i = 0; i < 60; ++i) e.Step(Upright(), {}, 0.02);
+  EXPECT_FALSE(e.fallen());
+  EXPECT_EQ(e.state(), MotionEngine::State::kWalk);
+}
+
+TEST(MotionEngine, WithoutSkillsAKickIsIgnored) {
+  auto model = NaoModel::ForType(0);
+  MotionEngine e(*model, WalkParams{}, ImuParams{}, FallParams{});
+  MotionRequest kick;
+  kick.kick = KickRequest{};
+  e.Step(Upright(), kick, 0.02);
+  EXPECT_FALSE(e.busy());
+  EXPECT_EQ(e.kicks(), 0);
+}
+
+}  // namespace
+}  // namespace ka::motion
