@@ -244,7 +244,8 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
     const double now = agent.last().now_s.value_or(0), t = game_time();
     switch (stage) {
       case Stage::kReset:
-        // the clock back to 0 (a run may last a half), then wait for the monitor to show it
+        // the clock back to 0 (a run may last a half), then wait until the monitor, whose stream
+        // lags the agents' by some 0.5 s of game time in sync mode, shows it too
         if (stage_since == 0) {
           KA_RETURN_IF_ERROR(s.SendMonitor("(time 0)"));
           stage_since = now;
@@ -272,7 +273,7 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
           run_t0 = t;
           stage = Stage::kSettle;
           stage_since = now;
-        } else if (now - stage_since > 5.0) {
+        } else if (now - stage_since > 20.0) {
           return Status::Error("the server did not set its clock back for the next run (trainer command (time 0))");
         }
         break;
