@@ -40,10 +40,15 @@ expect_bad "zero episodes" baselines --episodes 0 --out "$tmp/r5"
 expect_bad "bad keepaway parameter in reproduce" reproduce --quick --set keepaway.region_length_m=30 --out "$tmp/r6"
 expect_bad "bad keepaway parameter in track" track --runs 1 --set keepaway.region_length_m=30 --out "$tmp/r7"
 expect_bad "bad standing window" simspark track --set standing.exclude_after_placement_s=5 --port 1 --out "$tmp/r8"
+expect_bad "unknown behaviour" simspark agent --behavior dance --port 1 --out "$tmp/r9"
+expect_bad "unknown live scenario" simspark track --scenario moon --port 1 --out "$tmp/r10"
+expect_bad "unknown robot type" simspark agent --behavior soccer --type 9 --port 1 --out "$tmp/r11"
+expect_bad "unknown robot type in soccer" simspark track --scenario soccer --type 9 --port 1 --out "$tmp/r12"
+expect_bad "no server" simspark agent --behavior soccer --port 1 --monitor-port 0 --out "$tmp/r13"
 for d in r r2 r3 r4 r5; do
   if [ -e "$tmp/$d/summary.json" ]; then fail=$((fail + 1)); echo "FAIL: $d/summary.json written for bad input"; fi
 done
-for d in r6 r7 r8; do
+for d in r6 r7 r8 r9 r10 r11 r12 r13; do
   if [ -e "$tmp/$d" ]; then fail=$((fail + 1)); echo "FAIL: $d written for bad input"; fi
 done
 # good input: the files of the contract, a log, and its replay
