@@ -6,7 +6,8 @@
 namespace ka::motion {
 
 Status EngineParams::Validate() const {
-  if (!(blend_s >= 0 && max_lying_wait_s >= 0)) return Status::Error("motion.blend_s and motion.max_lying_wait_s must not be negative");
+  if (!(blend_s >= 0 && max_lying_wait_s >= 0 && settle_s >= 0))
+    return Status::Error("motion.blend_s, motion.max_lying_wait_s and motion.settle_s must not be negative");
   return Status::Ok();
 }
 
@@ -14,6 +15,8 @@ void Describe(EngineParams& p, ParamRegistry& r) {
   ParamRegistry::Scope s(r, "motion");
   r.Add("blend_s", &p.blend_s, "s", "from a skill's last pose back into the walk's stance", "ours", {0, 5});
   r.Add("max_lying_wait_s", &p.max_lying_wait_s, "s", "the get-up starts after this lying even if never at rest", "ours", {0, 30});
+  r.Add("settle_s", &p.settle_s, "s", "after the start the body only eases into the stance; falls not acted on",
+        "ours; a robot being made and beamed reads ACC 0-30 m/s^2 (measured, docs/motion.md)", {0, 10});
 }
 
 BodyPose StanceUpperBody() {
@@ -41,9 +44,7 @@ void MotionEngine::WalkPose() {
   targets_.up(kNeckPitch) = neck_pitch;
   targets_.legs = walk_.legs();
   targets_.toes = {0, 0};
-  if (blend_left_s_ > 0 && p_.blend_s > 0) {
-    targets_ = Blend(targets_, blend_from_, blend_left_s_ / p_.blend_s);
-  }
+  if (blend_left_s_ > 0 && blend_total_s_ > 0) targets_ = Blend(targets_, blend_from_, std::min(1.0, blend_left_s_ / blend_total_s_));
 }
 
 void MotionEngine::StartSkill(std::unique_ptr<Skill> s, const BodySensors& sensed) {
@@ -58,8 +59,21 @@ void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request,
   const Eigen::Vector3d acc(-sensed.acc_mps2.y(), sensed.acc_mps2.x(), sensed.acc_mps2.z());
   torso_.Update(gyr_dps * (180.0 / std::numbers::pi), acc, dt);
   odo_ = {};
-  const bool was_fallen = fallen_;
   fall_.Update(sensed);
+  // the start: ease from the pose the body has into the stance, nothing else
+  if (!started_) {
+    started_ = true;
+    settle_left_s_ = p_.settle_s;
+    blend_from_ = sensed.joints;
+    blend_left_s_ = blend_total_s_ = p_.settle_s;
+  }
+  if (settle_left_s_ > 0) {
+    settle_left_s_ -= dt;
+    blend_left_s_ = std::max(0.0, blend_left_s_ - dt);
+    WalkPose();
+    return;
+  }
+  const bool was_fallen = fallen_;
   fallen_ = fall_.fallen();
   if (fallen_ && !was_fallen) ++falls_;
 
@@ -79,7 +93,7 @@ void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request,
         state_ = State::kWalk;  // it came to rest upright
         walk_ = Walk(model_, walk_params_);
         blend_from_ = sensed.joints;
-        blend_left_s_ = p_.blend_s;
+        blend_left_s_ = blend_total_s_ = p_.blend_s;
       } else if (fall_.at_rest() || lying_s_ >= p_.max_lying_wait_s) {
         if (make_get_up_) {
           StartSkill(make_get_up_(), sensed);
@@ -97,7 +111,7 @@ void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request,
         state_ = State::kWalk;
         walk_ = Walk(model_, walk_params_);
         blend_from_ = targets_;
-        blend_left_s_ = p_.blend_s;
+        blend_left_s_ = blend_total_s_ = p_.blend_s;
       }
       break;
     }
@@ -111,7 +125,7 @@ void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request,
           state_ = State::kWalk;  // a kick that ends at once
         }
       }
-      walk_.Step(request.walk);
+      walk_.Step(request.walk, &sensed);
       odo_ = walk_.odometry();
       blend_left_s_ = std::max(0.0, blend_left_s_ - dt);
       WalkPose();

@@ -7,7 +7,9 @@
 // States: walking (also standing, with a zero command); a skill (a kick or a
 // get-up) running to its end; lying (fallen by the FallDetector, waiting to be
 // at rest before the get-up). A fall ends whatever runs but a get-up. After a
-// skill the legs blend back into the walk's stance over `blend_s`.
+// skill the legs blend back into the walk's stance over `blend_s`. For the
+// first `settle_s` the body only eases from where it is into the stance, and
+// falls are not acted on (the robot is being made and beamed).
 //
 // The kick and the get-ups are Skills made by factories the owner sets, so
 // the engine knows only the Skill interface (body.h).
@@ -35,6 +37,8 @@ struct MotionRequest {
 struct EngineParams {
   double blend_s = 0.2;          // s, from a skill's last pose back into the walk's stance; ours
   double max_lying_wait_s = 2.0; // s, the get-up starts after this even if never at rest (fall.rest_*); ours
+  double settle_s = 0.6;         // s, after the start the body only eases into the stance, falls not acted on; ours
+                                 // (a new robot drops onto its feet and is beamed: ACC jumps 0-30 m/s^2 meanwhile, measured)
   Status Validate() const;
 };
 void Describe(EngineParams& p, ParamRegistry& r);  // keys "motion.<field>"
@@ -83,7 +87,8 @@ class MotionEngine {
   State state_ = State::kWalk;
   BodyPose targets_, blend_from_;
   WalkOdometry odo_;
-  double blend_left_s_ = 0, lying_s_ = 0;
+  double blend_left_s_ = 0, blend_total_s_ = 0, lying_s_ = 0, settle_left_s_ = 0;
+  bool started_ = false;
   bool fallen_ = false, skill_is_get_up_ = false;
   long long falls_ = 0, kicks_ = 0, get_ups_ = 0;
 };

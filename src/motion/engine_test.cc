@@ -32,9 +32,15 @@ BodySensors LyingOnTheBack() {
   return s;
 }
 
-MotionEngine Engine(int* kicks, int* get_ups) {
+EngineParams NoSettling() {
+  EngineParams p;
+  p.settle_s = 0;
+  return p;
+}
+
+MotionEngine Engine(int* kicks, int* get_ups, const EngineParams& p = NoSettling()) {
   auto model = NaoModel::ForType(0);
-  MotionEngine e(*model, WalkParams{}, ImuParams{}, FallParams{});
+  MotionEngine e(*model, WalkParams{}, ImuParams{}, FallParams{}, p);
   e.set_kick([kicks](const KickRequest&) { return std::unique_ptr<Skill>(std::make_unique<CountingSkill>(10, kicks)); });
   e.set_get_up([get_ups] { return std::unique_ptr<Skill>(std::make_unique<CountingSkill>(20, get_ups)); });
   return e;
@@ -87,9 +93,32 @@ TEST(MotionEngine, AFallWaitsForRestThenGetsUpAndRetries) {
   EXPECT_EQ(e.state(), MotionEngine::State::kWalk);
 }
 
+TEST(MotionEngine, AtTheStartItOnlyEasesIntoTheStance) {
+  int kicks = 0, get_ups = 0;
+  EngineParams p;
+  p.settle_s = 0.6;
+  MotionEngine e = Engine(&kicks, &get_ups, p);
+  MotionRequest kick;
+  kick.walk.vx_mps = 0.3;
+  kick.kick = KickRequest{};
+  BodySensors straight = LyingOnTheBack();  // a robot being made reads anything
+  e.Step(straight, kick, 0.02);
+  // the first target is where the body is (straight legs), not the stance's crouch
+  EXPECT_NEAR(e.targets().leg(Side::kLeft, kKnee), 0.0, 0.05);
+  for (int i = 0; i < 28; ++i) e.Step(straight, kick, 0.02);
+  EXPECT_EQ(kicks, 0);
+  EXPECT_EQ(get_ups, 0);
+  EXPECT_FALSE(e.busy());
+  EXPECT_EQ(e.odometry().dx_m, 0.0);
+  // by its end the legs are in the stance
+  MotionEngine ref = Engine(&kicks, &get_ups);
+  ref.Step(Upright(), {}, 0.02);
+  EXPECT_NEAR(e.targets().leg(Side::kLeft, kKnee), ref.targets().leg(Side::kLeft, kKnee), 0.05);
+}
+
 TEST(MotionEngine, WithoutSkillsAKickIsIgnored) {
   auto model = NaoModel::ForType(0);
-  MotionEngine e(*model, WalkParams{}, ImuParams{}, FallParams{});
+  MotionEngine e(*model, WalkParams{}, ImuParams{}, FallParams{}, NoSettling());
   MotionRequest kick;
   kick.kick = KickRequest{};
   e.Step(Upright(), kick, 0.02);
