@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/rng.h"
+#include "motion/engine.h"
 #include "motion/leg_kinematics.h"
 #include "motion/walk.h"
 
@@ -58,6 +59,29 @@ void BM_WalkStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_WalkStep);
+
+// The whole motion layer per robot per cycle, as the live agent runs it:
+// the torso estimate, fall detection, the walk under changing commands and
+// every hinge's speed from the joint controllers.
+void BM_MotionCycle(benchmark::State& state) {
+  const NaoModel model = *NaoModel::ForType(0);
+  EngineParams ep;
+  ep.settle_s = 0;
+  MotionEngine e(model, WalkParams{}, ImuParams{}, FallParams{}, ep);
+  BodyController body(model);
+  Rng rng(1);
+  BodySensors b;
+  b.acc_mps2 = {0, 0, 9.81};
+  MotionRequest r;
+  int k = 0;
+  for (auto _ : state) {
+    if (k++ % 50 == 0) r.walk = {rng.Uniform(-0.25, 0.5), rng.Uniform(-0.2, 0.2), rng.Uniform(-1.5, 1.5)};
+    b.gyro_rps.z() = 0.8 * r.walk.omega_rps;
+    e.Step(b, r, 0.02);
+    benchmark::DoNotOptimize(body.Command(e.targets(), b.joints));
+  }
+}
+BENCHMARK(BM_MotionCycle);
 
 }  // namespace
 }  // namespace ka::motion
