@@ -245,11 +245,11 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
     switch (stage) {
       case Stage::kReset:
         // the clock back to 0 (a run may last a half), then wait until the monitor, whose stream
-        // lags the agents' by some 0.5 s of game time in sync mode, shows it too
+        // lags the agents' by up to some 0.5 s of game time in sync mode, shows the new clock too
         if (stage_since == 0) {
           KA_RETURN_IF_ERROR(s.SendMonitor("(time 0)"));
           stage_since = now;
-        } else if (t < 0.5 && s.scene().time_s() < 0.5) {
+        } else if (t < 5.0 && s.scene().time_s() <= t + 0.05) {
           Rng root = Rng(opt.seed).Split(static_cast<std::uint64_t>(run));
           Rng scen = root.Split(1);
           const Pose2 start{{scen.Uniform(sc.robot_x_min_m, sc.robot_x_max_m), scen.Uniform(-sc.robot_y_abs_m, sc.robot_y_abs_m)},
