@@ -522,24 +522,49 @@ TEST(SimsparkLive, RealServerIntegration) {
   }
 }
 
-// The walk on the real server: 8 s forward at the walk's top speed covers
-// more than 1.5 m without a fall (measured: 2.6 m in 10 s, docs/motion.md).
+// The walk on the real server: 8 s forward at 0.4 m/s covers more than 2 m
+// without a fall (measured: 4.4 m in 10 s at 0.5, docs/motion.md).
 TEST(SimsparkLive, RealServerWalksForwardWithoutFalling) {
   RealServer srv(TempDir("walk"));
   if (srv.not_installed()) GTEST_SKIP() << "no rcssserver3d installed: " << srv.error();
   ASSERT_TRUE(srv.running()) << srv.error();
   SimsparkWalkOptions wo;
   wo.server = RealServerOptions(srv);
-  wo.vx_mps = 0.3;
+  wo.vx_mps = 0.4;
   wo.seconds = 8;
   auto r = RunSimsparkWalk(Config{}, wo);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_EQ(r->falls, 0);
-  EXPECT_GT(r->true_dx_m, 1.5);
+  EXPECT_GT(r->true_dx_m, 2.0);  // 2 m, the smoke test
   EXPECT_GT(r->min_torso_z_m, 0.3);
   EXPECT_EQ(r->ik_failures, 0);
   // the walk believes it moved about as far as it did
   EXPECT_NEAR(r->odometry_x_m, r->true_dx_m, 0.5);
+}
+
+// The soccer behaviour on the real server, the same agent as embedded: from
+// its beam 3 m behind the ball it walks to the ball on its own perception.
+TEST(SimsparkLive, RealServerSoccerAgentWalksToTheBall) {
+  RealServer srv(TempDir("soccer"));
+  if (srv.not_installed()) GTEST_SKIP() << "no rcssserver3d installed: " << srv.error();
+  ASSERT_TRUE(srv.running()) << srv.error();
+  SimsparkAgentOptions ao;
+  ao.server = RealServerOptions(srv);
+  ao.behavior = live::Behavior::kSoccer;
+  ao.seconds = 8.0;
+  auto a = RunSimsparkAgent(Config{}, ao);
+  ASSERT_TRUE(a.ok()) << a.status().message();
+  const auto& samples = a->truth.samples();
+  ASSERT_GT(samples.size(), 20u);
+  auto distance = [](const live::TruthTimeline::Sample& s) {
+    for (const auto& r : s.robots)
+      if (r.unum == 1) return Norm(r.pose.p - XY(s.ball));
+    return -1.0;
+  };
+  const double d0 = distance(samples.front()), d1 = distance(samples.back());
+  ASSERT_GT(d0, 0);
+  EXPECT_LT(d1, d0 - 0.8) << "from " << d0 << " m to " << d1 << " m";
+  EXPECT_GT(a->agents[0]->motion().kicks() + a->agents[0]->counts().ball_percepts, 0);
 }
 
 }  // namespace
