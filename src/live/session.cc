@@ -110,7 +110,7 @@ void LiveSession::CatchUpMonitor(double game_time_s, double max_wall_s) {
 
 void LiveSession::FinishReports() {
   for (auto& a : agents_)
-    if (a->lying) a->report.monitor_fallen_s += scene_.time_s() - a->lying_since_s;
+    if (a->lying) a->report.monitor_fallen_s += std::max(0.0, a->lying_last_s - a->lying_since_s);
 }
 
 Status LiveSession::TimedOut() const {
@@ -204,6 +204,12 @@ void LiveSession::WatchFalls(const std::vector<simspark::RobotTruth>& robots) {
     });
     if (r == robots.end()) continue;
     const bool lying = r->torso_m.z < kFallenTorsoHeightM;
+    // a trainer that sets the clock back (a new run) ends the spell so far and starts it anew
+    if (a->lying && t < a->lying_since_s) {
+      a->report.monitor_fallen_s += a->lying_last_s - a->lying_since_s;
+      a->lying_since_s = t;
+    }
+    a->lying_last_s = t;
     if (lying && !a->lying) {
       ++a->report.monitor_falls;
       a->lying_since_s = t;
@@ -213,7 +219,6 @@ void LiveSession::WatchFalls(const std::vector<simspark::RobotTruth>& robots) {
     a->lying = lying;
   }
 }
-
 
 Status PrepareRecordDir(const ServerOptions& s) {
   return s.record_dir.empty() ? Status::Ok() : EnsureDirectory(s.record_dir);

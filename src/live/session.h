@@ -56,7 +56,7 @@ struct AgentLink {
   long long replies = 0;
   // the monitor's view of this robot
   bool lying = false;
-  double lying_since_s = 0;
+  double lying_since_s = 0, lying_last_s = 0;  // game time the spell began; of the last monitor sample
   LiveAgentReport report;
 };
 
