@@ -15,13 +15,13 @@ Status KickParams::Validate() const {
 
 void Describe(KickParams& p, ParamRegistry& r) {
   ParamRegistry::Scope s(r, "kick");
-  r.Add("ball_x_m", &p.ball_x_m, "m", "ball centre ahead of the torso centre for a kick", "ours", {0, 0.5});
-  r.Add("ball_y_m", &p.ball_y_m, "m", "ball centre to the kicking foot's side of the torso centre", "ours", {-0.2, 0.3});
+  r.Add("ball_x_m", &p.ball_x_m, "m", "ball centre ahead of the torso centre for a kick", "ours, measured on rcssserver3d 0.7.2, docs/motion.md", {0, 0.5});
+  r.Add("ball_y_m", &p.ball_y_m, "m", "ball centre to the kicking foot's side of the torso centre", "ours, measured on rcssserver3d 0.7.2, docs/motion.md", {-0.2, 0.3});
   r.Add("zone_half_x_m", &p.zone_half_x_m, "m", "half-depth of the kick zone", "ours, measured (docs/motion.md)", {0, 0.2});
   r.Add("zone_half_y_m", &p.zone_half_y_m, "m", "half-width of the kick zone", "ours, measured (docs/motion.md)", {0, 0.2});
-  r.Add("shift_roll_deg", &p.shift_roll_deg, "deg", "hip and ankle roll putting the torso over the support foot", "ours", {0, 30});
-  r.Add("windup_hip_deg", &p.windup_hip_deg, "deg", "kicking hip pitch drawn back", "ours", {-25, 30});
-  r.Add("swing_hip_deg", &p.swing_hip_deg, "deg", "kicking hip pitch at the swing's end", "ours", {0, 100});
+  r.Add("shift_roll_deg", &p.shift_roll_deg, "deg", "hip and ankle roll putting the torso over the support foot", "ours, measured on rcssserver3d 0.7.2, docs/motion.md", {0, 30});
+  r.Add("windup_hip_deg", &p.windup_hip_deg, "deg", "kicking hip pitch with the foot lifted before the swing", "ours, measured on rcssserver3d 0.7.2, docs/motion.md", {-25, 60});
+  r.Add("swing_hip_deg", &p.swing_hip_deg, "deg", "kicking hip pitch at the swing's end", "ours, measured on rcssserver3d 0.7.2, docs/motion.md", {0, 100});
   r.Add("time_scale", &p.time_scale, "", "kick frames' times multiplied by this (not the swing's)", "ours", {0.2, 5});
 }
 
@@ -33,7 +33,7 @@ KickZone ZoneFor(Side foot, const KickParams& p) {
 }
 
 KeyframeMotion KickMotion(Side foot, const KickParams& p) {
-  KeyframeMotion m{foot == Side::kLeft ? "kick_left" : "kick_right", "ours, designed on rcssserver3d 0.7.2 (docs/motion.md)", {}};
+  KeyframeMotion m{foot == Side::kLeft ? "kick_left" : "kick_right", "ours, measured on rcssserver3d 0.7.2 (docs/motion.md)", {}};
   const PoseDeg stand = StandPose();
   // written for the right foot kicking, the left supporting; mirrored for the left
   auto pose = [&](const LegDeg& support, const LegDeg& kicking) {
@@ -52,22 +52,24 @@ KeyframeMotion KickMotion(Side foot, const KickParams& p) {
   kicking.hip_roll = r;
   kicking.ankle_roll = -r;
   const double ts = p.time_scale;
-  m.frames.push_back({pose(support, kicking), 0.4 * ts, 0.2 * ts});
-  // the kicking foot lifted and drawn back
-  LegDeg back = kicking;
-  back.hip_pitch = p.windup_hip_deg;
-  back.knee = -70;
-  back.ankle_pitch = 45;
-  m.frames.push_back({pose(support, back), 0.3 * ts, 0.1 * ts});
-  // the swing through the ball, as fast as the joints go
+  m.frames.push_back({pose(support, kicking), 0.4 * ts, 0.3 * ts});
+  // the kicking foot lifted behind: the thigh where it was, the shank folded back
+  LegDeg lifted = kicking;
+  lifted.hip_pitch = p.windup_hip_deg;
+  lifted.knee = -70;
+  lifted.ankle_pitch = 35;
+  m.frames.push_back({pose(support, lifted), 0.3 * ts, 0.2 * ts});
+  // the swing through the ball, hip and knee together as fast as the joints go
+  // (0.1 s asks more than 6.14 rad/s, nao-motion-facts.md 1.6: both saturate)
   LegDeg through = kicking;
   through.hip_pitch = p.swing_hip_deg;
-  through.knee = -10;
-  through.ankle_pitch = 0;
-  m.frames.push_back({pose(support, through), 0.16, 0.06});
-  // the foot back down beside the other, then the stand
+  through.knee = -5;
+  through.ankle_pitch = -10;
+  m.frames.push_back({pose(support, through), 0.1, 0.15});
+  // the leg folded back slowly, the foot put down beside the other, then the stand
+  m.frames.push_back({pose(support, lifted), 0.5 * ts, 0.1 * ts});
   m.frames.push_back({pose(support, kicking), 0.4 * ts, 0.2 * ts});
-  m.frames.push_back({stand, 0.4 * ts, 0.2 * ts});
+  m.frames.push_back({stand, 0.4 * ts, 0.3 * ts});
   return m;
 }
 

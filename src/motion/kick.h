@@ -1,7 +1,7 @@
 // A kick from a stand in front of the ball: the weight shifted onto the
-// support foot, the kicking leg drawn back and swung through the ball, then
-// back to the stand (key frames of our own, designed on rcssserver3d 0.7.2,
-// docs/motion.md).
+// support foot, the kicking foot lifted behind (knee folded) and swung
+// through the ball with hip and knee at their speed limit, then back to the
+// stand (key frames of our own, measured on rcssserver3d 0.7.2, docs/motion.md).
 //
 // The kick has one strength and kicks along the kicking foot (the torso's
 // forward axis): the caller lines the torso up with the direction it wants
@@ -15,13 +15,15 @@
 namespace ka::motion {
 
 struct KickParams {
-  double ball_x_m = 0.17;       // m, the ball's centre ahead of the torso centre (torso frame); ours
-  double ball_y_m = 0.055;      // m, to the kicking foot's side of the torso centre; ours (the hip's half-width)
-  double zone_half_x_m = 0.03;  // m, the zone's half-depth the kick tolerates; ours, measured (docs/motion.md)
-  double zone_half_y_m = 0.02;  // m, its half-width; ours, measured (docs/motion.md)
-  double shift_roll_deg = 14;   // deg, hip and ankle roll that put the torso over the support foot; ours
-  double windup_hip_deg = -20;  // deg, the kicking hip drawn back; ours
-  double swing_hip_deg = 60;    // deg, the kicking hip at the end of the swing; ours
+  // ours, measured on rcssserver3d 0.7.2, docs/motion.md: the ball 0.18-0.22 m ahead and within
+  // 0.02 m of the foot's line kicked as far (2.4-2.9 m) with no miss and no fall
+  double ball_x_m = 0.20;       // m, the ball's centre ahead of the torso centre (torso frame)
+  double ball_y_m = 0.055;      // m, to the kicking foot's side of the torso centre (the hip's half-width)
+  double zone_half_x_m = 0.02;  // m, the zone's half-depth the kick tolerates
+  double zone_half_y_m = 0.02;  // m, its half-width
+  double shift_roll_deg = 10;   // deg, hip and ankle roll that put the torso over the support foot (14 fell)
+  double windup_hip_deg = 25;   // deg, the kicking hip with the foot lifted behind (a draw-back below 15 fell)
+  double swing_hip_deg = 70;    // deg, the kicking hip at the end of the swing
   double time_scale = 1.0;      // the frames' times multiplied by this (the swing's is not); ours
   Status Validate() const;
 };

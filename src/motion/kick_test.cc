@@ -23,14 +23,14 @@ TEST(Kick, LeftMirrorsRight) {
     EXPECT_EQ(l.frames[i].pose.left_leg.hip_roll, r.frames[i].pose.right_leg.hip_roll) << i;
     EXPECT_EQ(l.frames[i].pose.right_leg.knee, r.frames[i].pose.left_leg.knee) << i;
   }
-  // the kicking leg swings: its hip goes back, then forward past the stand
-  double lo = 90, hi = -90;
+  // the kicking leg swings: its knee folds, then the hip goes forward past 40 deg with the knee nearly straight
+  double knee_lo = 0, hip_hi = -90;
   for (const KeyFrame& f : r.frames) {
-    lo = std::min(lo, f.pose.right_leg.hip_pitch);
-    hi = std::max(hi, f.pose.right_leg.hip_pitch);
+    knee_lo = std::min(knee_lo, f.pose.right_leg.knee);
+    hip_hi = std::max(hip_hi, f.pose.right_leg.hip_pitch);
   }
-  EXPECT_LT(lo, 0);
-  EXPECT_GT(hi, 40);
+  EXPECT_LT(knee_lo, -60);
+  EXPECT_GT(hip_hi, 40);
 }
 
 // The kick ends (Step false) after its nominal length, for both feet.
