@@ -43,7 +43,7 @@ struct PrivateServer {
 
 // One honest fall forwards: the detector notices and the robot stands again
 // within the 4 s target (the server's rule: torso >= 0.25 m for 0.5 s).
-// Disabled until the get-up stands the robot up (docs/motion.md: 0 of 3 so far).
+// Disabled until the get-up stands the robot up (docs/motion.md: none has stood yet).
 TEST(SimsparkSkills, DISABLED_RealServerGetsUpFromTheFront) {
   PrivateServer srv("getup");
   if (srv.missing()) GTEST_SKIP() << "no rcssserver3d installed";
@@ -63,7 +63,7 @@ TEST(SimsparkSkills, DISABLED_RealServerGetsUpFromTheFront) {
 }
 
 // One kick from the zone's centre moves the ball at least 1.5 m.
-// Disabled until the kick reaches the ball (docs/motion.md: misses so far).
+// Disabled until the kick reaches its 3 m target (docs/motion.md: 2.8 m, no misses or falls).
 TEST(SimsparkSkills, DISABLED_RealServerKicksTheBall) {
   PrivateServer srv("kick");
   if (srv.missing()) GTEST_SKIP() << "no rcssserver3d installed";
