@@ -26,6 +26,11 @@ Result<std::unique_ptr<live::NaoAgent>> MakeNaoAgent(const Config& config, live:
   s.percepts = config.simspark;
   s.world = MakeWorldModelConfig(config);
   s.skills = config.skill;
+  // on the real server the agent lines up for the real kick: its zone (kick.*), not the embedded robot's
+  s.skills.kick_behind_m = config.kick.ball_x_m;
+  s.skills.kick_foot_y_m = config.kick.ball_y_m;
+  s.skills.kick_tol_x_m = config.kick.zone_half_x_m;
+  s.skills.kick_tol_y_m = config.kick.zone_half_y_m;
   s.goal_centre = {config.sim.field.length_m / 2, 0};
   s.kick_distance_m = config.soccer.kick_distance_m;
   s.start_pose = start;

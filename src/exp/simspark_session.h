@@ -40,7 +40,9 @@ using live::TruthTimeline;
 // track::TrackerNames() (the behaviour acting on `control_tracker`), the
 // percept conversion (simspark.*), the world model, the skills (skill.*),
 // the walk and the motion engine (walk.*, motion.*), beamed at `start`
-// (field frame). The soccer behaviour kicks at the right-hand goal.
+// (field frame). The soccer behaviour kicks at the right-hand goal, lining
+// up for the real kick's zone (kick.ball_*, kick.zone_half_*) rather than the
+// embedded robot's (skill.kick_behind_m, kick_foot_y_m, kick_tol_x_m/y_m).
 Result<std::unique_ptr<live::NaoAgent>> MakeNaoAgent(const Config& config, live::Behavior behavior = live::Behavior::kStand,
                                                      int robot_type = 0, Pose2 start = {},
                                                      const std::string& control_tracker = "ekf");

@@ -62,9 +62,10 @@ TEST(SimsparkSkills, DISABLED_RealServerGetsUpFromTheFront) {
   EXPECT_LE(t.time_to_stand_s, 4.0);
 }
 
-// One kick from the zone's centre moves the ball at least 1.5 m.
-// Disabled until the kick reaches its 3 m target (docs/motion.md: 2.8 m, no misses or falls).
-TEST(SimsparkSkills, DISABLED_RealServerKicksTheBall) {
+// One kick from the zone's centre moves the ball at least 2 m without a fall
+// (measured: 2.8 m median, no misses or falls in 10, docs/motion.md; the
+// issue's target is 3 m).
+TEST(SimsparkSkills, RealServerKicksTheBall) {
   PrivateServer srv("kick");
   if (srv.missing()) GTEST_SKIP() << "no rcssserver3d installed";
   ASSERT_GT(srv.pid, 0);
@@ -74,7 +75,7 @@ TEST(SimsparkSkills, DISABLED_RealServerKicksTheBall) {
   auto r = RunKickProbe(Config{}, o);
   ASSERT_TRUE(r.ok()) << r.status().message();
   ASSERT_EQ(r->trials.size(), 1u);
-  EXPECT_GE(r->trials[0].distance_m, 1.5);
+  EXPECT_GE(r->trials[0].distance_m, 2.0);
   EXPECT_FALSE(r->trials[0].fell);
 }
 
