@@ -159,10 +159,10 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const Simspark
       game_t0 = game_t;
       next_ball = game_t;
     }
-    // a new ball every interval, relative to the first robot's true pose
-    if (kicked_off && game_t > 0 && game_t >= next_ball && game_t < *game_t0 + st.duration_s) {
-      Pose2 base{{st.robot_x_m, st.robot_y_m}, 0};
-      if (auto r = s.scene().Robot(simspark::Side::kLeft, 1)) base = r->pose;
+    // a new ball every interval, relative to the first robot's true pose (once the monitor shows it)
+    const auto robot = s.scene().Robot(simspark::Side::kLeft, 1);
+    if (kicked_off && robot && game_t > 0 && game_t >= next_ball && game_t < *game_t0 + st.duration_s) {
+      const Pose2 base = robot->pose;
       const double d = rng.Uniform(st.min_distance_m, st.max_distance_m),
                    ang = rng.Uniform(-st.max_bearing_rad, st.max_bearing_rad);
       const Vec2 p = ToGlobal(base, FromPolar(d, ang));
