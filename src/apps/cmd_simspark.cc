@@ -20,7 +20,7 @@ void PrintWarnings(const exp::SimsparkLiveResult& r) {
   for (const std::string& w : exp::LiveWarnings(r)) std::fprintf(stderr, "keepaway3d: %s\n", w.c_str());
 }
 
-void AddServerOptions(CLI::App* cmd, exp::SimsparkServerOptions* s) {
+void AddServerOptions(CLI::App* cmd, live::ServerOptions* s) {
   cmd->add_option("--host", s->host, "server host")->capture_default_str();
   cmd->add_option("--port", s->agent_port, "agent port")->capture_default_str()->check(CLI::Range(1, 65535));
   cmd->add_option("--monitor-port", s->monitor_port, "monitor port (0: none)")->capture_default_str()->check(CLI::Range(0, 65535));

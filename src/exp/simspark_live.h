@@ -27,9 +27,6 @@
 
 namespace ka::exp {
 
-// The server to connect to (live/session.h).
-using SimsparkServerOptions = live::ServerOptions;
-
 struct SimsparkAgentOptions {
   live::ServerOptions server;
   live::Behavior behavior = live::Behavior::kStand;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "agent/world_model.h"
+#include "exp/stats.h"
 #include "simspark/effectors.h"
 #include "track/factory.h"
 
@@ -80,7 +81,7 @@ BallSearchStats SearchStats(const live::NaoAgent& agent, const TruthTimeline& tr
     for (double t : times) sum += t;
     st.mean_s = sum / static_cast<double>(times.size());
     std::sort(times.begin(), times.end());
-    st.median_s = times[times.size() / 2];
+    st.median_s = Median(times);
     st.max_s = times.back();
   }
   return st;

@@ -18,13 +18,6 @@ namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kBallRadiusM = 0.042;  // ball.rsg (nao-motion-facts.md 1.7)
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 // The pose that tips a standing robot over: the ankles and hips bent the
 // way it should fall, the knees straight; ours.
 motion::PoseDeg PushPose(motion::GetUpFrom to) {
@@ -89,7 +82,7 @@ class Recovery {
   std::string detected_, chosen_;
 };
 
-BodyProbeOptions ProbeOptions(const SimsparkServerOptions& server, int type, double max_seconds) {
+BodyProbeOptions ProbeOptions(const live::ServerOptions& server, int type, double max_seconds) {
   BodyProbeOptions po;
   po.server = server;
   po.robot_type = type;

@@ -27,7 +27,7 @@ inline constexpr double kStandAgainHoldS = 0.5;     // s, at or above it this lo
 // `simspark getup`: trials of an honest fall (a leaning pose tips the robot
 // over) noticed by the fall detector, then the get-up.
 struct GetUpProbeOptions {
-  SimsparkServerOptions server;
+  live::ServerOptions server;
   int robot_type = 0;
   motion::GetUpFrom from = motion::GetUpFrom::kFront;  // the side it is tipped to
   int trials = 10;
@@ -58,7 +58,7 @@ std::string FormatGetUpProbe(const GetUpProbeResult& r);
 // the kick zone (plus an offset, torso frame), the kick runs, the ball's
 // rest point gives distance and direction.
 struct KickProbeOptions {
-  SimsparkServerOptions server;
+  live::ServerOptions server;
   int robot_type = 0;
   motion::Side foot = motion::Side::kRight;
   int trials = 10;

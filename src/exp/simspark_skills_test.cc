@@ -19,7 +19,7 @@ namespace {
 // The script prints "pid agent_port monitor_port"; exit status 2: no server installed.
 struct PrivateServer {
   int pid = -1, status = -1;
-  SimsparkServerOptions options;
+  live::ServerOptions options;
   std::string home;
   explicit PrivateServer(const std::string& name)
       : home((std::filesystem::temp_directory_path() / ("ka_skills_" + std::to_string(::getpid()) + "_" + name)).string()) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace ka::exp {
 
@@ -61,6 +62,14 @@ PairedChange PairedRelativeChange(std::span<const double> a, std::span<const dou
     c.ci95_pct = 100.0 * StudentT95(c.n - 1) * sd / (std::sqrt(static_cast<double>(n)) * ma);
   }
   return c;
+}
+
+double Median(std::span<const double> xs) {
+  if (xs.empty()) return 0;
+  std::vector<double> v(xs.begin(), xs.end());
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 }  // namespace ka::exp

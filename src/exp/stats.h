@@ -12,6 +12,8 @@ struct MeanCi {
   long long n = 0;
 };
 MeanCi Summarize(std::span<const double> xs);
+// The median (the mean of the middle two for an even count); 0 for none.
+double Median(std::span<const double> xs);
 // Two-sided 95 % quantile of Student's t with `dof` degrees of freedom.
 double StudentT95(long long dof);
 

@@ -85,8 +85,6 @@ Status NaoAgent::OnMessage(std::string_view message) {
   }
   std::swap(scratch_, msg_);
   const double now = msg_.now_s.value_or(last_now_.value_or(0) + kCycleS);
-  double dt = last_now_ ? now - *last_now_ : kCycleS;
-  if (!(dt > 0 && dt <= 1.0)) dt = kCycleS;
   last_now_ = now;
 
   counts_.see_messages += msg_.has_see ? 1 : 0;
@@ -162,7 +160,6 @@ Status NaoAgent::OnMessage(std::string_view message) {
   if (soccer) cmd_ = soccer_.Decide(wm_, percepts_);
   else agent::TrackBallWithHead(wm_, setup_.skills, percepts_, &cmd_);
   Act();
-  (void)dt;
   return Status::Ok();
 }
 

@@ -54,10 +54,7 @@ void MotionEngine::StartSkill(std::unique_ptr<Skill> s, const BodySensors& sense
 }
 
 void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request, double dt) {
-  // the torso estimator takes the server's frame and units
-  const Eigen::Vector3d gyr_dps(-sensed.gyro_rps.y(), sensed.gyro_rps.x(), sensed.gyro_rps.z());
-  const Eigen::Vector3d acc(-sensed.acc_mps2.y(), sensed.acc_mps2.x(), sensed.acc_mps2.z());
-  torso_.Update(gyr_dps * (180.0 / std::numbers::pi), acc, dt);
+  torso_.UpdateOurFrame(sensed.gyro_rps, sensed.acc_mps2, dt);
   odo_ = {};
   fall_.Update(sensed);
   // the start: ease from the pose the body has into the stance, nothing else

@@ -15,12 +15,14 @@ Status ImuParams::Validate() const {
 void TorsoEstimator::Reset(double yaw_rad) { q_ = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()); }
 
 void TorsoEstimator::Update(const Eigen::Vector3d& gyr_dps_server, const Eigen::Vector3d& acc_server, double dt) {
+  UpdateOurFrame(FromServerTorso(gyr_dps_server) * (std::numbers::pi / 180.0), FromServerTorso(acc_server), dt);
+}
+
+void TorsoEstimator::UpdateOurFrame(const Eigen::Vector3d& w, const Eigen::Vector3d& a, double dt) {
   // the gyro: rotate by the body rate over the cycle
-  const Eigen::Vector3d w = FromServerTorso(gyr_dps_server) * (std::numbers::pi / 180.0);
   const double angle = w.norm() * dt;
   if (angle > 0) q_ = q_ * Eigen::Quaterniond(Eigen::AngleAxisd(angle, w.normalized()));
   // gravity: at rest ACC reads the world's up direction in the torso frame
-  const Eigen::Vector3d a = FromServerTorso(acc_server);
   const double n = a.norm();
   if (std::abs(n - p_.gravity_mps2) < p_.accel_gate_mps2 && n > 0) {
     const Eigen::Vector3d measured_up = q_ * (a / n);  // where ACC says up is, in the world

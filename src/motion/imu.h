@@ -37,6 +37,8 @@ class TorsoEstimator {
   void Reset(double yaw_rad = 0);
   // One cycle: GYR (deg/s) and ACC (m/s^2) as the server sends them, over dt.
   void Update(const Eigen::Vector3d& gyr_dps_server, const Eigen::Vector3d& acc_server, double dt);
+  // The same in our frame and units: GYR in rad/s and ACC in m/s^2, as BodySensors holds them.
+  void UpdateOurFrame(const Eigen::Vector3d& gyro_rps, const Eigen::Vector3d& acc_mps2, double dt);
   TorsoAttitude attitude() const;
   // The torso's up axis, in the world frame.
   Eigen::Vector3d up() const { return q_ * Eigen::Vector3d::UnitZ(); }
