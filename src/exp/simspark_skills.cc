@@ -141,8 +141,25 @@ Result<GetUpProbeResult> RunGetUpProbe(const Config& config, const GetUpProbeOpt
     const auto robot = ctx.scene().Robot(simspark::Side::kLeft, 1);
     const double z = robot ? robot->torso_m.z : 1.0;
     if (opt.trace && robot)
-      std::fprintf(stderr, "t %.2f ph %d z %.3f xy %.3f %.3f acc %.1f %.1f %.1f fallen %d rec %d\n", now, static_cast<int>(phase), z,
-                   robot->torso_m.x, robot->torso_m.y, b.acc_mps2.x(), b.acc_mps2.y(), b.acc_mps2.z(), fall.fallen(), recovery.running());
+      std::fprintf(stderr, "t %.2f ph %d z %.3f xy %.3f %.3f acc %.1f %.1f %.1f fallen %d rec %d mt %.2f\n", now, static_cast<int>(phase), z,
+                   robot->torso_m.x, robot->torso_m.y, b.acc_mps2.x(), b.acc_mps2.y(), b.acc_mps2.z(), fall.fallen(), recovery.running(),
+                   ctx.scene().time_s());
+    if (opt.trace && robot) {
+      // the body in its sagittal plane: offsets along the head's horizontal direction, heights;
+      // tilt: the up axis from the vertical, > 0 face down
+      const double h = std::hypot(robot->up.x, robot->up.y);
+      const double c = h > 0.2 ? robot->up.x / h : robot->forward.x / std::max(1e-9, std::hypot(robot->forward.x, robot->forward.y));
+      const double sn = h > 0.2 ? robot->up.y / h : robot->forward.y / std::max(1e-9, std::hypot(robot->forward.x, robot->forward.y));
+      const double tilt = std::acos(std::clamp(robot->up.z, -1.0, 1.0)) * kRadToDeg * (robot->forward.z < 0 ? 1 : -1);
+      std::fprintf(stderr, "  parts tilt %.0f", tilt);
+      for (const simspark::BodyPartTruth& part : ctx.scene().BodyParts(simspark::Side::kLeft, 1)) {
+        if (part.name.empty() || (part.name[0] != 'l' && part.name != "naohead") || part.name.find("upperarm") != std::string::npos)
+          continue;
+        const double fwd = (part.position_m.x - robot->torso_m.x) * c + (part.position_m.y - robot->torso_m.y) * sn;
+        std::fprintf(stderr, " %s %.2f,%.2f", part.name.c_str(), fwd, part.position_m.z);
+      }
+      std::fprintf(stderr, "\n");
+    }
     // the monitor's fall and rise, for the measurement only
     if (phase != Phase::kSettle) {
       if (!trial.fell && z < kNotStandingTorsoM) {

@@ -160,6 +160,14 @@ Status Connection::ReadAvailable() {
   for (;;) {
     const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
     if (n > 0) {
+#ifdef TCP_QUICKACK
+      // acknowledge at once: the server's sockets do not turn off Nagle's
+      // algorithm, so a delayed acknowledgement here holds its next messages
+      // back (the monitor's came in bursts of about 0.7 simulated s in sync
+      // mode); Linux clears the flag after a while, so it is set on every read
+      const int one = 1;
+      ::setsockopt(fd_, IPPROTO_TCP, TCP_QUICKACK, &one, sizeof one);
+#endif
       decoder_.Append(std::string_view(buf, static_cast<std::size_t>(n)));
       if (static_cast<std::size_t>(n) < sizeof buf) return Status::Ok();
       continue;

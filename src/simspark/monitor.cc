@@ -124,13 +124,23 @@ Status MonitorScene::ApplyFull(SexpView scene) {
     if (load.valid() && load.at(1).is_atom()) {
       const std::string_view model = load.at(1).atom();
       if (model == "models/soccerball.obj") ball = idx;
-      if (model.substr(0, 14) == "models/naobody") {
+      const bool body = model.substr(0, 14) == "models/naobody";
+      // a robot's limbs follow its body mesh in the scene; they belong to the latest robot
+      if (!body && !robots.empty() && model.substr(0, 7) == "models/" && model != "models/soccerball.obj") {
+        std::string_view name = model.substr(7);
+        if (name.size() > 4 && name.substr(name.size() - 4) == ".obj") name.remove_suffix(4);
+        robots.back().parts.emplace_back(std::string(name), idx);
+      }
+      if (body) {
         // the body mesh sits in a mesh-rotation transform inside the torso transform
         RobotRef r;
         const std::int32_t p = nodes[static_cast<std::size_t>(idx)].parent;
         r.torso = p > 0 ? nodes[static_cast<std::size_t>(p)].parent : -1;
         if (r.torso <= 0) r.torso = p;
         ReadMaterials(nd, &r.side, &r.unum);
+        std::string_view name = model.substr(7);
+        if (name.size() > 4 && name.substr(name.size() - 4) == ".obj") name.remove_suffix(4);
+        r.parts.emplace_back(std::string(name), idx);
         robots.push_back(r);
       }
     }
@@ -207,6 +217,8 @@ std::vector<RobotTruth> MonitorScene::Robots() const {
     t.torso_m = Translation(w);
     // the Nao's forward axis is its local +Y: the matrix's second column
     t.pose = {{t.torso_m.x, t.torso_m.y}, Atan2(w[5], w[4])};
+    t.up = {w[8], w[9], w[10]};
+    t.forward = {w[4], w[5], w[6]};
     out.push_back(t);
   }
   return out;
@@ -216,6 +228,16 @@ std::optional<RobotTruth> MonitorScene::Robot(Side side, int unum) const {
   for (const RobotTruth& r : Robots())
     if (r.side == side && r.unum == unum) return r;
   return std::nullopt;
+}
+
+std::vector<BodyPartTruth> MonitorScene::BodyParts(Side side, int unum) const {
+  std::vector<BodyPartTruth> out;
+  for (const RobotRef& r : robots_) {
+    if (r.side != side || r.unum != unum) continue;
+    for (const auto& [name, node] : r.parts) out.push_back({name, Translation(WorldMatrix(node))});
+    break;
+  }
+  return out;
 }
 
 std::string TrainerKickOff(Side side) { return "(kickOff " + std::string(SideWord(side)) + ")"; }

@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/status.h"
@@ -35,6 +36,15 @@ struct RobotTruth {
   int unum = 0;          // 0 if the body carries no matNum material
   Vec3 torso_m;          // torso centre, field frame
   Pose2 pose;            // ground projection; theta = heading of the Nao's forward axis (its local +Y)
+  Vec3 up{0, 0, 1};       // the torso's own up axis (its local +Z) in the field frame
+  Vec3 forward{0, 1, 0};  // the torso's own forward axis (its local +Y) in the field frame
+};
+
+// One body part of a robot: the mesh's model name without "models/" and
+// ".obj" ("lfoot", "rshank", "naobody0", ...) and where its mesh sits.
+struct BodyPartTruth {
+  std::string name;
+  Vec3 position_m;  // field frame
 };
 
 struct MonitorHeader {
@@ -66,6 +76,9 @@ class MonitorScene {
   // Every robot of the scene, in scene order.
   std::vector<RobotTruth> Robots() const;
   std::optional<RobotTruth> Robot(Side side, int unum) const;
+  // Every mesh of one robot (the torso's and the limbs'), in scene order;
+  // empty when the robot is not in the scene.
+  std::vector<BodyPartTruth> BodyParts(Side side, int unum) const;
 
   std::size_t node_count() const { return nodes_.size(); }
 
@@ -81,6 +94,7 @@ class MonitorScene {
     std::int32_t torso = -1;  // the transform node that carries the torso pose
     Side side = Side::kNone;
     int unum = 0;
+    std::vector<std::pair<std::string, std::int32_t>> parts;  // mesh name, mesh node
   };
 
   Status ApplyFull(SexpView scene);

@@ -139,6 +139,42 @@ TEST(Monitor, RecordedRobotsAtTheirBeams) {
   EXPECT_GT(std::abs(beta->pose.theta), kPi - 10.5 * kDegToRad);
 }
 
+TEST(Monitor, RecordedRobotHasItsLimbsBelowItsTorso) {
+  const std::string text = ReadFixture("pair_monitor.txt");
+  MonitorScene s;
+  std::optional<RobotTruth> alpha;
+  std::vector<BodyPartTruth> parts;
+  for (std::string_view l : TranscriptLines(text)) {
+    ASSERT_TRUE(s.Apply(l).ok());
+    if (auto a = s.Robot(Side::kLeft, 1)) {
+      alpha = a;
+      parts = s.BodyParts(Side::kLeft, 1);
+    }
+  }
+  ASSERT_TRUE(alpha);
+  // standing: the torso's up axis is the field's
+  EXPECT_GT(alpha->up.z, 0.95);
+  auto find = [&](const std::string& name) -> const BodyPartTruth* {
+    for (const BodyPartTruth& p : parts)
+      if (p.name == name) return &p;
+    return nullptr;
+  };
+  const BodyPartTruth* body = find("naobody0");
+  const BodyPartTruth* lfoot = find("lfoot");
+  const BodyPartTruth* rfoot = find("rfoot");
+  const BodyPartTruth* head = find("naohead");
+  ASSERT_TRUE(body && lfoot && rfoot && head);
+  EXPECT_NEAR(body->position_m.z, alpha->torso_m.z, 0.1);
+  // the feet on the ground, the head above the torso, the two robots' parts not mixed up
+  EXPECT_LT(lfoot->position_m.z, 0.06);
+  EXPECT_LT(rfoot->position_m.z, 0.06);
+  EXPECT_GT(head->position_m.z, alpha->torso_m.z + 0.1);
+  EXPECT_NEAR(lfoot->position_m.x, alpha->pose.p.x, 0.15);
+  // body, head, and two each of upper arm, lower arm, thigh, shank, foot
+  EXPECT_EQ(parts.size(), 12u);
+  EXPECT_TRUE(s.BodyParts(Side::kLeft, 7).empty());
+}
+
 TEST(Monitor, MultiplyIsColumnMajor) {
   // a translation after a rotation: translate(1,0,0) * rotz(90)
   const Matrix4 t = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 0, 0, 1};
