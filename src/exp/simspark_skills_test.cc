@@ -42,9 +42,9 @@ struct PrivateServer {
 };
 
 // One honest fall forwards: the detector notices and the robot stands again
-// within the 4 s target (the server's rule: torso >= 0.25 m for 0.5 s).
-// Disabled until the get-up stands the robot up (docs/motion.md: none has stood yet).
-TEST(SimsparkSkills, DISABLED_RealServerGetsUpFromTheFront) {
+// within the 4 s target (the server's rule: torso >= 0.25 m for 0.5 s;
+// measured 20 of 20 in 3.2-3.3 s, docs/motion.md).
+TEST(SimsparkSkills, RealServerGetsUpFromTheFront) {
   PrivateServer srv("getup");
   if (srv.missing()) GTEST_SKIP() << "no rcssserver3d installed";
   ASSERT_GT(srv.pid, 0);

@@ -32,16 +32,24 @@ constexpr const char* kSource = "ours, designed on rcssserver3d 0.7.2 (docs/moti
 }  // namespace
 
 KeyframeMotion GetUpFrontMotion(const GetUpParams& p) {
-  KeyframeMotion m{"getup_front", kSource, {}};
-  // face down: the arms straight into the ground lift the chest, the legs fold under the hips
-  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = 0, .shoulder_roll = 10}, {.hip_pitch = 100, .knee = -130, .ankle_pitch = 45}), 0.4, 0.1, p));
-  // the thighs open forward under the body
-  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = 20, .shoulder_roll = 10}, {.hip_yaw_pitch = -45, .hip_pitch = 100, .knee = -130, .ankle_pitch = 45}), 0.4, 0.2, p));
-  // the arms push the torso back over the feet
-  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = 90, .shoulder_roll = 10}, {.hip_yaw_pitch = -20, .hip_pitch = 80, .knee = -130, .ankle_pitch = 45}), 0.4, 0.1, p));
-  // crouched on the feet, then up
-  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = -90, .shoulder_roll = 10}, {.hip_pitch = 60, .knee = -120, .ankle_pitch = 60}), 0.4, 0.1, p, p.settle_max_s));
-  m.frames.push_back(Frame(StandPose(), 0.5, 0.2, p));
+  // found on rcssserver3d 0.7.2 by scripts/getup-search.py (seed 1, its 35th evaluation;
+  // start data/getup/front_start.json), rounded to the degree and 0.01 s (docs/motion.md)
+  KeyframeMotion m{"getup_front", "ours, a random search on rcssserver3d 0.7.2 (scripts/getup-search.py)", {}};
+  // face down: the arms back along the body, the hips and ankles stretched: the chest rises a little
+  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = -61, .shoulder_roll = 9}, {.hip_pitch = -25, .ankle_pitch = -15}), 0.58, 0.35, p));
+  // the legs snapped in (asked in one cycle): the knees come under the hips and the pelvis hops up
+  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = -29, .shoulder_roll = 26},
+                                     {.hip_yaw_pitch = -14, .hip_pitch = 92, .knee = -89, .ankle_pitch = 75}),
+                           0.04, 0.31, p));
+  // the thighs opened (hip yaw-pitch) and the arms forward: the feet come under the body
+  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = 9, .shoulder_roll = 7},
+                                     {.hip_yaw_pitch = -42, .hip_pitch = 100, .knee = -109, .ankle_pitch = 42}),
+                           0.82, 0.09, p));
+  // a deep squat on flat feet, the arms back down
+  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = -60, .shoulder_roll = 2},
+                                     {.hip_yaw_pitch = -5, .hip_pitch = 68, .knee = -129, .ankle_pitch = 75}),
+                           0.50, 0.22, p));
+  m.frames.push_back(Frame(StandPose(), 0.6, 0.3, p));
   return m;
 }
 

@@ -45,7 +45,9 @@ TEST(GetUp, EndsWithinItsDuration) {
       GetUp h(model);
       const int shaking = RunToEnd(h, up, false);
       EXPECT_LE(shaking * 0.02, h.max_s() + 0.05) << "type " << type;
-      EXPECT_GT(shaking, quiet);
+      // never at rest, a get-up that waits for rest takes longer
+      if (h.max_s() > nominal + 1e-9) EXPECT_GT(shaking, quiet) << "type " << type;
+      else EXPECT_EQ(shaking, quiet) << "type " << type;
     }
   }
 }

@@ -1,0 +1,115 @@
+#!/usr/bin/env python3
+"""Searches a key-frame get-up on the real server: a (1+1) evolution strategy over a
+symmetric four-frame motion (then the stand), each candidate run by
+`keepaway3d simspark getup --motion` on a fresh rcssserver3d in sync mode.
+
+  scripts/getup-search.py --from front|back --start data/getup/front_start.json \
+      --iterations 150 --seed 1 [--binary build/src/apps/keepaway3d] --out DIR
+
+The start file maps each parameter to [start, step, low, high]: f<i>_sp, _sr, _ey, _er (shoulder
+pitch and roll, elbow yaw and roll), f<i>_hyp, _hr, _hp, _kn, _ap (hip yaw-pitch, hip roll,
+hip pitch, knee, ankle pitch; PoseDeg's conventions, degrees), f<i>_move, f<i>_hold (s), and
+stand_move (s). A candidate changes each parameter with probability 0.35 by a normal step
+(the step times a scale that grows by 1.5 on success and shrinks by 0.95 otherwise).
+
+Fitness, from the monitor's torso height z over the first attempt (m): 2 min(z) + mean(z) over
+the window from 0.2 s before the motion's end to 0.5 s after it, plus 0.3 max(z) during it,
+plus 1 when the probe counts the trial as stood. DIR gets best_params.json, best_motion.json
+(the `--motion` format) and log.txt. All choices here are ours."""
+import argparse, json, os, random, subprocess, sys, tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def motion(x):
+    frames = []
+    for i in range(1, 10):
+        p = f'f{i}_'
+        if p + 'move' not in x:
+            break
+        arm = {'shoulder_pitch': x[p + 'sp'], 'shoulder_roll': x[p + 'sr'], 'elbow_yaw': x.get(p + 'ey', 0), 'elbow_roll': x.get(p + 'er', 0)}
+        leg = {'hip_yaw_pitch': x[p + 'hyp'], 'hip_roll': x.get(p + 'hr', 0), 'hip_pitch': x[p + 'hp'], 'knee': x[p + 'kn'], 'ankle_pitch': x[p + 'ap']}
+        frames.append({'pose': {'arms': arm, 'legs': leg}, 'move_s': x[p + 'move'], 'hold_s': x[p + 'hold']})
+    # the stand every get-up ends in (motion::StandPose)
+    frames.append({'pose': {'arms': {'shoulder_pitch': -90, 'shoulder_roll': 8}, 'legs': {'hip_pitch': 20, 'knee': -40, 'ankle_pitch': 20}},
+                   'move_s': x.get('stand_move', 0.6), 'hold_s': 0.3})
+    return {'name': 'search', 'frames': frames}
+
+
+def evaluate(x, args, workdir):
+    d = tempfile.mkdtemp(prefix='cand', dir=workdir)
+    with open(d + '/m.json', 'w') as f:
+        json.dump(motion(x), f)
+    script = f'''set -e; cd "{ROOT}"; read pid ap mp < <(scripts/rcssserver3d.sh start --sync --home "{d}/home")
+      "{args.binary}" simspark getup --sync --port $ap --monitor-port $mp --from {args.side} --trials 1 --type {args.type} \\
+        --motion "{d}/m.json" --trace --trial-timeout 6 --out "{d}/out" 2>"{d}/trace.txt" >/dev/null || true
+      scripts/rcssserver3d.sh stop $pid'''
+    subprocess.run(['bash', '-c', script], check=False, capture_output=True)
+    rows, cur = [], None
+    with open(d + '/trace.txt') as f:
+        for line in f:
+            w = line.split()
+            if line.startswith('t ') and len(w) >= 17:
+                cur = {'t': float(w[1]), 'phase': int(w[3]), 'z': float(w[5]), 'busy': int(w[16])}
+                rows.append(cur)
+    fit = 0.0
+    i = 0
+    while i < len(rows):
+        if rows[i]['phase'] >= 2 and rows[i]['busy'] == 1:
+            j = i
+            while j < len(rows) and rows[j]['busy'] == 1:
+                j += 1
+            if j - i > 20:
+                end = rows[min(j, len(rows) - 1)]['t']
+                zs = [r['z'] for r in rows if end - 0.2 <= r['t'] <= end + 0.5] or [0.0]
+                fit = 2 * min(zs) + sum(zs) / len(zs) + 0.3 * max(r['z'] for r in rows[i:j])
+                break
+        i += 1
+    try:
+        with open(d + '/out/summary.json') as f:
+            stood = json.load(f)['stood']
+    except (OSError, ValueError, KeyError):
+        stood = 0
+    subprocess.run(['rm', '-rf', d])
+    return fit + stood, stood
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('--from', dest='side', choices=['front', 'back'], required=True)
+    ap.add_argument('--start', required=True)
+    ap.add_argument('--iterations', type=int, default=150)
+    ap.add_argument('--seed', type=int, default=1)
+    ap.add_argument('--type', type=int, default=0)
+    ap.add_argument('--binary', default=os.path.join(ROOT, 'build/src/apps/keepaway3d'))
+    ap.add_argument('--out', required=True)
+    args = ap.parse_args()
+    with open(args.start) as f:
+        spec = json.load(f)
+    os.makedirs(args.out, exist_ok=True)
+    rng = random.Random(args.seed)
+    x = {k: v[0] for k, v in spec.items()}
+    log = open(os.path.join(args.out, 'log.txt'), 'w')
+    best, _ = evaluate(x, args, args.out)
+    scale = 1.0
+    print(f'start fitness {best:.3f}', file=log, flush=True)
+    for it in range(1, args.iterations + 1):
+        y = dict(x)
+        for k, (_, step, lo, hi) in spec.items():
+            if rng.random() < 0.35:
+                y[k] = min(hi, max(lo, x[k] + rng.gauss(0, step * scale)))
+        fit, stood = evaluate(y, args, args.out)
+        if fit > best:
+            best, x = fit, y
+            scale = min(2.0, scale * 1.5)
+            with open(os.path.join(args.out, 'best_params.json'), 'w') as f:
+                json.dump(x, f, indent=1)
+            with open(os.path.join(args.out, 'best_motion.json'), 'w') as f:
+                json.dump(motion(x), f, indent=1)
+        else:
+            scale = max(0.3, scale * 0.95)
+        print(f'{it} fitness {fit:.3f} stood {stood} best {best:.3f} scale {scale:.2f}', file=log, flush=True)
+
+
+if __name__ == '__main__':
+    sys.exit(main())
