@@ -3,3 +3,13 @@ list(FILTER app_cc EXCLUDE REGEX "_test\\.cc$")
 add_executable(keepaway3d ${app_cc})
 target_link_libraries(keepaway3d PRIVATE ka_exp CLI11::CLI11 tomlplusplus::tomlplusplus)
 add_test(NAME cli_contract COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" "$<TARGET_FILE:keepaway3d>")
+# MPI is optional (top-level CMakeLists.txt): without it `sweep --mpi` is refused
+set(ka_sweep_mpi 0)
+if(MPI_CXX_FOUND)
+  target_link_libraries(keepaway3d PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(keepaway3d PRIVATE KA_HAVE_MPI=1)
+  set(ka_sweep_mpi 1)
+endif()
+# the sweep end to end: one process, shards + merge, and MPI ranks when built with MPI
+add_test(NAME sweep_contract COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh" "$<TARGET_FILE:keepaway3d>"
+         ${ka_sweep_mpi} "${MPIEXEC_EXECUTABLE}")

@@ -45,6 +45,29 @@ expect_bad "unknown live scenario" simspark track --scenario moon --port 1 --out
 expect_bad "unknown robot type" simspark agent --behavior soccer --type 9 --port 1 --out "$tmp/r11"
 expect_bad "unknown robot type in soccer" simspark track --scenario soccer --type 9 --port 1 --out "$tmp/r12"
 expect_bad "no server" simspark agent --behavior soccer --port 1 --monitor-port 0 --out "$tmp/r13"
+# sweep plans: bad input is refused before anything is written
+sweep_plan() { printf 'command = "track"\nseeds = [1]\n[options]\nruns = 1\n%b\n' "$1" >"$tmp/$2.toml"; }
+sweep_plan '[grid]\n"ekf.measurement_noise" = [0.001]' good_sweep
+printf 'command = "track"\nfrobnicate = 1\nseeds = [1]\n[grid]\n"ekf.measurement_noise" = [0.001]\n' >"$tmp/sweep_key.toml"
+sweep_plan 'frobnicate = 1\n[grid]\n"ekf.measurement_noise" = [0.001]' sweep_option
+sweep_plan '[grid]\n"ekf.nonsense" = [0.001]' sweep_param
+sweep_plan '[grid]\n"ekf.measurement_noise" = []' sweep_empty
+sweep_plan '[grid]' sweep_nogrid
+expect_bad "sweep: unknown plan key" sweep "$tmp/sweep_key.toml" --out "$tmp/s1"
+expect_bad "sweep: unknown option" sweep "$tmp/sweep_option.toml" --out "$tmp/s12"
+expect_bad "sweep: unknown parameter in the grid" sweep "$tmp/sweep_param.toml" --out "$tmp/s2"
+expect_bad "sweep: empty grid list" sweep "$tmp/sweep_empty.toml" --out "$tmp/s3"
+expect_bad "sweep: empty grid" sweep "$tmp/sweep_nogrid.toml" --out "$tmp/s4"
+expect_bad "sweep: missing plan" sweep "$tmp/none.toml" --out "$tmp/s5"
+expect_bad "sweep: shard 0/3" sweep "$tmp/good_sweep.toml" --shard 0/3 --out "$tmp/s6"
+expect_bad "sweep: shard 4/3" sweep "$tmp/good_sweep.toml" --shard 4/3 --out "$tmp/s7"
+expect_bad "sweep: shard x/y" sweep "$tmp/good_sweep.toml" --shard x/y --out "$tmp/s8"
+expect_bad "sweep: merge of nothing" sweep "$tmp/good_sweep.toml" --merge --out "$tmp/s9"
+expect_bad "sweep: --mpi with --shard" sweep "$tmp/good_sweep.toml" --mpi --shard 1/2 --out "$tmp/s10"
+expect_bad "sweep: bad --set" sweep "$tmp/good_sweep.toml" --set ekf.measurement_noise=-1 --out "$tmp/s11"
+for d in s1 s2 s3 s4 s5 s6 s7 s8 s9 s10 s11 s12; do
+  if [ -e "$tmp/$d" ]; then fail=$((fail + 1)); echo "FAIL: sweep $d written for bad input"; fi
+done
 for d in r r2 r3 r4 r5; do
   if [ -e "$tmp/$d/summary.json" ]; then fail=$((fail + 1)); echo "FAIL: $d/summary.json written for bad input"; fi
 done

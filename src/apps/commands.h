@@ -43,5 +43,6 @@ void RegisterSimspark(CLI::App& app, Context& ctx);
 void RegisterBaselines(CLI::App& app, Context& ctx);
 void RegisterLearn(CLI::App& app, Context& ctx);
 void RegisterReproduce(CLI::App& app, Context& ctx);
+void RegisterSweep(CLI::App& app, Context& ctx);
 
 }  // namespace ka::apps

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   ka::apps::RegisterBaselines(app, ctx);
   ka::apps::RegisterLearn(app, ctx);
   ka::apps::RegisterReproduce(app, ctx);
+  ka::apps::RegisterSweep(app, ctx);
   // a first word that is no command gets a clear line of its own
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
