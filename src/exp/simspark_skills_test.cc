@@ -63,8 +63,8 @@ TEST(SimsparkSkills, RealServerGetsUpFromTheFront) {
 }
 
 // One kick from the zone's centre moves the ball at least 2 m without a fall
-// (measured: 2.8 m median, no misses or falls in 10, docs/motion.md; the
-// issue's target is 3 m).
+// (measured: 3.22 m median, no misses or falls in 10, docs/motion.md; the
+// target is 3 m).
 TEST(SimsparkSkills, RealServerKicksTheBall) {
   PrivateServer srv("kick");
   if (srv.missing()) GTEST_SKIP() << "no rcssserver3d installed";
