@@ -212,7 +212,10 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
   live::NaoAgent& agent = *a.agent;
 
   // a run's stages: the clock reset asked, the placement made, playing
-  enum class Stage { kReset, kSettle, kPlay, kDone } stage = Stage::kReset;
+  enum class Stage { kStop, kReset, kSettle, kPlay, kDone } stage = Stage::kReset;
+  // s: between runs the robot stands this long before the trainer moves it, longer while a
+  // kick or a get-up ends, at most kStopMaxS (a robot that cannot get up is moved lying); ours
+  constexpr double kStopBeforePlacementS = 1.0, kStopMaxS = 4.0;
   int run = 0;
   bool kicked_off = false;
   double stage_since = 0, run_t0 = 0;
@@ -236,13 +239,22 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
     runs->push_back({goal, game_time() - run_t0, agent.motion().kicks() - kicks0, agent.motion().falls() - falls0,
                      agent.motion().get_ups() - get_ups0});
     ++run;
-    stage = run < opt.runs ? Stage::kReset : Stage::kDone;
+    // before the next placement the robot stops and stands (a robot moved mid-stride lands on one foot)
+    agent.set_paused(true);
+    stage = run < opt.runs ? Stage::kStop : Stage::kDone;
   };
   s.set_done([&] { return stage == Stage::kDone; });
   s.set_on_clock([&]() -> Status {
     if (!kicked_off) return Status::Ok();
     const double now = agent.last().now_s.value_or(0), t = game_time();
     switch (stage) {
+      case Stage::kStop:
+        if (stage_since == 0) stage_since = now;
+        if ((now - stage_since >= kStopBeforePlacementS && !agent.motion().busy()) || now - stage_since >= kStopMaxS) {
+          stage = Stage::kReset;
+          stage_since = 0;
+        }
+        break;
       case Stage::kReset:
         // the clock back to 0 (a run may last a half), then wait until the monitor, whose stream
         // lags the agents' by up to some 0.5 s of game time in sync mode, shows the new clock too
@@ -265,6 +277,7 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
           KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)));
           s.ResetTruth();
           agent.StartRun(start);
+          agent.set_paused(false);
           eval.placements_s = {t};
           run_first_cycle = agent.cycles().size();
           kicks0 = agent.motion().kicks();

@@ -71,6 +71,7 @@ void NaoAgent::StartRun(const Pose2& start) {
   setup_.start_pose = start;
   wm_.Reset(start, last_now_.value_or(0));
   soccer_ = agent::SoccerAgent(setup_.skills, setup_.goal_centre, setup_.kick_distance_m);
+  engine_.Restart();
   scoring_ = false;
   started_ = last_now_.has_value();
 }
@@ -157,7 +158,8 @@ Status NaoAgent::OnMessage(std::string_view message) {
 
   // decide and act
   cmd_ = sim::Command{};
-  if (soccer) cmd_ = soccer_.Decide(wm_, percepts_);
+  if (soccer && !paused_) cmd_ = soccer_.Decide(wm_, percepts_);
+  else if (paused_) cmd_ = sim::Command{};
   else agent::TrackBallWithHead(wm_, setup_.skills, percepts_, &cmd_);
   Act();
   return Status::Ok();

@@ -69,8 +69,14 @@ class NaoAgent {
   Status OnMessage(std::string_view message);
   // A new run from `start` (field frame), as after a beam: the world model
   // and the behaviour start afresh (the trackers empty, scoring from the
-  // next sighting); the body and its motion go on.
+  // next sighting), and the motion restarts from standing (the robot was
+  // just put there upright: MotionEngine::Restart).
   void StartRun(const Pose2& start);
+  // Paused, the soccer behaviour is not asked: the body stands where it is
+  // (a kick or a get-up that runs ends first), the head still. For the
+  // trainer's placements between runs.
+  void set_paused(bool paused) { paused_ = paused; }
+  bool paused() const { return paused_; }
   // The effectors for the last message (hinge speeds, say); without (syn).
   const std::string& Reply() const { return reply_; }
 
@@ -103,6 +109,7 @@ class NaoAgent {
   agent::WorldModel wm_;
   agent::SoccerAgent soccer_;
   motion::MotionEngine engine_;
+  bool paused_ = false;
   motion::BodyController body_;
   motion::BodySensors sensed_;
   simspark::SexpDoc doc_;

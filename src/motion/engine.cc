@@ -53,6 +53,17 @@ void MotionEngine::StartSkill(std::unique_ptr<Skill> s, const BodySensors& sense
   state_ = State::kSkill;
 }
 
+void MotionEngine::Restart() {
+  skill_.reset();
+  skill_is_get_up_ = false;
+  state_ = State::kWalk;
+  walk_ = Walk(model_, walk_params_);
+  fall_.Reset();
+  fallen_ = false;
+  lying_s_ = 0;
+  started_ = false;  // the next Step eases into the stance from the sensed pose
+}
+
 void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request, double dt) {
   torso_.UpdateOurFrame(sensed.gyro_rps, sensed.acc_mps2, dt);
   odo_ = {};

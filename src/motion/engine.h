@@ -59,6 +59,11 @@ class MotionEngine {
 
   // One cycle, dt after the last.
   void Step(const BodySensors& sensed, const MotionRequest& request, double dt);
+  // The robot was put somewhere else, upright (a trainer's move, a beam):
+  // whatever ran is dropped, the walk starts again from standing, and for
+  // `settle_s` the body only eases into the stance, as at the start. The
+  // counts are kept.
+  void Restart();
 
   const BodyPose& targets() const { return targets_; }
   const WalkOdometry& odometry() const { return odo_; }  // this cycle's, zero unless walking

@@ -116,6 +116,36 @@ TEST(MotionEngine, AtTheStartItOnlyEasesIntoTheStance) {
   EXPECT_NEAR(e.targets().leg(Side::kLeft, kKnee), ref.targets().leg(Side::kLeft, kKnee), 0.05);
 }
 
+TEST(MotionEngine, ARestartDropsTheKickAndTheFallAndEasesIntoTheStance) {
+  int kicks = 0, get_ups = 0;
+  EngineParams p;
+  p.settle_s = 0.2;
+  MotionEngine e = Engine(&kicks, &get_ups, p);
+  MotionRequest walk;
+  walk.walk.vx_mps = 0.3;
+  for (int i = 0; i < 40; ++i) e.Step(Upright(), walk, 0.02);
+  MotionRequest kick = walk;
+  kick.kick = KickRequest{};
+  e.Step(Upright(), kick, 0.02);
+  ASSERT_TRUE(e.busy());
+  // moved by the trainer mid-kick: a jolt as it drops, then upright on bent legs
+  e.Restart();
+  EXPECT_FALSE(e.busy());
+  BodySensors jolt = LyingOnTheBack(), bent = Upright();
+  jolt.joints.leg(Side::kLeft, kKnee) = bent.joints.leg(Side::kLeft, kKnee) = -1.2;
+  e.Step(jolt, walk, 0.02);
+  EXPECT_NEAR(e.targets().leg(Side::kLeft, kKnee), -1.2, 0.05);  // from where the body is
+  EXPECT_EQ(e.odometry().dx_m, 0.0);
+  for (int i = 0; i < 9; ++i) e.Step(bent, walk, 0.02);
+  EXPECT_EQ(get_ups, 0);
+  EXPECT_EQ(e.falls(), 0);
+  EXPECT_EQ(e.kicks(), 1);  // the counts are kept
+  // after the settling the walk starts again from standing: the first cycles walk slowly
+  for (int i = 0; i < 5; ++i) e.Step(Upright(), walk, 0.02);
+  EXPECT_EQ(e.state(), MotionEngine::State::kWalk);
+  EXPECT_LT(e.odometry().dx_m, 0.3 * 0.02);
+}
+
 TEST(MotionEngine, WithoutSkillsAKickIsIgnored) {
   auto model = NaoModel::ForType(0);
   MotionEngine e(*model, WalkParams{}, ImuParams{}, FallParams{}, NoSettling());
