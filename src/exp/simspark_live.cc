@@ -219,6 +219,7 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
   int run = 0;
   bool kicked_off = false;
   double stage_since = 0, run_t0 = 0;
+  Vec3 placed_ball{0, 0, 0};
   std::size_t run_first_cycle = 0;
   long long kicks0 = 0, falls0 = 0, get_ups0 = 0;
   std::vector<RunOutcome> outcomes;
@@ -274,6 +275,7 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
           if (!move.ok()) return move.status();
           KA_RETURN_IF_ERROR(s.SendMonitor(*move));
           KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerBall(ball, {0, 0, 0})));
+          placed_ball = ball;
           KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)));
           s.ResetTruth();
           agent.StartRun(start);
@@ -290,9 +292,14 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
           return Status::Error("the server did not set its clock back for the next run (trainer command (time 0))");
         }
         break;
-      case Stage::kSettle:
+      case Stage::kSettle: {
+        // the referee judges once the monitor shows the ball where it was put (after a goal
+        // its stream still has the ball in the goal for a few cycles), at most 2 s later
+        const auto b = s.scene().Ball();
+        if ((b && std::hypot(b->x - placed_ball.x, b->y - placed_ball.y) < 0.1) || now - stage_since > 2.0) stage = Stage::kPlay;
+        break;
+      }
       case Stage::kPlay: {
-        stage = Stage::kPlay;
         const auto b = s.scene().Ball();
         // the referee: a goal ends the run; a ball out is put back in; the clock's end ends it too
         if (b && b->x > hx + r && std::abs(b->y) < config.sim.field.goal_width_m / 2 && b->z < config.sim.field.goal_height_m) {
