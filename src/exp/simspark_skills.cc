@@ -65,6 +65,13 @@ class Recovery {
   }
   int attempts() const { return attempts_; }
   void ResetAttempts() { attempts_ = 0; }
+  // The robot was put upright by the trainer: whatever ran is dropped.
+  void Cancel() {
+    running_ = false;
+    skill_ = nullptr;
+    after_s_ = 10;
+    waiting_s_ = 0;
+  }
   const std::string& detected() const { return detected_; }
   const std::string& chosen() const { return chosen_; }
   bool running() const { return running_; }
@@ -198,6 +205,10 @@ Result<GetUpProbeResult> RunGetUpProbe(const Config& config, const GetUpProbeOpt
                                           robot->pose.theta * kRadToDeg - 90);
         if (cmd.ok()) (void)ctx.SendTrainer(*cmd);
       }
+      // upright again: the body eases into the stand, the detector starts afresh
+      recovery.Cancel();
+      fall.Reset();
+      *target = stand;
       settle_s = 2.0;
     }
     return static_cast<int>(res.trials.size()) < opt.trials;
