@@ -62,7 +62,10 @@ same "--threads 2" "$tmp/single" "$tmp/threads"
 if [ "$have_mpi" = 1 ] && [ -n "$mpiexec" ] && command -v "$mpiexec" >/dev/null 2>&1; then
   root=()
   [ "$(id -u)" -eq 0 ] && root=(--allow-run-as-root)
-  if "$mpiexec" "${root[@]}" -n 2 --oversubscribe "$bin" sweep "$tmp/plan.toml" --mpi --out "$tmp/mpi" >"$tmp/mpi.log" 2>&1; then
+  # under AddressSanitizer, leak detection is off for this run only: OpenMPI's plugins leak at exit,
+  # in modules unloaded by then, which a suppression cannot name (memory errors are still caught)
+  if ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+     "$mpiexec" "${root[@]}" -n 2 --oversubscribe "$bin" sweep "$tmp/plan.toml" --mpi --out "$tmp/mpi" >"$tmp/mpi.log" 2>&1; then
     same "mpirun -n 2" "$tmp/single" "$tmp/mpi"
   else
     bad "mpirun -n 2: $(tail -3 "$tmp/mpi.log")"
