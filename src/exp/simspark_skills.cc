@@ -114,7 +114,7 @@ Result<GetUpProbeResult> RunGetUpProbe(const Config& config, const GetUpProbeOpt
   enum class Phase { kSettle, kPush, kDown, kCheck } phase = Phase::kSettle;
   GetUpProbeResult res;
   GetUpTrial trial;
-  double phase_t = -1, settle_s = 2.0, t_down = -1, up_since = -1, detected_t = -1;
+  double phase_t = -1, settle_s = 2.0, t_down = -1, up_since = -1, detected_t = -1, settle_down_since = -1;
   auto next = [&](Phase p, double now) {
     phase = p;
     phase_t = now;
@@ -197,9 +197,15 @@ Result<GetUpProbeResult> RunGetUpProbe(const Config& config, const GetUpProbeOpt
         if (now - phase_t >= opt.stand_check_s) finish(now, z);
         break;
     }
-    if ((phase == Phase::kDown || phase == Phase::kCheck) && t_down >= 0 && now - t_down > opt.timeout_s) {
+    // down between trials (a re-stand that fell again) as long as a trial may take: stood up again
+    settle_down_since = phase == Phase::kSettle && z < kNotStandingTorsoM ? (settle_down_since < 0 ? now : settle_down_since) : -1;
+    const bool stuck_in_settle = settle_down_since >= 0 && now - settle_down_since > opt.timeout_s;
+    const bool failed = (phase == Phase::kDown || phase == Phase::kCheck) && t_down >= 0 && now - t_down > opt.timeout_s;
+    if (failed || stuck_in_settle) {
       // a failed trial: the trainer stands the robot up where it lies
-      finish(now, z);
+      if (failed) finish(now, z);
+      settle_down_since = -1;
+      phase_t = now;
       if (robot) {
         auto cmd = simspark::TrainerAgent(simspark::Side::kLeft, 1, {robot->pose.p.x, robot->pose.p.y, model->torso_height_m + 0.02},
                                           robot->pose.theta * kRadToDeg - 90);
