@@ -88,8 +88,8 @@ class NaoAgent {
   const std::vector<CycleRecord>& cycles() const { return cycles_; }
   const simspark::AgentMessage& last() const { return msg_; }
   const sim::Percepts& percepts() const { return percepts_; }
+  const sim::Command& command() const { return cmd_; }  // the behaviour's, this cycle
   const agent::WorldModel& world() const { return wm_; }
-  const sim::Command& command() const { return cmd_; }
   motion::MotionEngine& motion() { return engine_; }
   const motion::MotionEngine& motion() const { return engine_; }
   simspark::Side side() const { return side_; }

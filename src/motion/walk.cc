@@ -35,6 +35,7 @@ Status WalkParams::Validate() const {
   if (!(max_step_x_m >= 0 && max_step_back_m >= 0 && max_step_y_m >= 0 && max_turn_rad >= 0))
     return Status::Error("walk step limits must not be negative");
   if (!(accel_x_m > 0 && accel_y_m > 0 && accel_turn_rad > 0)) return Status::Error("walk acceleration limits must be positive");
+  if (!(max_combined > 0)) return Status::Error("walk.max_combined must be positive");
   if (!(yaw_feedback >= 0 && max_yaw_correction_rad >= 0)) return Status::Error("walk yaw feedback must not be negative");
   return Status::Ok();
 }
@@ -56,6 +57,9 @@ void Describe(WalkParams& p, ParamRegistry& r) {
         "ours, raised from 0.035 after live runs on rcssserver3d 0.7.2 sync mode (docs/motion.md)", {0, 0.2});
   r.Add("max_turn_rad", &p.max_turn_rad, "rad", "body turn per step",
         "ours, raised from 0.25 after live runs on rcssserver3d 0.7.2 sync mode (docs/motion.md)", {0, 1.5});
+  r.Add("max_combined", &p.max_combined, "", "largest length of the step's shares of its three limits (forward, sideways, turn)",
+        "ours, after live soccer runs on rcssserver3d 0.7.2 sync mode: steps at all three limits fell backwards (docs/motion.md)",
+        {0.1, 1.8});
   r.Add("accel_x_m", &p.accel_x_m, "m", "largest change of the forward step between steps", "ours", {1e-4, 0.3});
   r.Add("accel_y_m", &p.accel_y_m, "m", "largest change of the sideways step between steps", "ours", {1e-4, 0.2});
   r.Add("accel_turn_rad", &p.accel_turn_rad, "rad", "largest change of the turn between steps", "ours", {1e-4, 1.5});
@@ -101,9 +105,20 @@ FootPose Walk::Target(Side s) const {
 void Walk::StartStep(const WalkRequest& r) {
   const double T = p_.step_period_s;
   // the request as steps, within the limits, then within the acceleration limits of the last step
-  const double tx = std::clamp(r.vx_mps * T, -p_.max_step_back_m, p_.max_step_x_m);
-  const double ty = std::clamp(r.vy_mps * T, -p_.max_step_y_m, p_.max_step_y_m);
-  const double tt = std::clamp(r.omega_rps * T, -p_.max_turn_rad, p_.max_turn_rad);
+  double tx = std::clamp(r.vx_mps * T, -p_.max_step_back_m, p_.max_step_x_m);
+  double ty = std::clamp(r.vy_mps * T, -p_.max_step_y_m, p_.max_step_y_m);
+  double tt = std::clamp(r.omega_rps * T, -p_.max_turn_rad, p_.max_turn_rad);
+  // forward, sideways and turning at their limits together: scaled down along the step's own direction
+  const auto share = [](double v, double limit) { return limit > 0 ? v / limit : 0.0; };
+  const double sx = share(tx, tx >= 0 ? p_.max_step_x_m : p_.max_step_back_m), sy = share(ty, p_.max_step_y_m),
+               st = share(tt, p_.max_turn_rad);
+  const double combined = std::sqrt(sx * sx + sy * sy + st * st);
+  if (combined > p_.max_combined && combined > 0) {
+    const double k = p_.max_combined / combined;
+    tx *= k;
+    ty *= k;
+    tt *= k;
+  }
   smoothed_ = {Toward(smoothed_.dx_m, tx, p_.accel_x_m), Toward(smoothed_.dy_m, ty, p_.accel_y_m),
                Toward(smoothed_.dtheta_rad, tt, p_.accel_turn_rad)};
   // the heading lost so far, won back over the coming steps

@@ -54,6 +54,10 @@ struct WalkParams {
   double max_step_back_m = 0.05;  // m, backwards; ours
   double max_step_y_m = 0.04;     // m, body move per step sideways (0.2 m/s at 0.2 s); ours, raised from 0.035 after live runs (docs/motion.md)
   double max_turn_rad = 0.3;      // rad, body turn per step (1.5 rad/s at 0.2 s); ours, raised from 0.25 after live runs (docs/motion.md)
+  // the step's shares of the three limits above, as a length (sqrt of the sum of their squares), at
+  // most this: a step at all three limits at once is scaled down along its own direction; ours, after
+  // live soccer runs (docs/motion.md)
+  double max_combined = 1.0;
   double accel_x_m = 0.02;        // m, the largest change of the forward step from one step to the next; ours
   double accel_y_m = 0.015;       // m, sideways; ours
   double accel_turn_rad = 0.1;    // rad, turning; ours

@@ -160,6 +160,28 @@ TEST(Walk, CommandChangesAreLimited) {
   EXPECT_NEAR(last, p.max_step_x_m, 1e-12);
 }
 
+// Forward, sideways and turning at their limits together: the step is scaled
+// down along its own direction, so that its shares of the three limits make a
+// vector of length walk.max_combined; one axis alone still reaches its limit.
+TEST(Walk, StepsAtEveryLimitAtOnceAreScaledDown) {
+  const WalkParams p;
+  Walk w = MakeWalk();
+  for (int k = 0; k < 300; ++k) w.Step({10, 10, 10});
+  const WalkOdometry s = w.step();
+  const double length = std::hypot(s.dx_m / p.max_step_x_m, s.dy_m / p.max_step_y_m, s.dtheta_rad / p.max_turn_rad);
+  EXPECT_NEAR(length, p.max_combined, 1e-9);
+  EXPECT_NEAR(s.dx_m / p.max_step_x_m, s.dtheta_rad / p.max_turn_rad, 1e-9);  // its direction kept
+  EXPECT_NEAR(s.dx_m / p.max_step_x_m, s.dy_m / p.max_step_y_m, 1e-9);
+  Walk straight = MakeWalk();
+  for (int k = 0; k < 300; ++k) straight.Step({10, 0, 0});
+  EXPECT_NEAR(straight.step().dx_m, p.max_step_x_m, 1e-12);
+  WalkParams loose;
+  loose.max_combined = 1.8;  // above sqrt(3): no scaling
+  Walk corner = MakeWalk(0, loose);
+  for (int k = 0; k < 300; ++k) corner.Step({10, 10, 10});
+  EXPECT_NEAR(corner.step().dx_m, p.max_step_x_m, 1e-12);
+}
+
 // With the gyro: the odometry's turn is the measured one, and a turn the
 // body does not make is asked for again in the next steps.
 TEST(Walk, GyroFeedbackCorrectsTheHeading) {
@@ -211,6 +233,9 @@ TEST(Walk, BadParametersAreRefused) {
   EXPECT_FALSE(p.Validate().ok());
   p = {};
   p.accel_x_m = 0;
+  EXPECT_FALSE(p.Validate().ok());
+  p = {};
+  p.max_combined = 0;
   EXPECT_FALSE(p.Validate().ok());
 }
 
