@@ -54,24 +54,23 @@ KeyframeMotion GetUpFrontMotion(const GetUpParams& p) {
 }
 
 KeyframeMotion GetUpBackMotion(const GetUpParams& p) {
-  // found on rcssserver3d 0.7.2 by scripts/getup-search.py from data/getup/back_start.json, three
-  // falls per evaluation (docs/motion.md), rounded to the degree and 0.01 s
+  // found on rcssserver3d 0.7.2 by scripts/getup-search.py from data/getup/back_start.json, with
+  // three and then five falls per evaluation (docs/motion.md), rounded to the degree and 0.01 s
   KeyframeMotion m{"getup_back", "ours, a random search on rcssserver3d 0.7.2 (scripts/getup-search.py)", {}};
   // on the back: the straight legs raised (a jackknife) with the thighs turned out, the arms above
   // the head: the torso sits up part way
-  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = 80}, {.hip_yaw_pitch = -41, .hip_pitch = 92, .knee = -3, .ankle_pitch = 44}),
-                           0.54, 0.33, p));
-  // the legs thrown down and the arms swung back to the ground behind (asked in 0.05 s)
-  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = -99, .shoulder_roll = 2}, {.hip_yaw_pitch = -9, .hip_pitch = 5, .knee = -4, .ankle_pitch = 12}),
-                           0.05, 0.19, p));
+  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = 60, .shoulder_roll = 4}, {.hip_yaw_pitch = -39, .hip_pitch = 100, .ankle_pitch = 30}),
+                           0.52, 0.28, p));
+  // the legs thrown down and the arms swung down along the body
+  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = -82, .shoulder_roll = 1}, {.hip_yaw_pitch = -15, .ankle_pitch = 4}), 0.12, 0.16, p));
   // the legs snapped in, the thighs wide open: the feet land under the hips, the torso over them
-  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = -47, .shoulder_roll = 13},
-                                     {.hip_yaw_pitch = -81, .hip_pitch = 99, .knee = -124, .ankle_pitch = 72}),
-                           0.16, 0.22, p));
+  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = -60, .shoulder_roll = 2},
+                                     {.hip_yaw_pitch = -87, .hip_pitch = 99, .knee = -122, .ankle_pitch = 57}),
+                           0.12, 0.24, p));
   // a deep squat on flat feet
-  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = -66, .shoulder_roll = 7}, {.hip_pitch = 64, .knee = -130, .ankle_pitch = 63}),
-                           0.45, 0.07, p));
-  m.frames.push_back(Frame(StandPose(), 0.61, 0.3, p));
+  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = -79, .shoulder_roll = 7}, {.hip_pitch = 68, .knee = -130, .ankle_pitch = 73}),
+                           0.45, 0.02, p));
+  m.frames.push_back(Frame(StandPose(), 0.65, 0.3, p));
   return m;
 }
 
