@@ -1,10 +1,14 @@
 #include "agent/localizer.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ka::agent {
 
-Status LocalizerParams::Validate() const { return Status::Ok(); }
+Status LocalizerParams::Validate() const {
+  if (!(fall_sd_xy_m >= 0 && fall_sd_theta_rad >= 0)) return Status::Error("localizer.fall_sd_* must not be negative");
+  return Status::Ok();
+}
 
 void Describe(LocalizerParams& p, ParamRegistry& r) {
   ParamRegistry::Scope s(r, "localizer");
@@ -17,6 +21,9 @@ void Describe(LocalizerParams& p, ParamRegistry& r) {
   r.Add("meas_sd_abs_m", &p.meas_sd_abs_m, "m", "floor of the landmark position sd", "ours", {1e-4, 10});
   r.Add("gate_sigma", &p.gate_sigma, "1", "landmarks beyond this many sd are ignored", "ours", {0.5, 100});
   r.Add("max_landmark_distance_m", &p.max_landmark_distance_m, "m", "farther landmarks are ignored", "ours", {0.5, 100});
+  r.Add("fall_sd_xy_m", &p.fall_sd_xy_m, "m", "after a fall the position sd is raised to at least this (0: off)", "ours", {0, 10});
+  r.Add("fall_sd_theta_rad", &p.fall_sd_theta_rad, "rad", "after a fall the heading sd is raised to at least this (0: off)", "ours", {0, 4});
+  r.Add("landmarks_while_fallen", &p.landmarks_while_fallen, "correct the pose with landmarks seen while fallen", "ours");
 }
 
 FieldKnowledge MakeFieldKnowledge(double length_m, double width_m, double goal_width_m, double goal_height_m) {
@@ -34,6 +41,13 @@ void Localizer::Reset(const Pose2& pose, double sd_xy, double sd_th) {
     for (double& v : row) v = 0;
   P_[0][0] = P_[1][1] = sd_xy * sd_xy;
   P_[2][2] = sd_th * sd_th;
+}
+
+void Localizer::Inflate(double sd_xy, double sd_th) {
+  const double vxy = sd_xy * sd_xy, vth = sd_th * sd_th;
+  const double v[3] = {std::max(P_[0][0], vxy), std::max(P_[1][1], vxy), std::max(P_[2][2], vth)};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) P_[i][j] = i == j ? v[i] : 0.0;
 }
 
 void Localizer::Predict(const sim::Odometry& odo) {

@@ -24,6 +24,14 @@ struct LocalizerParams {
   double meas_sd_abs_m = 0.01;      // m, floor of the landmark position sd (calibration offset, rounding), ours
   double gate_sigma = 4.0;          // 1, landmark observations beyond this many sd are ignored, ours
   double max_landmark_distance_m = 12.0;  // m, farther landmarks are ignored (angle errors grow with distance), ours
+  // after a fall (the robot up again) the pose's sd is raised to at least these, so that landmarks
+  // are taken again where the fall and the get-up moved and turned the body unseen by odometry;
+  // 0: off (the embedded robot, whose falls move it nowhere); ours
+  double fall_sd_xy_m = 0.0;
+  double fall_sd_theta_rad = 0.0;
+  // landmarks taken while fallen: the embedded robot's camera stays where an upright one's would,
+  // a real lying robot's does not (its torso estimate is not made for lying); ours
+  bool landmarks_while_fallen = true;
   Status Validate() const;
 };
 void Describe(LocalizerParams& p, ParamRegistry& r);
@@ -40,6 +48,8 @@ class Localizer {
   // Starts at a known pose (the beam position) with the given sd.
   void Reset(const Pose2& pose, double sd_xy_m, double sd_theta_rad);
   void Predict(const sim::Odometry& odo);
+  // The pose's sd raised to at least these (the covariance's variances; correlations dropped).
+  void Inflate(double sd_xy_m, double sd_theta_rad);
   // Corrects with every landmark in the frame, given the agent's own camera pose estimate.
   void Correct(const sim::VisionFrame& frame, const sim::CameraPose& camera);
   const Pose2& pose() const { return pose_; }

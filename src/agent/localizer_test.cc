@@ -67,5 +67,29 @@ TEST(Localizer, AFarOutlierIsGatedOut) {
   EXPECT_NEAR(loc.pose().p.x, 3.0, 1e-12);
 }
 
+// A pose believed with confidence but 0.8 m and 0.4 rad off (a robot that
+// fell and got up turned): its landmarks are gated out; after Inflate they
+// are taken and pull it back.
+TEST(Localizer, AfterInflatingAConfidentWrongPoseIsCorrected) {
+  const FieldKnowledge f = MakeFieldKnowledge(30, 20, 2.1, 0.8);
+  LocalizerParams p;
+  p.max_landmark_distance_m = 25;
+  const Pose2 truth{{-3.0, 1.0}, 0.3};
+  const sim::CameraPose cam = sim::ComputeCameraPose({}, {}, 0, 0);
+  Localizer stuck(p, f), freed(p, f);
+  for (Localizer* l : {&stuck, &freed}) l->Reset({{-2.3, 0.6}, 0.7}, 0.02, 0.01);
+  freed.Inflate(0.5, 1.0);
+  for (int i = 0; i < 40; ++i)
+    for (Localizer* l : {&stuck, &freed}) {
+      l->Predict({});
+      l->Correct(SeeLandmarks(f, truth, cam), cam);
+    }
+  EXPECT_EQ(stuck.corrections(), 0);
+  EXPECT_GT(Norm(stuck.pose().p - truth.p), 0.7);
+  EXPECT_GT(freed.corrections(), 0);
+  EXPECT_LT(Norm(freed.pose().p - truth.p), 0.05);
+  EXPECT_NEAR(freed.pose().theta, truth.theta, 0.01);
+}
+
 }  // namespace
 }  // namespace ka::agent

@@ -45,6 +45,7 @@ WorldModel::WorldModel(const Config& config, std::vector<std::unique_ptr<track::
 void WorldModel::Reset(const Pose2& start, double time_s) {
   camera_ = sim::ComputeCameraPose(config_.camera, {}, 0, 0);
   localizer_.Reset(start, config_.start_sd_xy_m, config_.start_sd_theta_rad);
+  was_fallen_ = false;
   self_frame_ = Frame2(localizer_.pose());
   for (auto& t : trackers_) t->Reset();
   time_s_ = time_s;
@@ -67,9 +68,14 @@ void WorldModel::Update(const sim::Percepts& p) {
   // between frames uses the last one's height)
   if (p.has_vision) camera_ = sim::ComputeCameraPose(config_.camera, p.torso, p.neck_yaw_rad, p.neck_pitch_rad);
   if (config_.localize) {
+    // up again after a fall: where it now is and faces is less certain than odometry says
+    const LocalizerParams& lp = config_.localizer;
+    if (was_fallen_ && !p.fallen && (lp.fall_sd_xy_m > 0 || lp.fall_sd_theta_rad > 0))
+      localizer_.Inflate(lp.fall_sd_xy_m, lp.fall_sd_theta_rad);
     localizer_.Predict(p.odometry);
-    if (p.has_vision) localizer_.Correct(p.vision, camera_);
+    if (p.has_vision && (lp.landmarks_while_fallen || !p.fallen)) localizer_.Correct(p.vision, camera_);
   }
+  was_fallen_ = p.fallen;
   self_frame_ = Frame2(localizer_.pose());
 
   // trackers move with the torso frame every cycle

@@ -117,6 +117,7 @@ class WorldModel {
 
   Config config_;
   Localizer localizer_;
+  bool was_fallen_ = false;  // the last percepts said fallen
   std::vector<std::unique_ptr<track::BallTracker>> trackers_;
   track::CommFallback fallback_;  // the paper's 3 s communication fallback
   int control_ = 0;

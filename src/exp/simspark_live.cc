@@ -252,11 +252,15 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
       const sim::Command& c = agent.command();
       const auto robot = s.scene().Robot(simspark::Side::kLeft, 1);
       const motion::TorsoAttitude att = agent.motion().torso().attitude();
-      std::fprintf(stderr, "t %.2f run %d stage %d walk %.2f %.2f %.2f kick %d motion %d fallen %d est_roll %.1f est_pitch %.1f z %.3f up %.2f %.2f %.2f\n",
+      const Pose2 self = agent.world().self();
+      std::fprintf(stderr,
+                   "t %.2f run %d stage %d walk %.2f %.2f %.2f kick %d motion %d fallen %d est_roll %.1f est_pitch %.1f z %.3f up %.2f %.2f %.2f"
+                   " self %.2f %.2f %.2f true %.2f %.2f %.2f\n",
                    t, run, static_cast<int>(stage), c.walk.vx_mps, c.walk.vy_mps, c.walk.omega_rps, c.kick ? 1 : 0,
                    static_cast<int>(agent.motion().state()), agent.motion().fallen() ? 1 : 0, att.roll_rad / kDegToRad,
                    att.pitch_rad / kDegToRad, robot ? robot->torso_m.z : 0.0, robot ? robot->up.x : 0.0, robot ? robot->up.y : 0.0,
-                   robot ? robot->up.z : 0.0);
+                   robot ? robot->up.z : 0.0, self.p.x, self.p.y, self.theta, robot ? robot->pose.p.x : 0.0, robot ? robot->pose.p.y : 0.0,
+                   robot ? robot->pose.theta : 0.0);
     }
     switch (stage) {
       case Stage::kStop:

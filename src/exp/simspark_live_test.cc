@@ -565,6 +565,14 @@ TEST(SimsparkLive, RealServerSoccerAgentWalksToTheBall) {
   ASSERT_GT(d0, 0);
   EXPECT_LT(d1, d0 - 0.8) << "from " << d0 << " m to " << d1 << " m";
   EXPECT_GT(a->agents[0]->motion().kicks() + a->agents[0]->counts().ball_percepts, 0);
+  // it localises itself: its pose belief is scored against the monitor's, near but not exact
+  ASSERT_TRUE(a->tracking);
+  ASSERT_FALSE(a->tracking->runs.empty());
+  const RunOutcome& run = a->tracking->runs[0];
+  ASSERT_GT(run.cycles, 100);
+  const double self_x = run.self_loc_abs_x / static_cast<double>(run.cycles);
+  EXPECT_GT(self_x, 0.0);
+  EXPECT_LT(self_x, 1.0);
 }
 
 }  // namespace

@@ -26,6 +26,13 @@ Result<std::unique_ptr<live::NaoAgent>> MakeNaoAgent(const Config& config, live:
   s.kick = config.kick;
   s.percepts = config.simspark;
   s.world = MakeWorldModelConfig(config);
+  // the agent knows the real server's field: its landmarks are there, not on the embedded field
+  const simspark::PerceptOptions& sf = config.simspark;
+  s.world.field = agent::MakeFieldKnowledge(sf.field_length_m, sf.field_width_m, sf.goal_width_m, sf.goal_height_m);
+  s.world.localizer.max_landmark_distance_m = sf.max_landmark_distance_m;
+  s.world.localizer.fall_sd_xy_m = sf.fall_sd_xy_m;
+  s.world.localizer.fall_sd_theta_rad = sf.fall_sd_theta_rad;
+  s.world.localizer.landmarks_while_fallen = sf.landmarks_while_fallen;
   s.skills = config.skill;
   // on the real server the agent lines up for the real kick: its zone (kick.*), not the embedded robot's
   s.skills.kick_behind_m = config.kick.ball_x_m;
@@ -109,6 +116,9 @@ RunOutcome Evaluate(const live::NaoAgent& agent, const TruthTimeline& truth, con
     const Vec2 b = XY(*ball);
     // the estimates placed with the agent's own pose when it localises (soccer), else with the true one
     const Pose2 placed = c.self ? *c.self : *pose;
+    // the agent's self-localisation against the monitor's pose (zero when it does not localise)
+    out.self_loc_abs_x += std::abs(placed.p.x - pose->p.x);
+    out.self_loc_abs_y += std::abs(placed.p.y - pose->p.y);
     for (std::size_t k = 0; k < nt; ++k) ScoreEstimate(out.errors[k], placed, c.est_m[k], b, *pose, c.in_view);
     if (opt.keep_series) {
       out.series.t.push_back(c.game_time_s);

@@ -11,6 +11,10 @@ constexpr double kGravity = 9.81;  // m/s^2, SimSpark's world gravity (simspark-
 Status PerceptOptions::Validate() const {
   if (!(accel_tolerance_mps2 > 0 && accel_tolerance_mps2 < kGravity))
     return Status::Error("simspark.accel_tolerance_mps2 must be in (0, 9.81)");
+  if (!(field_length_m > 0 && field_width_m > 0 && goal_width_m > 0 && goal_width_m < field_width_m && goal_height_m > 0))
+    return Status::Error("simspark.field_* and simspark.goal_* must be positive, the goal narrower than the field");
+  if (!(max_landmark_distance_m > 0)) return Status::Error("simspark.max_landmark_distance_m must be positive");
+  if (!(fall_sd_xy_m >= 0 && fall_sd_theta_rad >= 0)) return Status::Error("simspark.fall_sd_* must not be negative");
   return Status::Ok();
 }
 
@@ -20,6 +24,21 @@ void Describe(PerceptOptions& p, ParamRegistry& r) {
         "estimate torso roll/pitch from ACC (else an upright torso)", "ours: off for a standing robot");
   r.Add("accel_tolerance_mps2", &p.accel_tolerance_mps2, "m/s^2",
         "use ACC for tilt only when its magnitude is this close to g", "ours", {0.01, 9.8});
+  r.Add("field_length_m", &p.field_length_m, "m", "the live server's field length: the live agent's landmarks",
+        "rcssserver3d 0.7.2 naosoccersim.rb FieldLength", {1, 200});
+  r.Add("field_width_m", &p.field_width_m, "m", "the live server's field width", "rcssserver3d 0.7.2 naosoccersim.rb FieldWidth", {1, 200});
+  r.Add("goal_width_m", &p.goal_width_m, "m", "the live server's goal width (goal-post landmarks)", "rcssserver3d 0.7.2 naosoccersim.rb GoalWidth",
+        {0.1, 50});
+  r.Add("goal_height_m", &p.goal_height_m, "m", "the live server's goal height (the posts' tops, landmarks)",
+        "rcssserver3d 0.7.2 naosoccersim.rb GoalHeight", {0.1, 10});
+  r.Add("max_landmark_distance_m", &p.max_landmark_distance_m, "m", "the live agent localises with landmarks up to this far",
+        "ours, after live soccer runs on rcssserver3d 0.7.2: at 12 m it saw none and drifted 0.7 m (docs/simspark.md)", {1, 100});
+  r.Add("fall_sd_xy_m", &p.fall_sd_xy_m, "m", "the live agent's position sd after a fall, at least (localizer.fall_sd_xy_m)",
+        "ours, after live soccer runs on rcssserver3d 0.7.2 (docs/simspark.md)", {0, 10});
+  r.Add("fall_sd_theta_rad", &p.fall_sd_theta_rad, "rad", "the live agent's heading sd after a fall, at least (localizer.fall_sd_theta_rad)",
+        "ours, after live soccer runs on rcssserver3d 0.7.2 (docs/simspark.md)", {0, 4});
+  r.Add("landmarks_while_fallen", &p.landmarks_while_fallen, "the live agent corrects its pose with landmarks seen while fallen",
+        "ours: off, a lying robot's camera is not where its torso estimate puts it");
 }
 
 sim::TorsoOrientation TiltFromAccelerometer(Vec3 a) {

@@ -24,6 +24,24 @@ struct PerceptOptions {
   // (TorsoOrientation{}), right for a standing robot.
   bool tilt_from_accelerometer = false;  // ours: off, the standing robot of the measured setup (simspark-measured.md)
   double accel_tolerance_mps2 = 1.0;     // m/s^2, use ACC only when |a| is this close to g (not accelerating); ours
+  // The server's field, which a live agent knows in advance as its landmarks (flags at the
+  // corners, goal posts' tops): rcssserver3d 0.7.2 naosoccersim.rb and soccer.rsg. The embedded
+  // simulator's field (field.*) is the 2011 server's, smaller.
+  double field_length_m = 30.0;  // m, FieldLength
+  double field_width_m = 20.0;   // m, FieldWidth
+  double goal_width_m = 2.1;     // m, GoalWidth
+  double goal_height_m = 0.8;    // m, GoalHeight
+  // m, the live agent's localizer uses landmarks up to this far (localizer.max_landmark_distance_m
+  // for the embedded field): on the real field they are 15-20 m from where the scenarios play;
+  // ours, after live soccer runs (docs/simspark.md)
+  double max_landmark_distance_m = 25.0;
+  // m and rad, the live agent's localizer.fall_sd_*: after a fall on the real server the robot
+  // got up as much as a metre or more from where it believed, turned; ours (docs/simspark.md)
+  double fall_sd_xy_m = 0.5;
+  double fall_sd_theta_rad = 1.0;
+  // the live agent's localizer.landmarks_while_fallen: off, a lying robot's camera is not where
+  // its torso estimate puts it; ours
+  bool landmarks_while_fallen = false;
   Status Validate() const;
 };
 void Describe(PerceptOptions& p, ParamRegistry& r);  // keys "simspark.<field>"
