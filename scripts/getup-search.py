@@ -4,7 +4,7 @@ symmetric four-frame motion (then the stand), each candidate run by
 `keepaway3d simspark getup --motion` on a fresh rcssserver3d in sync mode.
 
   scripts/getup-search.py --from front|back --start data/getup/front_start.json \
-      --iterations 150 --seed 1 [--binary build/src/apps/keepaway3d] --out DIR
+      --iterations 150 --seed 1 [--falls 1] [--from-params FILE] [--binary build/src/apps/keepaway3d] --out DIR
 
 The start file maps each parameter to [start, step, low, high]: f<i>_sp, _sr, _ey, _er (shoulder
 pitch and roll, elbow yaw and roll), f<i>_hyp, _hr, _hp, _kn, _ap (hip yaw-pitch, hip roll,
@@ -12,10 +12,13 @@ hip pitch, knee, ankle pitch; PoseDeg's conventions, degrees), f<i>_move, f<i>_h
 stand_move (s). A candidate changes each parameter with probability 0.35 by a normal step
 (the step times a scale that grows by 1.5 on success and shrinks by 0.95 otherwise).
 
-Fitness, from the monitor's torso height z over the first attempt (m): 2 min(z) + mean(z) over
-the window from 0.2 s before the motion's end to 0.5 s after it, plus 0.3 max(z) during it,
-plus 1 when the probe counts the trial as stood. DIR gets best_params.json, best_motion.json
-(the `--motion` format) and log.txt. All choices here are ours."""
+Each evaluation is --falls falls (the probe's trials) on one fresh server: a fresh server repeats
+its first fall exactly, so one fall overfits. Fitness per fall, from the monitor's torso height z
+over the first get-up attempt after the push (m): 2 min(z) + mean(z) over the window from 0.2 s
+before the motion's end to 0.5 s after it, plus 0.3 max(z) during it; the evaluation's fitness is
+their mean plus the share of falls the probe counts as stood. --from-params FILE starts from a
+best_params.json of an earlier search (the start file still gives the steps and bounds). DIR gets
+best_params.json, best_motion.json (the `--motion` format) and log.txt. All choices here are ours."""
 import argparse, json, os, random, subprocess, sys, tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -41,37 +44,41 @@ def evaluate(x, args, workdir):
     with open(d + '/m.json', 'w') as f:
         json.dump(motion(x), f)
     script = f'''set -e; cd "{ROOT}"; read pid ap mp < <(scripts/rcssserver3d.sh start --sync --home "{d}/home")
-      "{args.binary}" simspark getup --sync --port $ap --monitor-port $mp --from {args.side} --trials 1 --type {args.type} \\
-        --motion "{d}/m.json" --trace --trial-timeout 6 --out "{d}/out" 2>"{d}/trace.txt" >/dev/null || true
+      "{args.binary}" simspark getup --sync --port $ap --monitor-port $mp --from {args.side} --trials {args.falls} \\
+        --type {args.type} --motion "{d}/m.json" --trace --trial-timeout {args.trial_timeout} --out "{d}/out" \\
+        2>"{d}/trace.txt" >/dev/null || true
       scripts/rcssserver3d.sh stop $pid'''
     subprocess.run(['bash', '-c', script], check=False, capture_output=True)
-    rows, cur = [], None
+    rows = []
     with open(d + '/trace.txt') as f:
         for line in f:
             w = line.split()
             if line.startswith('t ') and len(w) >= 17:
-                cur = {'t': float(w[1]), 'phase': int(w[3]), 'z': float(w[5]), 'busy': int(w[16])}
-                rows.append(cur)
-    fit = 0.0
-    i = 0
-    while i < len(rows):
-        if rows[i]['phase'] >= 2 and rows[i]['busy'] == 1:
+                rows.append({'t': float(w[1]), 'phase': int(w[3]), 'z': float(w[5]), 'busy': int(w[16])})
+    # one window per fall: the first get-up after each push (phase 2 begins when the push has tipped it)
+    fits = []
+    prev_phase = 0
+    for i, r in enumerate(rows):
+        if r['phase'] == 2 and prev_phase != 2:
             j = i
-            while j < len(rows) and rows[j]['busy'] == 1:
+            while j < len(rows) and rows[j]['phase'] == 2 and rows[j]['busy'] == 0:
                 j += 1
-            if j - i > 20:
-                end = rows[min(j, len(rows) - 1)]['t']
-                zs = [r['z'] for r in rows if end - 0.2 <= r['t'] <= end + 0.5] or [0.0]
-                fit = 2 * min(zs) + sum(zs) / len(zs) + 0.3 * max(r['z'] for r in rows[i:j])
-                break
-        i += 1
+            k = j
+            while k < len(rows) and rows[k]['busy'] == 1:
+                k += 1
+            if k - j > 20:
+                end = rows[min(k, len(rows) - 1)]['t']
+                zs = [q['z'] for q in rows if end - 0.2 <= q['t'] <= end + 0.5] or [0.0]
+                fits.append(2 * min(zs) + sum(zs) / len(zs) + 0.3 * max(q['z'] for q in rows[j:k]))
+        prev_phase = r['phase']
+    fits = fits[:args.falls]
     try:
         with open(d + '/out/summary.json') as f:
             stood = json.load(f)['stood']
     except (OSError, ValueError, KeyError):
         stood = 0
     subprocess.run(['rm', '-rf', d])
-    return fit + stood, stood
+    return sum(fits) / args.falls + stood / args.falls, stood
 
 
 def main():
@@ -81,6 +88,9 @@ def main():
     ap.add_argument('--iterations', type=int, default=150)
     ap.add_argument('--seed', type=int, default=1)
     ap.add_argument('--type', type=int, default=0)
+    ap.add_argument('--falls', type=int, default=1, help='falls per evaluation')
+    ap.add_argument('--trial-timeout', type=float, default=6.0, help='s after a fall without standing: a failed fall')
+    ap.add_argument('--from-params', help='best_params.json of an earlier search to start from')
     ap.add_argument('--binary', default=os.path.join(ROOT, 'build/src/apps/keepaway3d'))
     ap.add_argument('--out', required=True)
     args = ap.parse_args()
@@ -89,6 +99,9 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     rng = random.Random(args.seed)
     x = {k: v[0] for k, v in spec.items()}
+    if args.from_params:
+        with open(args.from_params) as f:
+            x.update(json.load(f))
     log = open(os.path.join(args.out, 'log.txt'), 'w')
     best, _ = evaluate(x, args, args.out)
     scale = 1.0
