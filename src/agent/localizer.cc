@@ -20,10 +20,10 @@ void Describe(LocalizerParams& p, ParamRegistry& r) {
   r.Add("meas_sd_bearing_walking_rad", &p.meas_sd_bearing_walking_rad, "rad", "landmark bearing sd, walking", "ours: sway the IMU misses", {1e-5, 1});
   r.Add("meas_sd_abs_m", &p.meas_sd_abs_m, "m", "floor of the landmark position sd", "ours", {1e-4, 10});
   r.Add("gate_sigma", &p.gate_sigma, "1", "landmarks beyond this many sd are ignored", "ours", {0.5, 100});
-  r.Add("max_landmark_distance_m", &p.max_landmark_distance_m, "m", "farther landmarks are ignored", "ours", {0.5, 100});
-  r.Add("fall_sd_xy_m", &p.fall_sd_xy_m, "m", "after a fall the position sd is raised to at least this (0: off)", "ours", {0, 10});
-  r.Add("fall_sd_theta_rad", &p.fall_sd_theta_rad, "rad", "after a fall the heading sd is raised to at least this (0: off)", "ours", {0, 4});
-  r.Add("landmarks_while_fallen", &p.landmarks_while_fallen, "correct the pose with landmarks seen while fallen", "ours");
+  r.Add("max_landmark_distance_m", &p.max_landmark_distance_m, "m", "farther landmarks are ignored (the live agent: simspark.max_landmark_distance_m)", "ours", {0.5, 100});
+  r.Add("fall_sd_xy_m", &p.fall_sd_xy_m, "m", "after a fall the position sd is raised to at least this (0: off; the live agent: simspark.fall_sd_xy_m)", "ours", {0, 10});
+  r.Add("fall_sd_theta_rad", &p.fall_sd_theta_rad, "rad", "after a fall the heading sd is raised to at least this (0: off; the live agent: simspark.fall_sd_theta_rad)", "ours", {0, 4});
+  r.Add("landmarks_while_fallen", &p.landmarks_while_fallen, "correct the pose with landmarks seen while fallen (the live agent: simspark.landmarks_while_fallen)", "ours");
 }
 
 FieldKnowledge MakeFieldKnowledge(double length_m, double width_m, double goal_width_m, double goal_height_m) {

@@ -14,6 +14,7 @@
 #include "apps/commands.h"
 #include "core/io.h"
 #include "exp/sweep.h"
+#include "exp/track_output.h"
 
 namespace ka::apps {
 
@@ -38,8 +39,7 @@ nlohmann::json TimingJson(const std::string& mode, int ranks, int threads, const
           {"cells_reused", s.reused},
           {"cells_left", s.left},
           {"wall_seconds", s.wall_seconds},
-          {"cells_per_second", s.wall_seconds > 0 && s.run > 0 ? nlohmann::json(s.run / s.wall_seconds)
-                                                               : nlohmann::json(nullptr)}};
+          {"cells_per_second", exp::OrNull(s.wall_seconds > 0 && s.run > 0, s.run / s.wall_seconds)}};
 }
 
 void PrintRun(const char* what, const exp::SweepRunStats& s) {

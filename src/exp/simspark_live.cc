@@ -250,7 +250,7 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
     const double now = agent.last().now_s.value_or(0), t = game_time();
     if (opt.trace) {
       const sim::Command& c = agent.command();
-      const auto robot = s.scene().Robot(simspark::Side::kLeft, 1);
+      const simspark::RobotTruth robot = s.scene().Robot(simspark::Side::kLeft, 1).value_or(simspark::RobotTruth{});
       const motion::TorsoAttitude att = agent.motion().torso().attitude();
       const Pose2 self = agent.world().self();
       std::fprintf(stderr,
@@ -258,9 +258,8 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
                    " self %.2f %.2f %.2f true %.2f %.2f %.2f\n",
                    t, run, static_cast<int>(stage), c.walk.vx_mps, c.walk.vy_mps, c.walk.omega_rps, c.kick ? 1 : 0,
                    static_cast<int>(agent.motion().state()), agent.motion().fallen() ? 1 : 0, att.roll_rad / kDegToRad,
-                   att.pitch_rad / kDegToRad, robot ? robot->torso_m.z : 0.0, robot ? robot->up.x : 0.0, robot ? robot->up.y : 0.0,
-                   robot ? robot->up.z : 0.0, self.p.x, self.p.y, self.theta, robot ? robot->pose.p.x : 0.0, robot ? robot->pose.p.y : 0.0,
-                   robot ? robot->pose.theta : 0.0);
+                   att.pitch_rad / kDegToRad, robot.torso_m.z, robot.up.x, robot.up.y, robot.up.z, self.p.x, self.p.y, self.theta,
+                   robot.pose.p.x, robot.pose.p.y, robot.pose.theta);
     }
     switch (stage) {
       case Stage::kStop:

@@ -85,7 +85,6 @@ struct SimsparkSoccerOptions {
   int runs = 15;
   int robot_type = 0;
   std::uint64_t seed = 1;
-  double settle_s = 0.5;      // s, standing still after each placement before play; ours
   bool trace = false;         // one line a cycle on stderr: the command, the motion, the monitor's torso
 };
 struct SimsparkSoccerRun {

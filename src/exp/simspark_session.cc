@@ -87,9 +87,8 @@ BallSearchStats SearchStats(const live::NaoAgent& agent, const TruthTimeline& tr
     double sum = 0;
     for (double t : times) sum += t;
     st.mean_s = sum / static_cast<double>(times.size());
-    std::sort(times.begin(), times.end());
     st.median_s = Median(times);
-    st.max_s = times.back();
+    st.max_s = *std::max_element(times.begin(), times.end());
   }
   return st;
 }

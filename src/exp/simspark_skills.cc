@@ -154,9 +154,10 @@ Result<GetUpProbeResult> RunGetUpProbe(const Config& config, const GetUpProbeOpt
     if (opt.trace && robot) {
       // the body in its sagittal plane: offsets along the head's horizontal direction, heights;
       // tilt: the up axis from the vertical, > 0 face down
-      const double h = std::hypot(robot->up.x, robot->up.y);
-      const double c = h > 0.2 ? robot->up.x / h : robot->forward.x / std::max(1e-9, std::hypot(robot->forward.x, robot->forward.y));
-      const double sn = h > 0.2 ? robot->up.y / h : robot->forward.y / std::max(1e-9, std::hypot(robot->forward.x, robot->forward.y));
+      // (upright, the up axis has no horizontal direction: the forward axis's then)
+      const Vec2 up_h{robot->up.x, robot->up.y}, fwd_h{robot->forward.x, robot->forward.y};
+      const Vec2 dir = Norm(up_h) > 0.2 ? up_h : fwd_h;
+      const double c = dir.x / std::max(1e-9, Norm(dir)), sn = dir.y / std::max(1e-9, Norm(dir));
       const double tilt = std::acos(std::clamp(robot->up.z, -1.0, 1.0)) * kRadToDeg * (robot->forward.z < 0 ? 1 : -1);
       std::fprintf(stderr, "  parts tilt %.0f", tilt);
       for (const simspark::BodyPartTruth& part : ctx.scene().BodyParts(simspark::Side::kLeft, 1)) {

@@ -41,11 +41,11 @@ nlohmann::json StatsJson(const std::vector<nlohmann::json>& xs) {
   const Spread s = SpreadOf(v);
   const bool any = !v.empty(), several = v.size() > 1;
   return {{"n", v.size()},
-          {"mean", any ? nlohmann::json(s.mean_ci.mean) : nlohmann::json(nullptr)},
-          {"ci95", several ? nlohmann::json(s.mean_ci.ci95) : nlohmann::json(nullptr)},
-          {"sd", several ? nlohmann::json(s.mean_ci.sd) : nlohmann::json(nullptr)},
-          {"min", any ? nlohmann::json(s.min) : nlohmann::json(nullptr)},
-          {"max", any ? nlohmann::json(s.max) : nlohmann::json(nullptr)}};
+          {"mean", OrNull(any, s.mean_ci.mean)},
+          {"ci95", OrNull(several, s.mean_ci.ci95)},
+          {"sd", OrNull(several, s.mean_ci.sd)},
+          {"min", OrNull(any, s.min)},
+          {"max", OrNull(any, s.max)}};
 }
 
 // The x axis of the plot: the first swept key's values when every

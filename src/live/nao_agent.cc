@@ -157,10 +157,11 @@ Status NaoAgent::OnMessage(std::string_view message) {
   cycles_.push_back(std::move(rec));
 
   // decide and act
-  cmd_ = sim::Command{};
-  if (soccer && !paused_) cmd_ = soccer_.Decide(wm_, percepts_);
-  else if (paused_) cmd_ = sim::Command{};
-  else agent::TrackBallWithHead(wm_, setup_.skills, percepts_, &cmd_);
+  cmd_ = sim::Command{};  // paused: nothing asked
+  if (!paused_) {
+    if (soccer) cmd_ = soccer_.Decide(wm_, percepts_);
+    else agent::TrackBallWithHead(wm_, setup_.skills, percepts_, &cmd_);
+  }
   Act();
   return Status::Ok();
 }

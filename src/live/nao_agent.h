@@ -76,7 +76,6 @@ class NaoAgent {
   // (a kick or a get-up that runs ends first), the head still. For the
   // trainer's placements between runs.
   void set_paused(bool paused) { paused_ = paused; }
-  bool paused() const { return paused_; }
   // The effectors for the last message (hinge speeds, say); without (syn).
   const std::string& Reply() const { return reply_; }
 

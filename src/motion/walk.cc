@@ -113,7 +113,7 @@ void Walk::StartStep(const WalkRequest& r) {
   const double sx = share(tx, tx >= 0 ? p_.max_step_x_m : p_.max_step_back_m), sy = share(ty, p_.max_step_y_m),
                st = share(tt, p_.max_turn_rad);
   const double combined = std::sqrt(sx * sx + sy * sy + st * st);
-  if (combined > p_.max_combined && combined > 0) {
+  if (combined > p_.max_combined) {  // max_combined > 0 (Validate)
     const double k = p_.max_combined / combined;
     tx *= k;
     ty *= k;

@@ -16,6 +16,13 @@ bool IsNode(SexpView v) { return v.is_list() && v.head() == "nd"; }
 std::string_view SideWord(Side s) { return s == Side::kRight ? "Right" : "Left"; }
 
 // materials of a mesh: team side and uniform number
+// "models/lfoot.obj" -> "lfoot"
+std::string MeshName(std::string_view model) {
+  std::string_view name = model.substr(7);
+  if (name.size() > 4 && name.substr(name.size() - 4) == ".obj") name.remove_suffix(4);
+  return std::string(name);
+}
+
 void ReadMaterials(SexpView mesh, Side* side, int* unum) {
   const SexpView mats = mesh.find("resetMaterials");
   for (SexpView a = mats.at(1); a.valid(); a = a.next()) {
@@ -123,25 +130,20 @@ Status MonitorScene::ApplyFull(SexpView scene) {
     const SexpView load = nd.find("load");
     if (load.valid() && load.at(1).is_atom()) {
       const std::string_view model = load.at(1).atom();
-      if (model == "models/soccerball.obj") ball = idx;
-      const bool body = model.substr(0, 14) == "models/naobody";
-      // a robot's limbs follow its body mesh in the scene; they belong to the latest robot
-      if (!body && !robots.empty() && model.substr(0, 7) == "models/" && model != "models/soccerball.obj") {
-        std::string_view name = model.substr(7);
-        if (name.size() > 4 && name.substr(name.size() - 4) == ".obj") name.remove_suffix(4);
-        robots.back().parts.emplace_back(std::string(name), idx);
-      }
-      if (body) {
+      if (model == "models/soccerball.obj") {
+        ball = idx;
+      } else if (model.substr(0, 14) == "models/naobody") {
         // the body mesh sits in a mesh-rotation transform inside the torso transform
         RobotRef r;
         const std::int32_t p = nodes[static_cast<std::size_t>(idx)].parent;
         r.torso = p > 0 ? nodes[static_cast<std::size_t>(p)].parent : -1;
         if (r.torso <= 0) r.torso = p;
         ReadMaterials(nd, &r.side, &r.unum);
-        std::string_view name = model.substr(7);
-        if (name.size() > 4 && name.substr(name.size() - 4) == ".obj") name.remove_suffix(4);
-        r.parts.emplace_back(std::string(name), idx);
+        r.parts.emplace_back(MeshName(model), idx);
         robots.push_back(r);
+      } else if (!robots.empty() && model.substr(0, 7) == "models/") {
+        // a robot's limbs follow its body mesh in the scene: they belong to the latest robot
+        robots.back().parts.emplace_back(MeshName(model), idx);
       }
     }
     // descend into the node's own children
