@@ -144,6 +144,9 @@ Status MonitorScene::ApplyFull(SexpView scene) {
       } else if (!robots.empty() && model.substr(0, 7) == "models/") {
         // a robot's limbs follow its body mesh in the scene: they belong to the latest robot
         robots.back().parts.emplace_back(MeshName(model), idx);
+        // the head mesh sits in a mesh-rotation transform inside the head transform, as the body's
+        const std::int32_t p = nodes[static_cast<std::size_t>(idx)].parent;
+        if (model == "models/naohead.obj" && p > 0) robots.back().head = nodes[static_cast<std::size_t>(p)].parent;
       }
     }
     // descend into the node's own children
@@ -221,6 +224,11 @@ std::vector<RobotTruth> MonitorScene::Robots() const {
     t.pose = {{t.torso_m.x, t.torso_m.y}, Atan2(w[5], w[4])};
     t.up = {w[8], w[9], w[10]};
     t.forward = {w[4], w[5], w[6]};
+    if (r.head > 0) {
+      const Matrix4 h = WorldMatrix(r.head);
+      t.has_head = true;
+      t.head_forward = {h[4], h[5], h[6]};
+    }
     out.push_back(t);
   }
   return out;

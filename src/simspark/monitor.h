@@ -38,6 +38,8 @@ struct RobotTruth {
   Pose2 pose;            // ground projection; theta = heading of the Nao's forward axis (its local +Y)
   Vec3 up{0, 0, 1};       // the torso's own up axis (its local +Z) in the field frame
   Vec3 forward{0, 1, 0};  // the torso's own forward axis (its local +Y) in the field frame
+  bool has_head = false;  // the scene has the robot's head (models/naohead.obj)
+  Vec3 head_forward{0, 1, 0};  // the head's forward axis (its local +Y) in the field frame
 };
 
 // One body part of a robot: the mesh's model name without "models/" and
@@ -92,6 +94,7 @@ class MonitorScene {
   };
   struct RobotRef {
     std::int32_t torso = -1;  // the transform node that carries the torso pose
+    std::int32_t head = -1;   // the one that carries the head's
     Side side = Side::kNone;
     int unum = 0;
     std::vector<std::pair<std::string, std::int32_t>> parts;  // mesh name, mesh node
