@@ -2,7 +2,7 @@
 # Installs what keepaway3d needs to build, test and draw its figures, from
 # Debian's packages. Safe to run again: only missing packages are installed.
 set -euo pipefail
-pkgs=(cmake ninja-build g++ pkg-config libeigen3-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
+pkgs=(cmake ninja-build g++ pkg-config zlib1g-dev libeigen3-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
       libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox clang libclang-rt-14-dev
       python3 iproute2 procps libopenmpi-dev openmpi-bin)
 missing=()

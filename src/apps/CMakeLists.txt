@@ -1,7 +1,7 @@
 file(GLOB app_cc CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cc")
 list(FILTER app_cc EXCLUDE REGEX "_test\\.cc$")
 add_executable(keepaway3d ${app_cc})
-target_link_libraries(keepaway3d PRIVATE ka_exp CLI11::CLI11 tomlplusplus::tomlplusplus)
+target_link_libraries(keepaway3d PRIVATE ka_exp ka_viewer CLI11::CLI11 tomlplusplus::tomlplusplus)
 add_test(NAME cli_contract COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" "$<TARGET_FILE:keepaway3d>")
 # MPI is optional (top-level CMakeLists.txt): without it `sweep --mpi` is refused
 set(ka_sweep_mpi 0)

@@ -12,7 +12,9 @@ void RegisterBaselines(CLI::App& app, Context& ctx) {
   static CommonOptions opts;
   static exp::BaselinesOptions bo;
   static int keepers = 0, takers = 0;
+  static MonitorLogOptions mlog;
   AddCommonOptions(cmd, &opts);
+  AddMonitorLogOptions(cmd, &mlog, "--episodes-to-log");
   cmd->add_option("--episodes", bo.episodes, "episodes per behaviour and tracker")->capture_default_str();
   cmd->add_option("--seed", bo.seed, "root random seed")->capture_default_str();
   cmd->add_option("--threads", bo.threads, "worker threads (results do not depend on it)")->capture_default_str();
@@ -36,6 +38,12 @@ void RegisterBaselines(CLI::App& app, Context& ctx) {
       lc->config.keepaway.takers = takers;
       lc->overrides.push_back("keepaway.takers=" + std::to_string(takers));
     }
+    auto selection = MonitorLogSelection(mlog, "--episodes-to-log");
+    if (!selection.ok()) {
+      ctx.exit_code = BadInput(selection.status());
+      return;
+    }
+    bo.episodes_to_log = *selection;
     auto res = exp::RunBaselines(lc->config, bo);
     if (!res.ok()) {
       ctx.exit_code = BadInput(res.status());
@@ -44,6 +52,12 @@ void RegisterBaselines(CLI::App& app, Context& ctx) {
     Status w = exp::WriteBaselinesOutputs(*res, lc->overrides, opts.out);
     if (!w.ok()) {
       ctx.exit_code = BadInput(w);
+      return;
+    }
+    if (Status s = mlog.path.empty() ? Status::Ok()
+                                     : exp::WriteMonitorRecordings(mlog.path, lc->config, res->recordings, true);
+        !s.ok()) {
+      ctx.exit_code = BadInput(s);
       return;
     }
     std::printf("%s", exp::FormatBaselinesTable(*res).c_str());

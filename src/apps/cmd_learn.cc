@@ -23,7 +23,14 @@ std::string Join(const std::vector<std::string>& v, const char* sep = ";") {
 
 // Runs the saved policies (one for every keeper, or one for all) greedily.
 int Evaluate(const LoadedConfig& lc, const std::vector<std::string>& files, const exp::LearnOptions& lo, int episodes,
-             const std::string& out) {
+             const std::string& out, const MonitorLogOptions& mlog) {
+  auto selection = MonitorLogSelection(mlog, "--episodes-to-log");
+  if (!selection.ok()) return BadInput(selection.status());
+  for (int ep : *selection)
+    if (ep >= episodes)
+      return BadInput("--episodes-to-log: episode " + std::to_string(ep) + " is not run (--episodes " +
+                      std::to_string(episodes) + ")");
+  std::vector<exp::EpisodeRecording> recordings;
   const int nk = lc.config.keepaway.keepers;
   if (files.size() != 1 && static_cast<int>(files.size()) != nk)
     return BadInput("--eval needs one policy file for every keeper (" + std::to_string(nk) + ") or one for all");
@@ -41,7 +48,7 @@ int Evaluate(const LoadedConfig& lc, const std::vector<std::string>& files, cons
     }
     std::vector<rl::TileCodedLearner*> ls;
     for (auto& l : owned) ls.push_back(l.get());
-    auto r = exp::EvaluateLearners(lc.config, ls, t, lo.taker_tracker, episodes, lo.seed);
+    auto r = exp::EvaluateLearners(lc.config, ls, t, lo.taker_tracker, episodes, lo.seed, *selection, &recordings);
     if (!r.ok()) return BadInput(r.status());
     j["eval"][t] = {{"mean_s", r->mean}, {"ci95_s", r->ci95}, {"n", r->n}};
     std::printf("%-8s %6.2f +- %.2f s\n", t.c_str(), r->mean, r->ci95);
@@ -49,6 +56,8 @@ int Evaluate(const LoadedConfig& lc, const std::vector<std::string>& files, cons
   if (Status s = EnsureDirectory(out); !s.ok()) return BadInput(s);
   if (Status s = WriteFileAtomic((std::filesystem::path(out) / "summary.json").string(), j.dump(2) + "\n"); !s.ok())
     return BadInput(s);
+  if (!mlog.path.empty())
+    if (Status s = exp::WriteMonitorRecordings(mlog.path, lc.config, recordings, true); !s.ok()) return BadInput(s);
   std::printf("outputs in %s\n", out.c_str());
   return 0;
 }
@@ -96,7 +105,9 @@ void RegisterLearn(CLI::App& app, Context& ctx) {
   static exp::LearnOptions lo;
   static std::vector<std::string> eval_files;
   static int eval_episodes = 100;
+  static MonitorLogOptions mlog;
   AddCommonOptions(cmd, &opts);
+  AddMonitorLogOptions(cmd, &mlog, "--episodes-to-log");
   cmd->add_option("--hours", lo.hours, "simulated hours of play per learner")->capture_default_str();
   cmd->add_option("--seeds", lo.seeds, "independent learners per tracker")->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_option("--seed", lo.seed, "root random seed")->capture_default_str();
@@ -126,7 +137,11 @@ void RegisterLearn(CLI::App& app, Context& ctx) {
       return;
     }
     if (!eval_files.empty()) {
-      ctx.exit_code = Evaluate(*lc, eval_files, lo, eval_episodes, opts.out);
+      ctx.exit_code = Evaluate(*lc, eval_files, lo, eval_episodes, opts.out, mlog);
+      return;
+    }
+    if (!mlog.path.empty() || !mlog.selection.empty()) {
+      ctx.exit_code = BadInput("--monitor-log and --episodes-to-log go with --eval");
       return;
     }
     lo.overrides = lc->overrides;

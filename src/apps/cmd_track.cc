@@ -14,7 +14,9 @@ void RegisterTrack(CLI::App& app, Context& ctx) {
   static CommonOptions opts;
   static exp::TrackOptions to;
   static std::string log_path, replay_path;
+  static MonitorLogOptions mlog;
   AddCommonOptions(cmd, &opts);
+  AddMonitorLogOptions(cmd, &mlog, "--runs-to-log");
   cmd->add_option("--runs", to.runs, "number of runs (the paper: 15)")->capture_default_str()->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", to.seed, "root random seed")->capture_default_str();
   to.seeds = 5;
@@ -33,6 +35,13 @@ void RegisterTrack(CLI::App& app, Context& ctx) {
       return;
     }
     Result<exp::TrackResult> res = Status::Error("");
+    auto selection = MonitorLogSelection(mlog, "--runs-to-log");
+    if (!selection.ok() || (!replay_path.empty() && !mlog.path.empty())) {
+      ctx.exit_code = BadInput(selection.ok() ? Status::Error("--monitor-log records simulated runs, not a --replay")
+                                              : selection.status());
+      return;
+    }
+    to.runs_to_log = *selection;
     if (!replay_path.empty()) {
       auto text = ReadFile(replay_path);
       if (!text.ok()) {
@@ -51,6 +60,12 @@ void RegisterTrack(CLI::App& app, Context& ctx) {
     Status w = exp::WriteTrackOutputs(*res, lc->overrides, opts.out, log_path);
     if (!w.ok()) {
       ctx.exit_code = BadInput(w);
+      return;
+    }
+    if (Status s = mlog.path.empty() ? Status::Ok()
+                                     : exp::WriteMonitorRecordings(mlog.path, lc->config, res->recordings, false);
+        !s.ok()) {
+      ctx.exit_code = BadInput(s);
       return;
     }
     std::printf("%s", exp::FormatTrackTable(*res).c_str());

@@ -26,6 +26,16 @@ struct CommonOptions {
 };
 void AddCommonOptions(CLI::App* cmd, CommonOptions* o);
 
+// --monitor-log FILE and the selection of what goes in it (--episodes-to-log
+// or --runs-to-log, `flag`): a monitor log for RoboViz and `view`.
+struct MonitorLogOptions {
+  std::string path;       // --monitor-log FILE (.gz: gzipped)
+  std::string selection;  // "0,3,5-7"; default 0
+};
+void AddMonitorLogOptions(CLI::App* cmd, MonitorLogOptions* o, const std::string& flag);
+// The indices to record: none without --monitor-log; a selection without it is bad input.
+Result<std::vector<int>> MonitorLogSelection(const MonitorLogOptions& o, const std::string& flag);
+
 // The configuration: defaults, then --config, then each --set.
 struct LoadedConfig {
   exp::Config config;
@@ -44,5 +54,6 @@ void RegisterBaselines(CLI::App& app, Context& ctx);
 void RegisterLearn(CLI::App& app, Context& ctx);
 void RegisterReproduce(CLI::App& app, Context& ctx);
 void RegisterSweep(CLI::App& app, Context& ctx);
+void RegisterView(CLI::App& app, Context& ctx);
 
 }  // namespace ka::apps

@@ -3,6 +3,7 @@
 
 #include "apps/commands.h"
 #include "core/version.h"
+#include "exp/monitor_recording.h"
 
 namespace ka::apps {
 
@@ -15,6 +16,21 @@ void AddCommonOptions(CLI::App* cmd, CommonOptions* o) {
   cmd->add_option("--config", o->config_file, "TOML file of parameter overrides (keys as `keepaway3d params`)");
   cmd->add_option("--set", o->sets, "override one parameter, key=value (repeatable)");
   cmd->add_option("--out", o->out, "output directory")->capture_default_str();
+}
+
+void AddMonitorLogOptions(CLI::App* cmd, MonitorLogOptions* o, const std::string& flag) {
+  cmd->add_option("--monitor-log", o->path,
+                  "write the recorded episodes as a monitor log (RoboViz, `view`; gzipped if FILE ends in .gz) and "
+                  "their beliefs beside it");
+  cmd->add_option(flag, o->selection, "which to record in the --monitor-log, e.g. 0,3,5-7 (default 0)");
+}
+
+Result<std::vector<int>> MonitorLogSelection(const MonitorLogOptions& o, const std::string& flag) {
+  if (o.path.empty()) {
+    if (!o.selection.empty()) return Status::Error(flag + " needs --monitor-log FILE");
+    return std::vector<int>{};
+  }
+  return exp::ParseEpisodeSelection(o.selection.empty() ? "0" : o.selection);
 }
 
 Result<LoadedConfig> LoadConfig(const CommonOptions& o) {
@@ -41,6 +57,7 @@ int main(int argc, char** argv) {
   ka::apps::RegisterLearn(app, ctx);
   ka::apps::RegisterReproduce(app, ctx);
   ka::apps::RegisterSweep(app, ctx);
+  ka::apps::RegisterView(app, ctx);
   // a first word that is no command gets a clear line of its own
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

@@ -1,4 +1,4 @@
-ka_module(core DEPS nlohmann_json::nlohmann_json)
+ka_module(core DEPS nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 # The source revision, from git, checked at every build (core/version.h).
 set(ka_revision_cc "${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cc")

@@ -49,6 +49,18 @@ Status EnsureDirectory(const std::string& path) {
   return Status::Ok();
 }
 
+std::vector<std::string_view> SplitFields(std::string_view line, char sep) {
+  std::vector<std::string_view> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t at = line.find(sep, start);
+    out.push_back(line.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start));
+    if (at == std::string_view::npos) break;
+    start = at + 1;
+  }
+  return out;
+}
+
 CsvBuilder& CsvBuilder::Field(std::string_view s) {
   if (!row_start_) text_ += ',';
   row_start_ = false;

@@ -3,6 +3,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/status.h"
 
@@ -14,6 +15,10 @@ Status WriteFileAtomic(const std::string& path, std::string_view content);
 Result<std::string> ReadFile(const std::string& path);
 // Creates the directory (and parents) if missing.
 Status EnsureDirectory(const std::string& path);
+
+// The fields of `line` between the separators (n separators: n + 1 fields,
+// empty ones kept), pointing into `line`.
+std::vector<std::string_view> SplitFields(std::string_view line, char sep = ',');
 
 // Builds CSV text row by row; numbers in shortest round-trip form.
 class CsvBuilder {

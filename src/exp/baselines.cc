@@ -1,5 +1,6 @@
 #include "exp/baselines.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -82,7 +83,10 @@ Result<BaselinesResult> RunBaselines(const Config& c, const BaselinesOptions& o)
   // refuse bad input before running anything
   if (o.episodes < 1) return Status::Error("--episodes must be at least 1 (got " + std::to_string(o.episodes) + ")");
   if (o.threads < 1) return Status::Error("--threads must be at least 1");
-  KA_RETURN_IF_ERROR(c.Validate());
+  for (int ep : o.episodes_to_log)
+    if (ep < 0 || ep >= o.episodes)
+      return Status::Error("--episodes-to-log: episode " + std::to_string(ep) + " is not run (--episodes " +
+                           std::to_string(o.episodes) + ")");
   KA_RETURN_IF_ERROR(c.Validate());
   for (const auto& b : o.behaviors) KA_RETURN_IF_ERROR(keepaway::MakeBaselinePolicy(b, c.keepaway.keepers, c.keepaway.takers).status());
   for (const auto& t : o.trackers) KA_RETURN_IF_ERROR(track::MakeTracker(t, c.track).status());
@@ -101,6 +105,17 @@ Result<BaselinesResult> RunBaselines(const Config& c, const BaselinesOptions& o)
       res.cells.push_back(std::move(cell));
     }
 
+  // the recorded episodes, one slot each
+  for (const auto& cell : res.cells)
+    for (int ep : o.episodes_to_log)
+      res.recordings.emplace_back(c, cell.behavior + " " + cell.tracker + " episode " + std::to_string(ep));
+  const auto recording = [&](int cell, int ep) -> EpisodeRecording* {
+    const auto it = std::find(o.episodes_to_log.begin(), o.episodes_to_log.end(), ep);
+    if (it == o.episodes_to_log.end()) return nullptr;
+    return &res.recordings[static_cast<std::size_t>(cell) * o.episodes_to_log.size() +
+                           static_cast<std::size_t>(it - o.episodes_to_log.begin())];
+  };
+
   // every (cell, episode) is an independent job writing its own slot
   const auto t0 = std::chrono::steady_clock::now();
   const int jobs = static_cast<int>(res.cells.size()) * o.episodes;
@@ -115,7 +130,7 @@ Result<BaselinesResult> RunBaselines(const Config& c, const BaselinesOptions& o)
       policies.push_back(owned.back().get());
     }
     KeepawayEpisodeSpec spec{ep, o.seed, cell.tracker, o.taker_tracker};
-    auto r = RunKeepawayEpisode(c, spec, policies);
+    auto r = RunKeepawayEpisode(c, spec, policies, nullptr, recording(j / o.episodes, ep));
     if (!r.ok()) {
       status[j] = r.status();
       return;

@@ -24,6 +24,7 @@ struct BaselinesOptions {
   std::vector<std::string> behaviors = {"random", "always-hold", "hand-coded"};
   std::vector<std::string> trackers = {"naive", "ekf"};
   std::string taker_tracker = "ekf";  // the taker's ball tracker, the same in every cell, ours
+  std::vector<int> episodes_to_log;   // episode indices recorded in every cell, for a monitor log (none: no recording)
 };
 
 // What the passes of a cell did.
@@ -54,6 +55,7 @@ struct BaselinesResult {
   std::vector<CellResult> cells;   // behaviour-major, trackers in options order
   double sim_seconds = 0;          // simulated time of every episode
   double wall_seconds = 0;
+  std::vector<EpisodeRecording> recordings;  // options.episodes_to_log of every cell, cell-major
   const CellResult* Find(const std::string& behavior, const std::string& tracker) const;
 };
 

@@ -24,12 +24,13 @@ Rng EpisodeRoot(std::uint64_t seed, int episode) { return Rng(seed).Split(static
 // Counts decisions and remembers when each keeper decided to pass, then forwards.
 class Recorder final : public keepaway::EpisodeObserver {
  public:
-  Recorder(int keepers, keepaway::EpisodeObserver* next, KeepawayEpisodeOutcome* out)
-      : pass_decision_s(static_cast<std::size_t>(keepers), 0), next_(next), out_(out) {}
+  Recorder(int keepers, keepaway::EpisodeObserver* next, KeepawayEpisodeOutcome* out, EpisodeRecording* recording)
+      : pass_decision_s(static_cast<std::size_t>(keepers), 0), next_(next), out_(out), recording_(recording) {}
   void OnDecision(const keepaway::DecisionRecord& d) override {
     ++out_->decisions;
     if (d.action == 0) ++out_->hold_decisions;
     else ++out_->pass_decisions, pass_decision_s[d.keeper] = d.time_s;
+    if (recording_) recording_->Decision(d.keeper, d.action);
     if (next_) next_->OnDecision(d);
   }
   void OnEpisodeEnd(const keepaway::EpisodeEndRecord& e) override {
@@ -40,6 +41,7 @@ class Recorder final : public keepaway::EpisodeObserver {
  private:
   keepaway::EpisodeObserver* next_;
   KeepawayEpisodeOutcome* out_;
+  EpisodeRecording* recording_;
 };
 
 // Follows one kick on the true state until someone has the ball or it stops.
@@ -65,7 +67,8 @@ keepaway::EpisodeStart KeepawayStart(const Config& c, std::uint64_t seed, int ep
 
 Result<KeepawayEpisodeOutcome> RunKeepawayEpisode(const Config& c, const KeepawayEpisodeSpec& spec,
                                                   std::span<keepaway::KeeperPolicy* const> policies,
-                                                  keepaway::EpisodeObserver* observer) {
+                                                  keepaway::EpisodeObserver* observer,
+                                                  EpisodeRecording* recording) {
   const keepaway::KeepawayParams& kp = c.keepaway;
   const int nk = kp.keepers, nt = kp.takers, n = nk + nt;
   if (static_cast<int>(policies.size()) != nk) return Status::Error("one keeper policy per keeper is needed");
@@ -98,7 +101,7 @@ Result<KeepawayEpisodeOutcome> RunKeepawayEpisode(const Config& c, const Keepawa
 
   KeepawayEpisodeOutcome out;
   out.episode = spec.episode;
-  Recorder recorder(nk, observer, &out);
+  Recorder recorder(nk, observer, &out, recording);
   keepaway::KeeperDecisions decisions(policies, root.Split(kStreamPolicy), &recorder);
   keepaway::Referee referee(kp);
   referee.Reset(0);
@@ -128,6 +131,14 @@ Result<KeepawayEpisodeOutcome> RunKeepawayEpisode(const Config& c, const Keepawa
         ++err_n;
         unseen_n += wms[i]->time_since_ball_seen() > 0.07;
       }
+    }
+    if (recording) {
+      std::vector<RecordedAgent> agents;
+      for (int i = 0; i < n; ++i)
+        agents.push_back(i < nk ? RecordedAgent{wms[i].get(), std::string(keepaway::KeeperRoleName(keepers[i].role())),
+                                                keepers[i].pass_receiver().value_or(-1)}
+                                : RecordedAgent{wms[i].get(), "taker", -1});
+      recording->Cycle(sim.truth(), agents);
     }
     sim.Step();
     ++out.cycles;

@@ -16,6 +16,7 @@
 
 #include "core/status.h"
 #include "exp/config.h"
+#include "exp/monitor_recording.h"
 #include "keepaway/decisions.h"
 #include "keepaway/policy.h"
 #include "keepaway/task.h"
@@ -57,10 +58,12 @@ struct KeepawayEpisodeOutcome {
 keepaway::EpisodeStart KeepawayStart(const Config& c, std::uint64_t seed, int episode);
 
 // Runs one episode with `policies[k]` deciding for keeper k; `observer` (may
-// be null) sees every decision and the end.
+// be null) sees every decision and the end; `recording` (may be null) is
+// given every cycle, for a monitor log (it changes nothing).
 Result<KeepawayEpisodeOutcome> RunKeepawayEpisode(const Config& c, const KeepawayEpisodeSpec& spec,
                                                   std::span<keepaway::KeeperPolicy* const> policies,
-                                                  keepaway::EpisodeObserver* observer = nullptr);
+                                                  keepaway::EpisodeObserver* observer = nullptr,
+                                                  EpisodeRecording* recording = nullptr);
 
 
 }  // namespace ka::exp

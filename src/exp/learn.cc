@@ -286,7 +286,8 @@ const TrackerCurve* LearnResult::FindCurve(const std::string& tracker) const {
 
 Result<MeanCi> EvaluateLearners(const Config& c, std::span<rl::TileCodedLearner* const> learners,
                                 const std::string& tracker, const std::string& taker_tracker, int episodes,
-                                std::uint64_t seed) {
+                                std::uint64_t seed, const std::vector<int>& episodes_to_log,
+                                std::vector<EpisodeRecording>* recordings) {
   if (static_cast<int>(learners.size()) != c.keepaway.keepers)
     return Status::Error("one policy per keeper is needed (" + std::to_string(c.keepaway.keepers) + ")");
   // learning and exploration off, to be restored
@@ -306,7 +307,10 @@ Result<MeanCi> EvaluateLearners(const Config& c, std::span<rl::TileCodedLearner*
   std::vector<double> d;
   Status status = Status::Ok();
   for (int i = 0; i < episodes && status.ok(); ++i) {
-    auto r = RunKeepawayEpisode(c, {i, seed, tracker, taker_tracker}, policies);
+    const bool record = recordings && std::find(episodes_to_log.begin(), episodes_to_log.end(), i) != episodes_to_log.end();
+    if (record) recordings->emplace_back(c, "learned " + tracker + " episode " + std::to_string(i));
+    auto r = RunKeepawayEpisode(c, {i, seed, tracker, taker_tracker}, policies, nullptr,
+                                record ? &recordings->back() : nullptr);
     if (r.ok()) d.push_back(r->duration_s);
     else status = r.status();
   }

@@ -144,9 +144,11 @@ Result<LearnResult> RunLearn(const Config& c, const LearnOptions& o, const Basel
 // Plays `episodes` episodes (root seed `seed`, episodes 0..n-1: the
 // baselines' episodes) with `learners[k]` deciding greedily for keeper k,
 // learning off; the learners' flags are restored afterwards and no weight changes.
+// The episodes in `episodes_to_log` are recorded into `recordings` (a monitor log).
 Result<MeanCi> EvaluateLearners(const Config& c, std::span<rl::TileCodedLearner* const> learners,
                                 const std::string& tracker, const std::string& taker_tracker, int episodes,
-                                std::uint64_t seed);
+                                std::uint64_t seed, const std::vector<int>& episodes_to_log = {},
+                                std::vector<EpisodeRecording>* recordings = nullptr);
 
 // Outputs: summary.json, curve and episode CSVs, figure5.png, policies/.
 nlohmann::json LearnSummaryJson(const LearnResult& r, const std::vector<std::string>& overrides);

@@ -95,7 +95,7 @@ struct RunSetup {
 };
 
 Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::string>& names, int control, int index,
-              RunOutcome* out) {
+              RunOutcome* out, EpisodeRecording* recording) {
   // run r of seed s: the stream of root seed o.seed + s, split by r
   const int run = index % o.runs;
   const Rng root = Rng(o.seed + static_cast<std::uint64_t>(index / o.runs)).Split(static_cast<std::uint64_t>(run));
@@ -184,6 +184,10 @@ Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::str
     if (soccer) cmd = soccer_agent.Decide(wm, per);
     else agent::TrackBallWithHead(wm, c.skill, per, &cmd);
     sim.Act(0, cmd);
+    if (recording) {
+      const RecordedAgent agent{&wm, o.scenario, -1};
+      recording->Cycle(sim.truth(), {&agent, 1});
+    }
     sim.Step();
     // referee: a goal ends the run; a ball out of the field is put back in
     const Vec3 b = sim.truth().ball.pos;
@@ -317,9 +321,20 @@ Result<TrackResult> RunTrackExperiment(const Config& c, const TrackOptions& o) {
 
   const auto t0 = std::chrono::steady_clock::now();
   const int total = o.runs * o.seeds;
+  // the recorded runs, one slot each
+  std::vector<EpisodeRecording*> recording(static_cast<std::size_t>(total), nullptr);
+  for (int i : o.runs_to_log) {
+    if (i < 0 || i >= total)
+      return Status::Error("--runs-to-log: run " + std::to_string(i) + " is not run (--runs x --seeds = " +
+                           std::to_string(total) + ")");
+    res.recordings.emplace_back(c, o.scenario + " run " + std::to_string(i));
+  }
+  for (std::size_t k = 0; k < o.runs_to_log.size(); ++k)
+    recording[static_cast<std::size_t>(o.runs_to_log[k])] = &res.recordings[k];
   res.runs.resize(static_cast<std::size_t>(total));
   std::vector<Status> status(static_cast<std::size_t>(total));
-  ParallelFor(total, o.threads, [&](int i) { status[i] = RunOne(c, o, res.trackers, control, i, &res.runs[i]); });
+  ParallelFor(total, o.threads,
+              [&](int i) { status[i] = RunOne(c, o, res.trackers, control, i, &res.runs[i], recording[i]); });
   for (const auto& s : status) KA_RETURN_IF_ERROR(s);
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Summarize(res);

@@ -10,6 +10,7 @@
 
 #include "core/status.h"
 #include "exp/config.h"
+#include "exp/monitor_recording.h"
 
 namespace ka::exp {
 
@@ -21,6 +22,7 @@ struct TrackOptions {
   std::string scenario = "soccer";  // or "standing"
   std::string control_tracker = "ekf";  // the estimate the skills act on (the paper's agent used its EKF)
   bool keep_log = false;          // build the per-cycle CSV log
+  std::vector<int> runs_to_log;   // run indices (seed-major, as `runs` below) recorded for a monitor log
 };
 
 // Error sums of one tracker over cycles.
@@ -80,6 +82,7 @@ struct TrackResult {
   double sim_seconds = 0;
   double wall_seconds = 0;
   std::string replayed_from;           // set by replay
+  std::vector<EpisodeRecording> recordings;  // options.runs_to_log, in order
 };
 
 // Column header of the `--log` CSV.

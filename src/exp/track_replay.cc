@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "agent/world_model.h"
+#include "core/io.h"
 #include "core/params.h"
 #include "exp/track_experiment.h"
 #include "track/comm_fallback.h"
@@ -15,18 +16,7 @@ namespace ka::exp {
 
 namespace {
 
-std::vector<std::string_view> SplitCsv(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
+std::vector<std::string_view> SplitCsv(std::string_view line) { return SplitFields(line, ','); }
 }  // namespace
 
 Result<TrackResult> ReplayTrackLog(const Config& c, const std::string& text, const std::string& name) {

@@ -1,6 +1,7 @@
 #include "simspark/monitor_log.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "simspark/effectors.h"
@@ -227,6 +228,22 @@ void WriteDiff(const Node& n, std::vector<std::string>* last, std::size_t* dyn, 
 }
 
 }  // namespace
+
+std::string BeliefsPath(const std::string& log_path) {
+  std::string p = log_path;
+  for (const std::string_view suffix : {".gz", ".log"})
+    if (p.size() > suffix.size() && p.compare(p.size() - suffix.size(), suffix.size(), suffix) == 0)
+      p.resize(p.size() - suffix.size());
+  return p + ".beliefs.csv";
+}
+
+std::string MonitorLogDigest(std::string_view log_text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a 64: offset basis, prime
+  for (const char c : log_text) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
 
 std::string FormatMonitorNumber(double v) {
   if (!std::isfinite(v) || std::abs(v) < 1e-12) return "0";

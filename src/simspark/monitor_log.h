@@ -19,6 +19,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "geometry/geometry.h"
@@ -70,6 +71,14 @@ class MonitorLogWriter {
   ServerPlayMode last_mode_ = ServerPlayMode::kUnknown;
   int last_score_left_ = -1, last_score_right_ = -1;
 };
+
+// Where the beliefs file of a log goes (keepaway3d's own, docs/viewer.md):
+// the log's name without .gz and .log, plus .beliefs.csv.
+std::string BeliefsPath(const std::string& log_path);
+
+// A log's fingerprint (FNV-1a 64 of its text, 16 hex digits): a beliefs
+// file names the log it belongs to by it.
+std::string MonitorLogDigest(std::string_view log_text);
 
 // A number as the server prints it: %g with 6 significant digits, tiny values as 0.
 std::string FormatMonitorNumber(double v);
