@@ -13,3 +13,6 @@ endif()
 # the sweep end to end: one process, shards + merge, and MPI ranks when built with MPI
 add_test(NAME sweep_contract COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh" "$<TARGET_FILE:keepaway3d>"
          ${ka_sweep_mpi} "${MPIEXEC_EXECUTABLE}")
+# monitor logs and the replay page end to end
+add_test(NAME view_contract COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/view_cli_test.sh" "$<TARGET_FILE:keepaway3d>"
+         "${KA_TESTDATA_DIR}")

@@ -43,6 +43,8 @@ class EpisodeRecording {
 
   const std::string& label() const { return label_; }
   std::size_t frames() const { return frames_.size(); }
+  // The true scene of every frame, as the log describes it.
+  const std::vector<simspark::MonitorFrame>& monitor_frames() const { return frames_; }
 
  private:
   friend struct RecordingWriter;
