@@ -71,7 +71,16 @@ done
 for d in r r2 r3 r4 r5; do
   if [ -e "$tmp/$d/summary.json" ]; then fail=$((fail + 1)); echo "FAIL: $d/summary.json written for bad input"; fi
 done
-for d in r6 r7 r8 r9 r10 r11 r12 r13; do
+expect_bad "calibrate: unknown robot type" simspark calibrate --robot-type 9 --port 1 --out "$tmp/r14"
+expect_bad "calibrate: unknown part" simspark calibrate --parts walk,dance --port 1 --out "$tmp/r15"
+# no server: one line, and the (empty) measurement kept, marked incomplete
+expect_bad "calibrate: no server" simspark calibrate --port 1 --monitor-port 1 --out "$tmp/cal"
+if grep -q '"complete": false' "$tmp/cal/summary.json" 2>/dev/null && [ -s "$tmp/cal/calibration.toml" ]; then
+  pass=$((pass + 1))
+else
+  fail=$((fail + 1)); echo "FAIL: calibrate without a server did not keep its outputs"
+fi
+for d in r6 r7 r8 r9 r10 r11 r12 r13 r14 r15; do
   if [ -e "$tmp/$d" ]; then fail=$((fail + 1)); echo "FAIL: $d written for bad input"; fi
 done
 # good input: the files of the contract, a log, and its replay

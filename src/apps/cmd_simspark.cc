@@ -1,4 +1,5 @@
 // `keepaway3d simspark replay|agent|track`: the real RoboCup 3D server.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -7,6 +8,7 @@
 #include "apps/commands.h"
 #include "core/io.h"
 #include "core/params.h"
+#include "exp/calibrate.h"
 #include "exp/simspark_live.h"
 #include "exp/simspark_replay.h"
 #include "exp/simspark_skills.h"
@@ -433,6 +435,54 @@ void RegisterKick(CLI::App* parent, Context& ctx) {
   });
 }
 
+void RegisterCalibrate(CLI::App* parent, Context& ctx) {
+  auto* cmd = parent->add_subcommand(
+      "calibrate", "the embedded robot's parameters measured on the real server: walk, sway, IMU, kick, contact, get-up");
+  static CommonOptions opts;
+  static exp::CalibrateOptions co;
+  AddCommonOptions(cmd, &opts);
+  AddServerOptions(cmd, &co.server);
+  cmd->add_option("--robot-type", co.robot_type, "robot type 0-4")->capture_default_str();
+  cmd->add_option("--trials", co.trials, "trials per walk direction and contact setup (kicks 10x and 81 on a grid, falls 5x per side)")
+      ->capture_default_str()->check(CLI::Range(1, 1000));
+  cmd->add_option("--seed", co.seed, "seed of the kicks' ball places")->capture_default_str();
+  cmd->add_option("--parts", co.parts, "parts to run: walk, kick, contact, getup")->delimiter(',')->capture_default_str();
+  cmd->callback([&ctx] {
+    auto all = LoadConfig(opts);
+    if (!all.ok()) {
+      ctx.exit_code = BadInput(all.status());
+      return;
+    }
+    if (auto m = motion::NaoModel::ForType(co.robot_type); !m.ok()) {
+      ctx.exit_code = BadInput(m.status());
+      return;
+    }
+    for (const std::string& p : co.parts) {
+      const auto& all_parts = exp::CalibrationParts();
+      if (std::find(all_parts.begin(), all_parts.end(), p) == all_parts.end()) {
+        ctx.exit_code = BadInput("--parts: unknown part '" + p + "' (walk, kick, contact, getup)");
+        return;
+      }
+    }
+    if (co.server.monitor_port == 0) {
+      ctx.exit_code = BadInput("calibrate needs the monitor port for the truth");
+      return;
+    }
+    const exp::CalibrationResult r = exp::RunCalibration(all->config, co);
+    const auto est = exp::EstimateRobot(r, all->config.sim.robot);
+    nlohmann::json meta = exp::RunMetadata("simspark calibrate", co.seed, all->overrides);
+    if (Status w = exp::WriteCalibration(opts.out, r, est, co, meta); !w.ok()) {
+      ctx.exit_code = BadInput(w);
+      return;
+    }
+    for (const exp::Estimate& e : est)
+      std::printf("%-34s %10.4g  (sd %.3g, n %lld; was %.4g)%s\n", e.key.c_str(), e.value, e.spread, e.n, e.previous,
+                  e.adopt ? "" : "  not adopted");
+    std::printf("%.0f simulated s in %.0f wall s\noutputs in %s\n", r.sim_seconds, r.wall_seconds, opts.out.c_str());
+    if (!r.failed.empty()) ctx.exit_code = BadInput("calibrate stopped in " + r.failed + " (what was measured is in " + opts.out + ")");
+  });
+}
+
 }  // namespace
 
 void RegisterSimspark(CLI::App& app, Context& ctx) {
@@ -444,6 +494,7 @@ void RegisterSimspark(CLI::App& app, Context& ctx) {
   RegisterWalk(cmd, ctx);
   RegisterGetUp(cmd, ctx);
   RegisterKick(cmd, ctx);
+  RegisterCalibrate(cmd, ctx);
 }
 
 }  // namespace ka::apps

@@ -281,10 +281,8 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
           const Pose2 start{{scen.Uniform(sc.robot_x_min_m, sc.robot_x_max_m), scen.Uniform(-sc.robot_y_abs_m, sc.robot_y_abs_m)},
                             scen.Uniform(-kPi / 2, kPi / 2)};
           const Vec3 ball{scen.Uniform(sc.ball_x_min_m, sc.ball_x_max_m), scen.Uniform(-sc.ball_y_abs_m, sc.ball_y_abs_m), r};
-          // the trainer's move sets the torso upright facing the angle; the Nao's forward axis is its local +y,
-          // so the angle is the heading less 90 degrees (nao-motion-facts.md §5)
-          auto move = simspark::TrainerAgent(simspark::Side::kLeft, 1, {start.p.x, start.p.y, model->torso_height_m + 0.02},
-                                             start.theta / kDegToRad - 90.0);
+          auto move = simspark::TrainerAgentHeading(simspark::Side::kLeft, 1, {start.p.x, start.p.y, model->torso_height_m + 0.02},
+                                                    start.theta);
           if (!move.ok()) return move.status();
           KA_RETURN_IF_ERROR(s.SendMonitor(*move));
           KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerBall(ball, {0, 0, 0})));
@@ -372,54 +370,84 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
 namespace {
 class ProbeContext : public BodyProbeContext {
  public:
-  explicit ProbeContext(LiveSession& s) : s_(s) {}
+  ProbeContext(LiveSession& s, const bool& all_in) : s_(s), all_in_(all_in) {}
   const simspark::MonitorScene& scene() const override { return s_.scene(); }
+  bool all_robots_in() const override { return all_in_; }
   Status SendTrainer(const std::string& command) override { return s_.SendMonitor(command); }
   const simspark::AgentMessage& last() const override { return s_.agents()[0]->agent->last(); }
 
  private:
   LiveSession& s_;
+  const bool& all_in_;
 };
 }  // namespace
 
 Result<BodyProbeResult> RunSimsparkBody(const Config& config, const BodyProbeOptions& opt, const BodyControl& control) {
+  return RunSimsparkBodies(config, opt, {{opt.beam_x_m, opt.beam_y_m, opt.beam_rot_deg}},
+                           [&](int, const motion::BodySensors& b, BodyProbeContext& ctx, motion::BodyPose* t) {
+                             return control(b, ctx, t);
+                           });
+}
+
+Result<BodyProbeResult> RunSimsparkBodies(const Config& config, const BodyProbeOptions& opt, const std::vector<Vec3>& beams,
+                                          const BodiesControl& control) {
   if (opt.server.monitor_port == 0) return Status::Error("a motion probe needs the monitor port for the truth");
+  if (beams.empty() || beams.size() > 11) return Status::Error("a motion probe drives 1 to 11 robots");
   auto model = motion::NaoModel::ForType(opt.robot_type);
   if (!model.ok()) return model.status();
   KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
   const double wall0 = WallNow();
   LiveSession s(opt.server);
   KA_RETURN_IF_ERROR(s.OpenMonitor());
-  auto agent = MakeNaoAgent(config, live::Behavior::kStand, opt.robot_type,
-                            {{opt.beam_x_m, opt.beam_y_m}, opt.beam_rot_deg * kDegToRad});
-  if (!agent.ok()) return agent.status();
-  KA_RETURN_IF_ERROR(s.AddAgent(1, {opt.beam_x_m, opt.beam_y_m, opt.beam_rot_deg}, opt.robot_type, std::move(agent).value()));
-  AgentLink& a = *s.agents()[0];
-  ProbeContext ctx(s);
-  motion::BodyController body(*model, config.walk.cycle_s);
-  motion::BodySensors sensed;
-  motion::BodyPose target;
+  // a server that has played already ignores beams: back to before the kick-off first
+  KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kBeforeKickOff)));
   bool running = true, kicked_off = false;
-  Status control_error = Status::Ok();
+  ProbeContext ctx(s, kicked_off);
+  struct Body {
+    motion::BodyController controller;
+    motion::BodySensors sensed;
+    motion::BodyPose target;
+  };
+  std::vector<Body> bodies;
+  for (std::size_t i = 0; i < beams.size(); ++i) bodies.push_back({motion::BodyController(*model, config.walk.cycle_s), {}, {}});
   s.set_reply([&](const live::NaoAgent& agent) {
-    live::ReadBody(agent.last(), &sensed);
-    if (running) running = control(sensed, ctx, &target);
-    return live::HingeSpeedsMessage(body.hinges(), body.Command(target, sensed.joints));
+    int i = 0;
+    while (s.agents()[i]->agent.get() != &agent) ++i;
+    Body& b = bodies[i];
+    live::ReadBody(agent.last(), &b.sensed);
+    if (running) running = control(i, b.sensed, ctx, &b.target);
+    return live::HingeSpeedsMessage(b.controller.hinges(), b.controller.Command(b.target, b.sensed.joints));
   });
   s.set_done([&] { return !running; });
-  const double wall_limit = 3 * opt.max_seconds + 60;
+  auto add = [&](std::size_t i) -> Status {
+    const Vec3& beam = beams[i];
+    auto agent = MakeNaoAgent(config, live::Behavior::kStand, opt.robot_type, {{beam.x, beam.y}, beam.z * kDegToRad});
+    if (!agent.ok()) return agent.status();
+    return s.AddAgent(static_cast<int>(i) + 1, beam, opt.robot_type, std::move(agent).value());
+  };
+  KA_RETURN_IF_ERROR(add(0));
+  AgentLink& first = *s.agents()[0];
+  const double wall_limit = 3 * opt.max_seconds + 60 + 10.0 * static_cast<double>(beams.size());
   while (running) {
     KA_RETURN_IF_ERROR(s.Pump());
-    KA_RETURN_IF_ERROR(KickOffWhenSettled(s, *a.agent, &kicked_off));
-    if (a.first_now >= 0 && a.agent->last().now_s.value_or(0) - a.first_now >= opt.max_seconds) break;
+    if (s.agents().size() < beams.size() && s.LastAgentSettled(live::kSettleCyclesPerAgent)) {
+      KA_RETURN_IF_ERROR(add(s.agents().size()));
+    } else if (!kicked_off && s.agents().size() == beams.size() && s.LastAgentSettled(live::kSettleCyclesPerAgent)) {
+      // the game clock starts (again) once every robot stands where it was beamed
+      KA_RETURN_IF_ERROR(s.StartGameClock());
+      kicked_off = true;
+    }
+    if (first.first_now >= 0 && first.agent->last().now_s.value_or(0) - first.first_now >= opt.max_seconds) break;
     if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the simulation in time");
   }
   s.FinishReports();
   BodyProbeResult r;
-  r.sim_seconds = a.first_now >= 0 ? a.agent->last().now_s.value_or(0) - a.first_now : 0;
+  r.sim_seconds = first.first_now >= 0 ? first.agent->last().now_s.value_or(0) - first.first_now : 0;
   r.wall_seconds = WallNow() - wall0;
-  r.monitor_falls = a.report.monitor_falls;
-  r.accelerometer_falls = a.agent->counts().falls;
+  for (const auto& a : s.agents()) {
+    r.monitor_falls += a->report.monitor_falls;
+    r.accelerometer_falls += a->agent->counts().falls;
+  }
   return r;
 }
 
@@ -472,7 +500,7 @@ Result<SimsparkWalkResult> RunSimsparkWalk(const Config& config, const SimsparkW
         tally.End();
         in_segment = false;
         const Vec2 at = away ? Vec2{0, 0} : robot->pose.p;
-        auto move = simspark::TrainerAgent(simspark::Side::kLeft, 1, {at.x, at.y, 0.4}, robot->pose.theta / kDegToRad);
+        auto move = simspark::TrainerAgentHeading(simspark::Side::kLeft, 1, {at.x, at.y, 0.4}, robot->pose.theta);
         trainer = move.ok() ? ctx.SendTrainer(*move) : move.status();
         walk = motion::Walk(*model, wp);
         settle_until = t + opt.stand_s + 0.5;  // 0.5 s to land; ours

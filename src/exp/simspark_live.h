@@ -148,6 +148,7 @@ class BodyProbeContext {
   virtual const simspark::MonitorScene& scene() const = 0;  // the monitor's truth now
   virtual Status SendTrainer(const std::string& command) = 0;  // a trainer command on the monitor port
   virtual const simspark::AgentMessage& last() const = 0;   // the agent's latest server message
+  virtual bool all_robots_in() const = 0;  // every robot made and standing, the game clock started
 };
 using BodyControl = std::function<bool(const motion::BodySensors&, BodyProbeContext&, motion::BodyPose*)>;
 struct BodyProbeResult {
@@ -155,6 +156,17 @@ struct BodyProbeResult {
   long long monitor_falls = 0, accelerometer_falls = 0;
 };
 Result<BodyProbeResult> RunSimsparkBody(const Config& config, const BodyProbeOptions& opt, const BodyControl& control);
+// The same for several robots of the left team, unum 1.., made one after
+// the other at `beams` (x, y in the own team's frame, m; rot, deg; the
+// options' beam is not used); `control` gets the robot's index and is
+// called for each of its replies, as for one robot. A server that has
+// played already is put back to before the kick-off first, so that the
+// beams hold; the clock starts once every robot stands
+// (BodyProbeContext::all_robots_in). The run ends when a control returns
+// false.
+using BodiesControl = std::function<bool(int robot, const motion::BodySensors&, BodyProbeContext&, motion::BodyPose*)>;
+Result<BodyProbeResult> RunSimsparkBodies(const Config& config, const BodyProbeOptions& opt, const std::vector<Vec3>& beams,
+                                          const BodiesControl& control);
 
 // What a live session did, for summary.json: per agent its counts (parse
 // errors, bad See objects, falls by the monitor and by its accelerometer),

@@ -208,8 +208,8 @@ Result<GetUpProbeResult> RunGetUpProbe(const Config& config, const GetUpProbeOpt
       settle_down_since = -1;
       phase_t = now;
       if (robot) {
-        auto cmd = simspark::TrainerAgent(simspark::Side::kLeft, 1, {robot->pose.p.x, robot->pose.p.y, model->torso_height_m + 0.02},
-                                          robot->pose.theta * kRadToDeg - 90);
+        auto cmd = simspark::TrainerAgentHeading(simspark::Side::kLeft, 1,
+                                                 {robot->pose.p.x, robot->pose.p.y, model->torso_height_m + 0.02}, robot->pose.theta);
         if (cmd.ok()) (void)ctx.SendTrainer(*cmd);
       }
       // upright again: the body eases into the stand, the detector starts afresh
@@ -300,7 +300,8 @@ Result<KickProbeResult> RunKickProbe(const Config& config, const KickProbeOption
   enum class Phase { kSettle, kPlace, kKick, kRoll } phase = Phase::kSettle;
   KickProbeResult res;
   KickTrial trial;
-  double phase_t = -1, settle_s = 2.0, still_s = 0;
+  double phase_t = -1, settle_s = 2.0, still_s = 0, rest_s = 0;
+  int placements = 0;  // of this trial's ball
   Pose2 robot_at_kick;
   Vec2 ball_start, ball_prev, placed_at;
   auto next = [&](Phase p, double now) {
@@ -326,11 +327,17 @@ Result<KickProbeResult> RunKickProbe(const Config& config, const KickProbeOption
         // after the kick-off (it puts the ball on the centre spot): the game clock runs
         if (now - phase_t >= settle_s && robot && ctx.scene().time_s() > 0.5) {
           // the ball at rest in the kick zone, placed with the robot's true pose
-          const Vec2 local{zone.x_m + opt.offset_x_m, zone.y_m + opt.offset_y_m};
+          const Vec2 off = opt.offsets.empty() ? Vec2{opt.offset_x_m, opt.offset_y_m}
+                                               : opt.offsets[res.trials.size() % opt.offsets.size()];
+          trial.offset_x_m = off.x;
+          trial.offset_y_m = off.y;
+          const Vec2 local{zone.x_m + off.x, zone.y_m + off.y};
           const Vec2 at = ToGlobal(robot->pose, local);
+          // play on: a ball kicked out has left the server in a kick-in that holds the ball
+          if (!ctx.SendTrainer(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)).ok()) return false;
           if (!ctx.SendTrainer(simspark::TrainerBall({at.x, at.y, kBallRadiusM}, {0, 0, 0})).ok()) return false;
           placed_at = at;
-          still_s = 0;
+          still_s = rest_s = 0;
           next(Phase::kPlace, now);
         }
         break;
@@ -339,25 +346,40 @@ Result<KickProbeResult> RunKickProbe(const Config& config, const KickProbeOption
         // the monitor shows the ball where it was put (its updates come every few cycles), at rest
         if (ball) {
           const Vec2 p{ball->x, ball->y};
-          still_s = Norm(p - placed_at) < 0.02 && Norm(p - ball_prev) < 0.001 ? still_s + config.walk.cycle_s : 0;
+          const bool at_rest = Norm(p - ball_prev) < 0.001;
+          still_s = at_rest && Norm(p - placed_at) < 0.02 ? still_s + config.walk.cycle_s : 0;
+          // put against the foot, it is pushed off; the old ball, at rest, may show before the new one
+          rest_s = at_rest && Norm(p - placed_at) < 0.1 && now - phase_t > 0.5 ? rest_s + config.walk.cycle_s : 0;
           ball_prev = p;
         }
         if (now - phase_t > 3) {
           next(Phase::kSettle, now);  // placed again
+          if (++placements >= 3) {
+            // it cannot lie there (the foot is in the way): a miss, not kicked
+            trial.placed = false;
+            trial.miss = true;
+            res.trials.push_back(trial);
+            trial = {};
+            placements = 0;
+          }
           break;
         }
-        if (still_s >= 0.2 && robot && ball) {
+        // at rest where it was put, or, put against the foot, at rest where the foot pushed it
+        if ((still_s >= 0.2 || rest_s >= 1.0) && robot && ball) {
           robot_at_kick = robot->pose;
           ball_start = {ball->x, ball->y};
           const Vec2 local = ToLocal(robot_at_kick, ball_start);
           trial.ball_x_m = local.x;
           trial.ball_y_m = local.y;
           skill->Start(b, *target);
+          placements = 0;
           next(Phase::kKick, now);
         }
         break;
       case Phase::kKick:
+        if (trial.contact_s < 0 && ball && Norm(Vec2{ball->x, ball->y} - ball_start) > 0.02) trial.contact_s = now - phase_t;
         if (fall.fallen() || !skill->Step(b, target)) {
+          trial.duration_s = now - phase_t;
           ball_prev = ball ? Vec2{ball->x, ball->y} : ball_start;
           still_s = 0;
           next(Phase::kRoll, now);
@@ -368,6 +390,7 @@ Result<KickProbeResult> RunKickProbe(const Config& config, const KickProbeOption
         if (!recovery.Step(b, fall, target)) *target = stand;
         if (ball) {
           const Vec2 p{ball->x, ball->y};
+          if (trial.contact_s < 0 && Norm(p - ball_start) > 0.02) trial.contact_s = trial.duration_s + now - phase_t;
           still_s = Norm(p - ball_prev) < 0.002 ? still_s + config.walk.cycle_s : 0;
           ball_prev = p;
         }
@@ -403,8 +426,10 @@ nlohmann::json KickProbeJson(const KickProbeResult& r, const KickProbeOptions& o
   std::vector<double> dist, dir_deg;
   int misses = 0, falls = 0;
   for (const KickTrial& t : r.trials) {
-    trials.push_back({{"ball_x_m", t.ball_x_m}, {"ball_y_m", t.ball_y_m}, {"distance_m", t.distance_m},
-                      {"direction_deg", t.direction_rad * kRadToDeg}, {"miss", t.miss}, {"fell", t.fell}});
+    trials.push_back({{"offset_x_m", t.offset_x_m}, {"offset_y_m", t.offset_y_m}, {"ball_x_m", t.ball_x_m},
+                      {"ball_y_m", t.ball_y_m}, {"distance_m", t.distance_m}, {"direction_deg", t.direction_rad * kRadToDeg},
+                      {"miss", t.miss}, {"fell", t.fell}, {"contact_s", t.contact_s}, {"duration_s", t.duration_s},
+                      {"placed", t.placed}});
     dist.push_back(t.distance_m);
     misses += t.miss ? 1 : 0;
     falls += t.fell ? 1 : 0;

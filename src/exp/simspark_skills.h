@@ -63,11 +63,16 @@ struct KickProbeOptions {
   motion::Side foot = motion::Side::kRight;
   int trials = 10;
   double offset_x_m = 0, offset_y_m = 0;  // m, the ball off the zone's centre, torso frame
+  std::vector<Vec2> offsets;              // m, per trial in turn instead (trial i: offsets[i % size])
   double miss_below_m = 0.5;              // m, a ball moved less than this is a miss; ours
   std::optional<motion::KeyframeMotion> motion;  // replaces the kick's key frames (tuning)
 };
 struct KickTrial {
+  double offset_x_m = 0, offset_y_m = 0;  // m, the ball put this far off the zone's centre, torso frame
   double ball_x_m = 0, ball_y_m = 0;  // m, the ball at the kick's start, torso frame (truth)
+  double contact_s = -1;              // s, from the kick's start to the ball moving 0.02 m; -1: never
+  double duration_s = 0;              // s, from the kick's start to its end
+  bool placed = true;                 // false: the ball could not be put there (the foot in the way), not kicked
   double distance_m = 0;              // m, start to rest
   double direction_rad = 0;           // rad, start to rest, torso frame at the kick's start
   bool miss = false;

@@ -7,6 +7,7 @@ namespace ka::sim {
 
 Status RobotParams::Validate() const {
   if (kick_contact_s >= kick_duration_s) return Status::Error("robot.kick_contact_s must be below robot.kick_duration_s");
+  if (kick_min_distance_m > kick_max_distance_m) return Status::Error("robot.kick_min_distance_m must not exceed robot.kick_max_distance_m");
   if (kick_zone_min_x_m >= kick_zone_max_x_m) return Status::Error("robot.kick_zone_min_x_m must be below robot.kick_zone_max_x_m");
   if (neck_pitch_min_rad >= neck_pitch_max_rad) return Status::Error("robot.neck_pitch_min_rad must be below robot.neck_pitch_max_rad");
   return Status::Ok();
@@ -24,6 +25,8 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("accel_mps2", &p.accel_mps2, "m/s^2", "walk acceleration limit", "ours: full speed in ~0.9 s", {0.01, 50});
   r.Add("turn_accel_rps2", &p.turn_accel_rps2, "rad/s^2", "turn acceleration limit", "ours", {0.01, 100});
   r.Add("motion_scale_sd", &p.motion_scale_sd, "1", "sd of the per-step speed scale error (slip)", "ours", unit);
+  r.Add("motion_scale_mean", &p.motion_scale_mean, "1", "true distance walked over the planned one (the odometry's), on average", "ours: 1, none", {0.1, 3});
+  r.Add("motion_turn_scale_mean", &p.motion_turn_scale_mean, "1", "true turn over the planned one, on average", "ours: 1, none", {0.1, 3});
   r.Add("motion_drift_sd_mps", &p.motion_drift_sd_mps, "m/s", "sd of slowly varying walk drift", "ours", pos);
   r.Add("motion_turn_drift_sd_rps", &p.motion_turn_drift_sd_rps, "rad/s", "sd of slowly varying turn drift", "ours", pos);
   r.Add("motion_drift_tau_s", &p.motion_drift_tau_s, "s", "correlation time of the drifts", "ours: about two steps", {0.01, 100});
@@ -36,6 +39,8 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("imu_error_tau_s", &p.imu_error_tau_s, "s", "correlation time of the slow IMU error", "ours", {0.01, 100});
   r.Add("imu_error_walking_rad", &p.imu_error_walking_rad, "rad", "amplitude at full walk speed of the IMU error that follows the gait", "ours (~1.5 deg): step accelerations corrupt the gravity reference", {0, 0.5});
   r.Add("imu_error_noise_rad", &p.imu_error_noise_rad, "rad", "sd at full walk speed of a fast IMU error", "ours (~0.2 deg)", {0, 0.5});
+  r.Add("imu_lean_forward_rad", &p.imu_lean_forward_rad, "rad", "IMU estimate's pitch error (leaning back) walking forward at full speed, in proportion to the speed", "ours: 0, none", {-0.5, 0.5});
+  r.Add("imu_lean_side_rad", &p.imu_lean_side_rad, "rad", "IMU estimate's roll error (leaning away) walking sideways at full speed, in proportion", "ours: 0, none", {-0.5, 0.5});
   r.Add("odometry_noise_sd", &p.odometry_noise_sd, "1", "relative sd of the reported odometry increment", "ours", unit);
   r.Add("neck_yaw_max_rad", &p.neck_yaw_max_rad, "rad", "neck yaw limit (hj1 +-120 deg)", "SimSpark naoneckhead.rsg (simspark-facts.md 5)", {0, 3.2});
   r.Add("neck_pitch_min_rad", &p.neck_pitch_min_rad, "rad", "neck pitch lower limit (hj2 -45 deg)", "SimSpark (simspark-facts.md 5)", {-1.6, 1.6});
@@ -48,9 +53,11 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("kick_foot_y_m", &p.kick_foot_y_m, "m", "lateral offset of a foot", "Nao hip offset 0.055 m (simspark-facts.md 5)", {0, 0.5});
   r.Add("kick_zone_half_width_m", &p.kick_zone_half_width_m, "m", "lateral tolerance around the foot", "ours", {0.001, 0.5});
   r.Add("kick_max_distance_m", &p.kick_max_distance_m, "m", "longest rolling distance of a kick", "ours: weak 2011 kicks (the paper)", {0.1, 50});
+  r.Add("kick_min_distance_m", &p.kick_min_distance_m, "m", "shortest rolling distance of a kick (= the longest: a kick of one strength)", "ours: 0, any", {0, 50});
+  r.Add("kick_inward_rad", &p.kick_inward_rad, "rad", "mean kick direction off its aim, towards the support foot's side", "ours: 0, none", {-1, 1});
   r.Add("kick_distance_sd", &p.kick_distance_sd, "1", "relative sd of the kick distance", "ours", unit);
   r.Add("kick_direction_sd_rad", &p.kick_direction_sd_rad, "rad", "sd of the kick direction", "ours (~4 deg)", {0, 1});
-  r.Add("kick_offcentre_gain", &p.kick_offcentre_gain, "rad/m", "direction error per metre the foot misses the ball's centre", "ours", {0, 100});
+  r.Add("kick_offcentre_gain", &p.kick_offcentre_gain, "rad/m", "direction error per metre the foot misses the ball's centre", "ours", {-100, 100});
   r.Add("kick_max_angle_rad", &p.kick_max_angle_rad, "rad", "largest kick direction off the body axis", "ours", {0, 1.6});
   r.Add("kick_fall_probability", &p.kick_fall_probability, "1", "chance a kick topples the kicker", "ours", unit);
   r.Add("collision_fall_speed_mps", &p.collision_fall_speed_mps, "m/s", "relative speed above which robots may topple on contact", "ours", pos);
@@ -122,8 +129,8 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, const Ro
   s.drift.y = OuStep(s.drift.y, p.motion_drift_sd_mps * effort, f.drift, rng);
   s.turn_drift = OuStep(s.turn_drift, p.motion_turn_drift_sd_rps * effort, f.drift, rng);
   const double scale = effort > 0 ? 1.0 + p.motion_scale_sd * rng.Normal() : 1.0;
-  const Vec2 true_v = s.vel_body * scale + s.drift;
-  const double true_w = s.omega * scale + s.turn_drift;
+  const Vec2 true_v = s.vel_body * (scale * p.motion_scale_mean) + s.drift;
+  const double true_w = s.omega * (scale * p.motion_turn_scale_mean) + s.turn_drift;
   const double dth = true_w * dt_s;
   // integrate along the arc's mid heading
   s.pose.p += Rotate(true_v * dt_s, s.pose.theta + dth / 2);
@@ -158,6 +165,9 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, const Ro
   s.imu_error.pitch_rad =
       s.imu_drift.pitch_rad + gait * 0.5 * (s2p * -0.4161468365471424 + c2p * 0.9092974268256817) + fp;  // 2 phase + 2
   s.imu_error.yaw_rad = s.imu_drift.yaw_rad + gait * shifted(0.5984721441039564, -0.8011436155469337) + fy;  // phase + 2.5
+  // the estimate leans against the walk's direction, in proportion to its speed
+  s.imu_error.pitch_rad -= p.imu_lean_forward_rad * (s.vel_body.x / p.max_forward_mps);
+  s.imu_error.roll_rad -= p.imu_lean_side_rad * (s.vel_body.y / p.max_side_mps);
 
   // motion timers
   if (s.kick_timer >= 0) {

@@ -27,6 +27,8 @@ struct RobotParams {
   double turn_accel_rps2 = 4.0;       // rad/s^2, ours
   // motion noise: true motion differs from the walk engine's plan
   double motion_scale_sd = 0.08;      // 1, sd of the per-step speed scale error (foot slip), ours
+  double motion_scale_mean = 1.0;     // 1, the true distance walked over the planned (odometry's) on average, ours (1: none)
+  double motion_turn_scale_mean = 1.0;  // 1, the same for the turn, ours (1: none)
   double motion_drift_sd_mps = 0.02;  // m/s, sd of a slowly varying lateral/forward drift, ours
   double motion_turn_drift_sd_rps = 0.03;  // rad/s, sd of a slowly varying turn drift, ours (~2 deg/s)
   double motion_drift_tau_s = 1.0;    // s, correlation time of the drifts, ours: about two steps
@@ -41,6 +43,8 @@ struct RobotParams {
   double imu_error_tau_s = 2.0;            // s, correlation time of the slow error (gyro drift corrected by gravity), ours
   double imu_error_walking_rad = 0.026;    // rad, ~1.5 deg amplitude at full walk speed of the error that follows the gait: the accelerometer's gravity reference is corrupted by the step accelerations, ours
   double imu_error_noise_rad = 0.004;      // rad, ~0.2 deg sd of a fast (0.1 s) error while walking at full speed, ours
+  double imu_lean_forward_rad = 0.0;       // rad, the estimate's pitch error walking forward at full speed (backward: the other way), ours (0: none)
+  double imu_lean_side_rad = 0.0;          // rad, its roll error walking sideways at full speed, ours (0: none)
   // odometry: the walk engine's belief
   double odometry_noise_sd = 0.02;    // 1, relative sd of the reported increment, ours
   // neck (SimSpark joint limits, simspark-facts.md 5)
@@ -56,6 +60,8 @@ struct RobotParams {
   double kick_foot_y_m = 0.055;       // m, lateral offset of each foot (Nao hip offset 0.055, simspark-facts.md 5)
   double kick_zone_half_width_m = 0.06;  // m, lateral tolerance around the foot, ours
   double kick_max_distance_m = 5.0;   // m, ours: weak 2011 kicks (the paper: "pass speed and distance are relatively weak")
+  double kick_min_distance_m = 0.0;   // m, the softest kick: a kick of one strength has min = max; ours (0: any)
+  double kick_inward_rad = 0.0;       // rad, the kick's mean direction off its aim towards the support foot's side, ours (0: none)
   double kick_distance_sd = 0.15;     // 1, relative sd of the distance, ours
   double kick_direction_sd_rad = 0.07;  // rad, ~4 deg sd of the direction, ours
   double kick_offcentre_gain = 4.0;   // rad/m, direction error per metre of lateral miss of the sweet spot, ours

@@ -195,9 +195,10 @@ void Simulator::ResolveKick(int i) {
     const double rel = lateral / p.kick_zone_half_width_m;
     const double depth = (b.x - p.kick_zone_min_x_m) / (p.kick_zone_max_x_m - p.kick_zone_min_x_m);
     const double quality = (1.0 - 0.5 * rel * rel) * (1.0 - 0.4 * (depth - 0.5) * (depth - 0.5) * 4);
-    const double dir = std::clamp(s.kick.direction_rad, -p.kick_max_angle_rad, p.kick_max_angle_rad) +
+    const double inward = s.kick.foot == Foot::kLeft ? -p.kick_inward_rad : p.kick_inward_rad;
+    const double dir = std::clamp(s.kick.direction_rad, -p.kick_max_angle_rad, p.kick_max_angle_rad) + inward +
                        p.kick_offcentre_gain * lateral + p.kick_direction_sd_rad * physics_rng_.Normal();
-    const double want = std::clamp(s.kick.distance_m, 0.0, p.kick_max_distance_m);
+    const double want = std::clamp(s.kick.distance_m, p.kick_min_distance_m, p.kick_max_distance_m);
     const double dist = std::max(0.0, want * quality * (1.0 + p.kick_distance_sd * physics_rng_.Normal()));
     const Vec2 v = Rotate(FromPolar(dist * params_.ball.rolling_decay_per_s / params_.ball.rolling_ratio, dir), s.pose.theta);
     SetBallVelocity(ball, {v.x, v.y, 0});

@@ -272,6 +272,10 @@ Result<std::string> TrainerAgent(Side side, int unum, Vec3 p, double dir_deg) {
          FormatNumber(dir_deg, 3) + "))";
 }
 
+Result<std::string> TrainerAgentHeading(Side side, int unum, Vec3 pos_m, double heading_rad) {
+  return TrainerAgent(side, unum, pos_m, heading_rad * kRadToDeg - 90.0);
+}
+
 std::string TrainerRequestFullState() { return "(reqfullstate)"; }
 
 }  // namespace ka::simspark

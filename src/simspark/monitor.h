@@ -122,6 +122,10 @@ std::string TrainerDropBall();                           // (dropBall)
 std::string TrainerBall(Vec3 pos_m, Vec3 vel_mps);       // (ball (pos x y z) (vel vx vy vz))
 // (agent (team Left)(unum N)(move x y z dir)): field frame, degrees.
 Result<std::string> TrainerAgent(Side side, int unum, Vec3 pos_m, double dir_deg);
+// The same for a robot facing `heading_rad` (its forward axis, the Nao's
+// local +y, from the field's +x): the move's angle is the heading less 90
+// degrees (nao-motion-facts.md 5).
+Result<std::string> TrainerAgentHeading(Side side, int unum, Vec3 pos_m, double heading_rad);
 std::string TrainerRequestFullState();                   // (reqfullstate)
 
 }  // namespace ka::simspark
