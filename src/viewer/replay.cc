@@ -151,6 +151,7 @@ Result<Beliefs> ReadBeliefs(std::string_view text, const Replay& replay) {
     while (frame < replay.time_s.size() && replay.time_s[frame] < t - 1e-3) ++frame;
     if (frame >= replay.time_s.size() || std::abs(replay.time_s[frame] - t) > 1e-3)
       return Status::Error("the beliefs file does not fit this monitor log: no frame at time " + std::string(f[0]));
+    if (unum < 0 || unum > 99) return bad(li, "bad uniform number");
     const auto it = robot_index.find({f[1].empty() ? '?' : f[1][0], static_cast<int>(unum)});
     if (it == robot_index.end())
       return Status::Error("the beliefs file does not fit this monitor log: no robot " + std::string(f[1]) +
@@ -160,7 +161,7 @@ Result<Beliefs> ReadBeliefs(std::string_view text, const Replay& replay) {
     row.seen = seen != 0;
     row.role = f[8];
     double target = -1;
-    if (!f[9].empty() && !Number(f[9], &target)) return bad(li, "bad target");
+    if (!f[9].empty() && (!Number(f[9], &target) || target < 0 || target > 99)) return bad(li, "bad target");
     row.target = static_cast<int>(target);
     row.decision = f[10];
     row.control = f[11];
