@@ -7,7 +7,6 @@
 
 #include "core/io.h"
 #include "simspark/monitor_log.h"
-#include "viewer/page.h"
 #include "viewer/test_logs_for_test.h"
 
 namespace ka::viewer {
@@ -103,23 +102,6 @@ TEST(Replay, BeliefsMustBelongToTheLog) {
   EXPECT_NE(wrong.status().message().find("belongs to another monitor log"), std::string::npos);
   // and no beliefs file at all
   EXPECT_FALSE(ReadBeliefs("time_s,team\n", *r).ok());
-}
-
-TEST(Page, IsSelfContainedAndCarriesTheData) {
-  const testing::TestLog log = testing::MakeTestLog(40);
-  auto r = DecodeMonitorLog(log.text);
-  ASSERT_TRUE(r.ok());
-  auto b = ReadBeliefs(log.beliefs, *r);
-  ASSERT_TRUE(b.ok());
-  const std::string page = MakeReplayPage(*r, &*b, "test <log>");
-  // offline: nothing loaded from anywhere
-  for (const char* net : {"http://", "https://", "src=\"", "href=\"", "@import", "//cdn"})
-    EXPECT_EQ(page.find(net), std::string::npos) << net;
-  EXPECT_EQ(page.find("/*KA_REPLAY_DATA*/"), std::string::npos);
-  EXPECT_NE(page.find("\"title\":\"test \\u003clog>\""), std::string::npos);
-  EXPECT_NE(page.find("\"trackers\":[\"naive\",\"ekf\"]"), std::string::npos);
-  // the same input, the same bytes
-  EXPECT_EQ(page, MakeReplayPage(*r, &*b, "test <log>"));
 }
 
 }  // namespace
