@@ -108,7 +108,8 @@ Result<BaselinesResult> RunBaselines(const Config& c, const BaselinesOptions& o)
   // the recorded episodes, one slot each
   for (const auto& cell : res.cells)
     for (int ep : o.episodes_to_log)
-      res.recordings.emplace_back(c, cell.behavior + " " + cell.tracker + " episode " + std::to_string(ep));
+      res.recordings.emplace_back(c, cell.behavior + " " + cell.tracker + " episode " + std::to_string(ep) + ", seed " +
+                                         std::to_string(o.seed));
   const auto recording = [&](int cell, int ep) -> EpisodeRecording* {
     const auto it = std::find(o.episodes_to_log.begin(), o.episodes_to_log.end(), ep);
     if (it == o.episodes_to_log.end()) return nullptr;

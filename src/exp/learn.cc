@@ -308,7 +308,8 @@ Result<MeanCi> EvaluateLearners(const Config& c, std::span<rl::TileCodedLearner*
   Status status = Status::Ok();
   for (int i = 0; i < episodes && status.ok(); ++i) {
     const bool record = recordings && std::find(episodes_to_log.begin(), episodes_to_log.end(), i) != episodes_to_log.end();
-    if (record) recordings->emplace_back(c, "learned " + tracker + " episode " + std::to_string(i));
+    if (record)
+      recordings->emplace_back(c, "learned " + tracker + " episode " + std::to_string(i) + ", seed " + std::to_string(seed));
     auto r = RunKeepawayEpisode(c, {i, seed, tracker, taker_tracker}, policies, nullptr,
                                 record ? &recordings->back() : nullptr);
     if (r.ok()) d.push_back(r->duration_s);

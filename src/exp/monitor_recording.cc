@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/gzip.h"
+#include "core/version.h"
 #include "simspark/effectors.h"
 
 namespace ka::exp {
@@ -125,6 +126,7 @@ struct RecordingWriter {
     }
     // the beliefs: a header naming the log, the episodes, then one row per agent and frame
     std::string beliefs = "# keepaway3d beliefs 1\n# log " + simspark::MonitorLogDigest(log) + "\n";
+    beliefs += "# written by keepaway3d " + std::string(kVersion) + "\n";
     beliefs += "# cone_half_angle_rad " + Num(c.sim.vision.cone_horizontal_deg * kDegToRad / 2) + "\n";
     if (keepaway) {
       const double hx = c.keepaway.region_length_m / 2, hy = c.keepaway.region_width_m / 2;

@@ -327,7 +327,8 @@ Result<TrackResult> RunTrackExperiment(const Config& c, const TrackOptions& o) {
     if (i < 0 || i >= total)
       return Status::Error("--runs-to-log: run " + std::to_string(i) + " is not run (--runs x --seeds = " +
                            std::to_string(total) + ")");
-    res.recordings.emplace_back(c, o.scenario + " run " + std::to_string(i));
+    res.recordings.emplace_back(c, o.scenario + " run " + std::to_string(i % o.runs) + ", seed " +
+                                       std::to_string(o.seed + static_cast<std::uint64_t>(i / o.runs)));
   }
   for (std::size_t k = 0; k < o.runs_to_log.size(); ++k)
     recording[static_cast<std::size_t>(o.runs_to_log[k])] = &res.recordings[k];
