@@ -21,10 +21,10 @@ void Describe(SkillParams& p, ParamRegistry& r) {
   r.Add("walk_gain", &p.walk_gain, "1/s", "walk speed per metre near the target", "ours", {0, 100});
   r.Add("turn_gain", &p.turn_gain, "1/s", "turn rate per rad of heading error", "ours", {0, 100});
   r.Add("face_target_beyond_m", &p.face_target_beyond_m, "m", "farther, the robot faces where it walks", "ours", {0, 100});
-  r.Add("kick_behind_m", &p.kick_behind_m, "m", "ball ahead of the torso when kicking", "ours: middle of the kick zone", {0, 1});
-  r.Add("kick_foot_y_m", &p.kick_foot_y_m, "m", "ball lateral offset in front of the kicking foot", "Nao hip offset", {0, 0.5});
-  r.Add("kick_tol_x_m", &p.kick_tol_x_m, "m", "alignment tolerance along the kick", "ours", {0, 1});
-  r.Add("kick_tol_y_m", &p.kick_tol_y_m, "m", "lateral alignment tolerance", "ours", {0, 1});
+  r.Add("kick_behind_m", &p.kick_behind_m, "m", "ball ahead of the torso when kicking", "the live kick's kick.ball_x_m, so that both worlds line up alike (docs/calibration.md); was 0.16, ours", {0, 1});
+  r.Add("kick_foot_y_m", &p.kick_foot_y_m, "m", "ball lateral offset in front of the kicking foot", "Nao hip offset; the live kick's kick.ball_y_m", {0, 0.5});
+  r.Add("kick_tol_x_m", &p.kick_tol_x_m, "m", "alignment tolerance along the kick", "the live kick's kick.zone_half_x_m (docs/calibration.md); was 0.04, ours", {0, 1});
+  r.Add("kick_tol_y_m", &p.kick_tol_y_m, "m", "lateral alignment tolerance", "the live kick's kick.zone_half_y_m (docs/calibration.md); was 0.025, ours", {0, 1});
   r.Add("kick_tol_heading_rad", &p.kick_tol_heading_rad, "rad", "heading tolerance", "ours", {0, 3.2});
   r.Add("kick_fresh_s", &p.kick_fresh_s, "s", "kick only on a ball seen this recently", "ours", {0, 100});
   r.Add("circle_radius_m", &p.circle_radius_m, "m", "distance kept from the ball while walking around it", "ours", {0, 5});

@@ -27,10 +27,10 @@ struct SkillParams {
   double turn_gain = 2.5;             // 1/s, turn rate per rad of heading error, ours
   double face_target_beyond_m = 0.6;  // m, farther than this the robot turns to face where it walks, ours
   // kicking
-  double kick_behind_m = 0.16;        // m, ball centre ahead of the torso when kicking (middle of the kick zone), ours
-  double kick_foot_y_m = 0.055;       // m, ball lateral offset: in front of the kicking foot (Nao hip offset)
-  double kick_tol_x_m = 0.04;         // m, alignment tolerance along the kick, ours
-  double kick_tol_y_m = 0.025;        // m, lateral alignment tolerance, ours
+  double kick_behind_m = 0.20;        // m, ball centre ahead of the torso when kicking: the live kick's kick.ball_x_m (was 0.16, ours)
+  double kick_foot_y_m = 0.055;       // m, ball lateral offset: in front of the kicking foot (Nao hip offset), the live kick's kick.ball_y_m
+  double kick_tol_x_m = 0.02;         // m, alignment tolerance along the kick: the live kick's kick.zone_half_x_m (was 0.04, ours)
+  double kick_tol_y_m = 0.02;         // m, lateral alignment tolerance: kick.zone_half_y_m (was 0.025, ours)
   double kick_tol_heading_rad = 0.15; // rad, heading tolerance (~9 deg), ours
   double kick_fresh_s = 0.25;         // s, kick only on a ball seen this recently, ours
   double circle_radius_m = 0.35;      // m, distance kept from the ball while walking around it, ours

@@ -689,19 +689,25 @@ std::vector<Estimate> EstimateRobot(const CalibrationResult& r, const sim::Robot
   // contact
   std::vector<double> min_d, closing;
   long long hard = 0, impact = 0, push = 0;
-  double pushing = 0;
+  double pushing = 0, closing_sum = 0;
   for (const ContactTrial& c : r.contacts) {
     if (!c.met) continue;
     min_d.push_back(c.min_distance_m);
     closing.push_back(c.closing_mps);
-    if (c.closing_mps > base.collision_fall_speed_mps) hard += 2, impact += c.impact_falls;
+    if (c.closing_mps > base.collision_fall_speed_mps) hard += 2, impact += c.impact_falls, closing_sum += 2 * c.closing_mps;
     push += c.push_falls;
     pushing += c.pushing_s;
   }
   e.push_back(Make("robot.body_radius_m", Median(min_d) / 2, Sd(min_d) / 2, static_cast<long long>(min_d.size()), base.body_radius_m,
                    "half the torso centres' closest distance while pressed together"));
-  e.push_back(Make("robot.collision_fall_probability", hard ? static_cast<double>(impact) / static_cast<double>(hard) : 0, 0, hard,
-                   base.collision_fall_probability, "robots down within 1 s of meeting over robots meeting faster than robot.collision_fall_speed_mps"));
+  // the chance of falling at impact grows with the closing speed: in proportion to it, no flat part
+  e.push_back(Make("robot.collision_fall_probability", 0.0, 0, hard, base.collision_fall_probability,
+                   "no flat part: the chance is in proportion to the closing speed (robot.collision_fall_per_mps); " +
+                       std::to_string(impact) + " of " + std::to_string(hard) + " robots fell"));
+  e.push_back(Make("robot.collision_fall_per_mps", closing_sum > 0 ? static_cast<double>(impact) / closing_sum : 0, 0, hard,
+                   base.collision_fall_per_mps,
+                   "robots down within 1 s of meeting over the sum of their closing speeds (maximum likelihood of a chance "
+                   "in proportion to the speed, for chances well below 1), robots meeting faster than robot.collision_fall_speed_mps"));
   e.push_back(Make("robot.push_fall_rate_per_s", pushing > 0 ? static_cast<double>(push) / pushing : 0, 0, push,
                    base.push_fall_rate_per_s,
                    "falls while pressed together after the first second, over the robot-seconds upright and pressed (n: falls; " +

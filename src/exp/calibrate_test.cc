@@ -111,8 +111,10 @@ TEST(Calibrate, ContactFallsAreCountedPerRobotMeetingHard) {
   r.contacts.push_back({"into_crossing", true, 0.1, 0.24, 1, 0, 6.0, 0.0});  // too slow to count at impact
   r.contacts.push_back({"into_crossing", false, 0, 1.5, 0, 0, 0, 0});
   const auto e = ByKey(EstimateRobot(r, sim::RobotParams{}));
-  EXPECT_NEAR(e.at("robot.collision_fall_probability").value, 0.25, 1e-12);  // 1 of the 4 robots meeting faster than 0.3 m/s
-  EXPECT_EQ(e.at("robot.collision_fall_probability").n, 4);
+  // 1 of the 4 robots meeting faster than 0.3 m/s fell, at closing speeds summing to 2 x (0.5 + 0.9)
+  EXPECT_NEAR(e.at("robot.collision_fall_per_mps").value, 1.0 / 2.8, 1e-12);
+  EXPECT_EQ(e.at("robot.collision_fall_per_mps").n, 4);
+  EXPECT_EQ(e.at("robot.collision_fall_probability").value, 0.0);
   EXPECT_NEAR(e.at("robot.push_fall_rate_per_s").value, 0.1, 1e-12);  // 1 fall in 10 robot-seconds
   EXPECT_NEAR(e.at("robot.body_radius_m").value, 0.11, 1e-12);
 }

@@ -82,7 +82,7 @@ behaviors = ["random"]
 "robot.kick_max_distance_m" = 4
 [[configs]]
 "robot.kick_max_distance_m" = 6
-"robot.kick_duration_s" = 0.8
+"robot.kick_duration_s" = 2.5
 )");
   EXPECT_FALSE(p.grid);
   EXPECT_THAT(p.swept, ::testing::ElementsAre("robot.kick_duration_s", "robot.kick_max_distance_m"));

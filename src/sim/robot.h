@@ -16,64 +16,65 @@ namespace ka::sim {
 
 struct RobotParams {
   // body
-  double body_radius_m = 0.10;        // m, collision radius; Nao torso box 0.1 x 0.1 plus arms (simspark-facts.md 5)
+  double body_radius_m = 0.094;  // m, was 0.10; half the torsos' closest distance when two met: measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   double ball_restitution = 0.3;      // 1, normal speed kept by a ball bouncing off a robot's body, ours (soft contact, ERP 0.6)
   // walk limits
-  double max_forward_mps = 0.70;      // m/s, UT Austin Villa 2011 sprint walk 0.64-0.71 (simspark-facts.md 5)
-  double max_backward_mps = 0.35;     // m/s, ours: about half the forward speed, as in 2011 omnidirectional walks
-  double max_side_mps = 0.35;         // m/s, ours: same reasoning
-  double max_turn_rps = 1.6;          // rad/s, ours: ~90 deg/s turn in place
-  double accel_mps2 = 0.8;            // m/s^2, ours: 0 to full speed in ~0.9 s
-  double turn_accel_rps2 = 4.0;       // rad/s^2, ours
+  double max_forward_mps = 0.466;  // m/s, was 0.70; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double max_backward_mps = 0.235;  // m/s, was 0.35; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double max_side_mps = 0.198;  // m/s, was 0.35; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double max_turn_rps = 1.50;  // rad/s, was 1.6; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double accel_mps2 = 0.41;  // m/s^2, was 0.8; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the linear ramp reaching 90 % of full speed when the walk does
+  double turn_accel_rps2 = 2.27;  // rad/s^2, was 4.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   // motion noise: true motion differs from the walk engine's plan
   double motion_scale_sd = 0.08;      // 1, sd of the per-step speed scale error (foot slip), ours
-  double motion_scale_mean = 1.0;     // 1, the true distance walked over the planned (odometry's) on average, ours (1: none)
-  double motion_turn_scale_mean = 1.0;  // 1, the same for the turn, ours (1: none)
-  double motion_drift_sd_mps = 0.02;  // m/s, sd of a slowly varying lateral/forward drift, ours
-  double motion_turn_drift_sd_rps = 0.03;  // rad/s, sd of a slowly varying turn drift, ours (~2 deg/s)
+  double motion_scale_mean = 0.955;  // 1, was 1.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): true over planned distance
+  double motion_turn_scale_mean = 1.0;  // 1, was 1.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): 1.000
+  double motion_drift_sd_mps = 0.017;  // m/s, was 0.02; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double motion_turn_drift_sd_rps = 0.0066;  // rad/s, was 0.03; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   double motion_drift_tau_s = 1.0;    // s, correlation time of the drifts, ours: about two steps
   // torso sway while walking (the camera moves with it)
-  double step_frequency_hz = 2.0;     // Hz, ours: gait cycle of a 2011 Nao walk (~0.25 s per step)
-  double sway_roll_rad = 0.035;       // rad, ~2 deg lateral roll amplitude at full speed, ours
-  double sway_pitch_rad = 0.020;      // rad, ~1.1 deg pitch oscillation amplitude at full speed, ours
-  double sway_yaw_rad = 0.035;        // rad, ~2 deg yaw oscillation at full speed, ours
+  double step_frequency_hz = 2.47;  // Hz, was 2.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the torso roll's frequency
+  double sway_roll_rad = 0.050;  // rad, was 0.035; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double sway_pitch_rad = 0.017;  // rad, was 0.020; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double sway_yaw_rad = 0.027;  // rad, was 0.035; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   // IMU estimate of the torso orientation (gyro integration + accelerometer)
-  double imu_error_standing_rad = 0.0005;  // rad, ~0.03 deg sd of the slow error standing: SimSpark's GYR and ACC are noise-free, so a still torso's tilt is known well, ours; changed from 0.0035 after looking at the standing errors (60 % high then), not measured
-  double imu_drift_walking_rad = 0.0035;   // rad, ~0.2 deg sd of the slow error added at full walk speed, ours
+  double imu_error_standing_rad = 0.0020;  // rad, was 0.0005; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double imu_drift_walking_rad = 0.012;  // rad, was 0.0035; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md), the lean taken out
   double imu_error_tau_s = 2.0;            // s, correlation time of the slow error (gyro drift corrected by gravity), ours
-  double imu_error_walking_rad = 0.026;    // rad, ~1.5 deg amplitude at full walk speed of the error that follows the gait: the accelerometer's gravity reference is corrupted by the step accelerations, ours
-  double imu_error_noise_rad = 0.004;      // rad, ~0.2 deg sd of a fast (0.1 s) error while walking at full speed, ours
-  double imu_lean_forward_rad = 0.0;       // rad, the estimate's pitch error walking forward at full speed (backward: the other way), ours (0: none)
-  double imu_lean_side_rad = 0.0;          // rad, its roll error walking sideways at full speed, ours (0: none)
+  double imu_error_walking_rad = 0.021;  // rad, was 0.026; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double imu_error_noise_rad = 0.0066;  // rad, was 0.004; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double imu_lean_forward_rad = 0.072;  // rad, was 0.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double imu_lean_side_rad = 0.052;  // rad, was 0.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   // odometry: the walk engine's belief
-  double odometry_noise_sd = 0.02;    // 1, relative sd of the reported increment, ours
+  double odometry_noise_sd = 0.0;  // 1, was 0.02; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the live walk's odometry is its plan; the error is all in robot.motion_*
   // neck (SimSpark joint limits, simspark-facts.md 5)
   double neck_yaw_max_rad = 2.0944;   // rad, hj1 range +-120 deg
   double neck_pitch_min_rad = -0.7854;  // rad, hj2 -45 deg
   double neck_pitch_max_rad = 0.7854;   // rad, hj2 +45 deg
   double neck_max_speed_rps = 6.1395;   // rad/s, JointMaxSpeed 351.77 deg/s
   // kick motion
-  double kick_duration_s = 1.0;       // s, ours: a 2011 stabilised kick takes about a second
-  double kick_contact_s = 0.5;        // s, time from start to the foot meeting the ball, ours
-  double kick_zone_min_x_m = 0.09;    // m, nearest ball centre ahead of the torso the foot reaches, ours (foot 0.16 m long)
-  double kick_zone_max_x_m = 0.24;    // m, farthest, ours
-  double kick_foot_y_m = 0.055;       // m, lateral offset of each foot (Nao hip offset 0.055, simspark-facts.md 5)
-  double kick_zone_half_width_m = 0.06;  // m, lateral tolerance around the foot, ours
-  double kick_max_distance_m = 5.0;   // m, ours: weak 2011 kicks (the paper: "pass speed and distance are relatively weak")
-  double kick_min_distance_m = 0.0;   // m, the softest kick: a kick of one strength has min = max; ours (0: any)
-  double kick_inward_rad = 0.0;       // rad, the kick's mean direction off its aim towards the support foot's side, ours (0: none)
-  double kick_distance_sd = 0.15;     // 1, relative sd of the distance, ours
-  double kick_direction_sd_rad = 0.07;  // rad, ~4 deg sd of the direction, ours
-  double kick_offcentre_gain = 4.0;   // rad/m, direction error per metre of lateral miss of the sweet spot, ours
-  double kick_max_angle_rad = 0.35;   // rad, largest kick direction off the body axis, ours
-  double kick_fall_probability = 0.03;   // 1, chance that a kick makes the robot fall, ours
+  double kick_duration_s = 3.36;  // s, was 1.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double kick_contact_s = 1.34;  // s, was 0.5; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double kick_zone_min_x_m = 0.15;  // m, was 0.09; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): a 2 cm grid of ball places
+  double kick_zone_max_x_m = 0.27;  // m, was 0.24; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): a 2 cm grid
+  double kick_foot_y_m = 0.045;  // m, was 0.055; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): a 2 cm grid
+  double kick_zone_half_width_m = 0.08;  // m, was 0.06; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): a 2 cm grid
+  double kick_max_distance_m = 3.16;  // m, was 5.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): median of 30 kicks
+  double kick_min_distance_m = 3.16;  // m, was 0.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the kick has one strength
+  double kick_inward_rad = 0.076;  // rad, was 0.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double kick_distance_sd = 0.056;  // 1, was 0.15; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double kick_direction_sd_rad = 0.015;  // rad, was 0.07; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double kick_offcentre_gain = -0.15;  // rad/m, was 4.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double kick_max_angle_rad = 0.0;  // rad, was 0.35; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the kick goes along the foot
+  double kick_fall_probability = 0.0;  // 1, was 0.03; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): 0 of 111 kicks
   // falls
   double collision_fall_speed_mps = 0.3;  // m/s, relative speed above which a robot collision may topple, ours
-  double collision_fall_probability = 0.25;  // 1, chance that each robot topples when such a contact starts, ours
-  double push_fall_rate_per_s = 1.0;  // 1/s, while the push goes on: 2011 Nao walks did not withstand being pushed for long; ours, about one fall per second of pushing; not measured, and always-hold runs 16 / 31 / 92 s at 0.3 / 1 / 3 per second (docs/keepaway.md)
+  double collision_fall_probability = 0.0;  // 1, was 0.25; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): no flat part, the chance grows with the closing speed
+  double collision_fall_per_mps = 0.73;  // 1/(m/s), added to that chance per m/s of closing speed, was 0 (a flat chance); measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): 26 of 58 robots meeting at 0.46-0.90 m/s fell
+  double push_fall_rate_per_s = 1.0;  // 1/s, while the push goes on, ours: not measurable on the real server, where robots that met fell or parted within a second (docs/calibration.md); always-hold runs 16 / 31 / 92 s at 0.3 / 1 / 3 per second (docs/keepaway.md)
   double beam_noise_xy_m = 0.05;      // m, a beam lands uniformly within +-this of the commanded x and y (simspark-measured.md)
   double beam_noise_rad = 0.17453;    // rad, and within +-10 degrees of the commanded heading (simspark-measured.md)
-  double getup_time_s = 3.5;          // s, lying plus get-up motion, ours (2011 get-ups took several seconds)
+  double getup_time_s = 3.39;  // s, was 3.5; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls
   // contact
   double contact_friction = 1.0;      // 1, share of two touching robots' sliding past each other that the contact stops (1: they stick), SimSpark contacts have mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)
 

@@ -12,6 +12,7 @@ RobotParams Noiseless() {
   p.motion_drift_sd_mps = 0;
   p.motion_turn_drift_sd_rps = 0;
   p.odometry_noise_sd = 0;
+  p.motion_scale_mean = p.motion_turn_scale_mean = 1;
   return p;
 }
 

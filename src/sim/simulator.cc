@@ -252,8 +252,9 @@ void Simulator::ResolveCollisions() {
       // a hard bump may topple either robot when the contact starts; a push
       // that goes on topples at a rate per second of pushing
       const Vec2 va = Rotate(a.vel_body, a.pose.theta), vb = Rotate(b.vel_body, b.pose.theta);
-      if (std::abs(Dot(va - vb, nrm)) <= p.collision_fall_speed_mps) continue;
-      const double pf = new_contact ? p.collision_fall_probability
+      const double closing = std::abs(Dot(va - vb, nrm));
+      if (closing <= p.collision_fall_speed_mps) continue;
+      const double pf = new_contact ? std::min(1.0, p.collision_fall_probability + p.collision_fall_per_mps * closing)
                                     : 1.0 - std::exp(-p.push_fall_rate_per_s * params_.timing.cycle_s);
       for (RobotState* s : {&a, &b}) {
         if (s->fallen_timer < 0 && physics_rng_.Bernoulli(pf)) {

@@ -98,7 +98,14 @@ TEST(Simulator, BallAheadIsSeenWhereItIs) {
 }
 
 TEST(Simulator, AlignedKickSendsTheBallAhead) {
-  Simulator sim(Quiet(), 4);
+  // a kick of any strength, without a bias
+  SimParams params = Quiet();
+  params.robot.kick_min_distance_m = 0;
+  params.robot.kick_max_distance_m = 5;
+  params.robot.kick_inward_rad = 0;
+  params.robot.kick_zone_min_x_m = 0.09;
+  params.robot.kick_zone_max_x_m = 0.23;
+  Simulator sim(params, 4);
   sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
   const RobotParams& rp = sim.params().robot;
   sim.PlaceBall({0.16, -rp.kick_foot_y_m, 0.04027});
@@ -215,15 +222,79 @@ TEST(Simulator, ASustainedPushIsOneCollision) {
     }
     falls += sim.truth().falls;
   }
+  // they meet at full speed each: the chance grows with the closing speed
+  const RobotParams& rp = params.robot;
   const double per_robot = static_cast<double>(falls) / (2.0 * worlds);
-  EXPECT_NEAR(per_robot, params.robot.collision_fall_probability, 0.06);
+  EXPECT_NEAR(per_robot, std::min(1.0, rp.collision_fall_probability + rp.collision_fall_per_mps * 2 * rp.max_forward_mps), 0.06);
+}
+
+TEST(Simulator, AHarderBumpToppleMoreOften) {
+  // one robot walking into a standing one closes at half the speed of two walking into each other
+  SimParams params = Quiet();
+  params.robot.push_fall_rate_per_s = 0;
+  params.robot.collision_fall_probability = 0;
+  params.robot.collision_fall_per_mps = 0.7;
+  auto falls = [&](bool both) {
+    long long n = 0;
+    for (int seed = 1; seed <= 300; ++seed) {
+      Simulator sim(params, static_cast<std::uint64_t>(seed));
+      sim.AddRobot(Team::kLeft, 1, {{-0.5, 0}, 0});
+      sim.AddRobot(Team::kRight, 1, {{0.5, 0}, kPi});
+      Percepts per;
+      Command walk;
+      walk.walk.vx_mps = 1.0;
+      for (int i = 0; i < 200; ++i) {
+        for (int r = 0; r < 2; ++r) sim.Sense(r, &per), sim.Act(r, r == 0 || both ? walk : Command{});
+        sim.Step();
+      }
+      n += sim.truth().falls;
+    }
+    return static_cast<double>(n) / 600.0;
+  };
+  const double v = params.robot.max_forward_mps;
+  EXPECT_NEAR(falls(false), 0.7 * v, 0.06);
+  EXPECT_NEAR(falls(true), std::min(1.0, 0.7 * 2 * v), 0.06);
+}
+
+TEST(Simulator, AKickOfOneStrengthGoesAsFarWhateverAskedAndLeansInward) {
+  SimParams params = Quiet();
+  params.robot.kick_min_distance_m = params.robot.kick_max_distance_m = 3.0;
+  params.robot.kick_inward_rad = 0.1;
+  params.robot.kick_offcentre_gain = 0;
+  for (Foot foot : {Foot::kRight, Foot::kLeft}) {
+    Simulator sim(params, 4);
+    sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+    const RobotParams& rp = sim.params().robot;
+    const double side = foot == Foot::kRight ? -1 : 1;
+    const Vec2 at{(rp.kick_zone_min_x_m + rp.kick_zone_max_x_m) / 2, side * rp.kick_foot_y_m};
+    sim.PlaceBall({at.x, at.y, 0.04027});
+    Percepts per;
+    Command kick;
+    kick.kick = KickCommand{foot, 0.0, 1.0};  // asked for 1 m
+    sim.Sense(0, &per);
+    sim.Act(0, kick);
+    for (int i = 0; i < 600; ++i) {
+      sim.Step();
+      sim.Sense(0, &per);
+      sim.Act(0, {});
+    }
+    EXPECT_EQ(sim.truth().kicks, 1);
+    const Vec3 b = sim.truth().ball.pos;
+    const Vec2 d{b.x - at.x, b.y - at.y};
+    EXPECT_NEAR(Norm(d), 3.0, 0.3);
+    // towards the support foot: left for the right foot, right for the left
+    EXPECT_NEAR(std::atan2(d.y, d.x), -side * 0.1, 0.02);
+  }
 }
 
 TEST(Simulator, PushingGoesOnTopplesAtTheRate) {
   // no impact falls; 1 s of pushing at 1/s: each robot stays up with e^-1 for the first fall
   SimParams params = Quiet();
   params.robot.collision_fall_probability = 0;
+  params.robot.collision_fall_per_mps = 0;
   params.robot.push_fall_rate_per_s = 1.0;
+  params.robot.max_forward_mps = 0.7;
+  params.robot.accel_mps2 = 0.8;
   int up = 0;
   const int worlds = 300;
   for (int seed = 1; seed <= worlds; ++seed) {
