@@ -392,6 +392,8 @@ std::vector<double> Smooth(const std::vector<double>& x, int half) {
   return y;
 }
 
+std::string Num(double v);
+
 std::vector<const WalkTrial*> Trials(const CalibrationResult& r, const std::string& name) {
   std::vector<const WalkTrial*> v;
   for (const WalkTrial& w : r.walks)
@@ -708,10 +710,11 @@ std::vector<Estimate> EstimateRobot(const CalibrationResult& r, const sim::Robot
                    base.collision_fall_per_mps,
                    "robots down within 1 s of meeting over the sum of their closing speeds (maximum likelihood of a chance "
                    "in proportion to the speed, for chances well below 1), robots meeting faster than robot.collision_fall_speed_mps"));
-  e.push_back(Make("robot.push_fall_rate_per_s", pushing > 0 ? static_cast<double>(push) / pushing : 0, 0, push,
+  // n: the robot-seconds pressed together (rounded); at least 5 to be taken
+  e.push_back(Make("robot.push_fall_rate_per_s", pushing > 0 ? static_cast<double>(push) / pushing : 0, 0, std::lround(pushing),
                    base.push_fall_rate_per_s,
-                   "falls while pressed together after the first second, over the robot-seconds upright and pressed (n: falls; " +
-                       std::to_string(pushing).substr(0, 5) + " robot-s)",
+                   std::to_string(push) + " falls while pressed together after the first second, over the robot-seconds upright and "
+                       "pressed (n)" + (push == 0 && pushing > 0 ? "; 95 % upper bound " + Num(3.0 / pushing) + " /s" : std::string()),
                    pushing >= 5));
 
   // get-up: the time from the fall to standing again, the failures at the trial's timeout

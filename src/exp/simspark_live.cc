@@ -403,17 +403,19 @@ Result<BodyProbeResult> RunSimsparkBodies(const Config& config, const BodyProbeO
   KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kBeforeKickOff)));
   bool running = true, kicked_off = false;
   ProbeContext ctx(s, kicked_off);
+  // each body in place: a controller points into its own model, so it must not move
   struct Body {
+    Body(const motion::NaoModel& m, double cycle_s) : controller(m, cycle_s) {}
     motion::BodyController controller;
     motion::BodySensors sensed;
     motion::BodyPose target;
   };
-  std::vector<Body> bodies;
-  for (std::size_t i = 0; i < beams.size(); ++i) bodies.push_back({motion::BodyController(*model, config.walk.cycle_s), {}, {}});
+  std::vector<std::unique_ptr<Body>> bodies;
+  for (std::size_t i = 0; i < beams.size(); ++i) bodies.push_back(std::make_unique<Body>(*model, config.walk.cycle_s));
   s.set_reply([&](const live::NaoAgent& agent) {
     int i = 0;
     while (s.agents()[i]->agent.get() != &agent) ++i;
-    Body& b = bodies[i];
+    Body& b = *bodies[i];
     live::ReadBody(agent.last(), &b.sensed);
     if (running) running = control(i, b.sensed, ctx, &b.target);
     return live::HingeSpeedsMessage(b.controller.hinges(), b.controller.Command(b.target, b.sensed.joints));

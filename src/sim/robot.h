@@ -16,35 +16,35 @@ namespace ka::sim {
 
 struct RobotParams {
   // body
-  double body_radius_m = 0.094;  // m, was 0.10; half the torsos' closest distance when two met: measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double body_radius_m = 0.105;  // m, was 0.10; half the torsos' closest distance when two met: measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   double ball_restitution = 0.3;      // 1, normal speed kept by a ball bouncing off a robot's body, ours (soft contact, ERP 0.6)
   // walk limits
-  double max_forward_mps = 0.466;  // m/s, was 0.70; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
-  double max_backward_mps = 0.235;  // m/s, was 0.35; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double max_forward_mps = 0.46;  // m/s, was 0.70; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double max_backward_mps = 0.236;  // m/s, was 0.35; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   double max_side_mps = 0.198;  // m/s, was 0.35; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
-  double max_turn_rps = 1.50;  // rad/s, was 1.6; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
-  double accel_mps2 = 0.41;  // m/s^2, was 0.8; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the linear ramp reaching 90 % of full speed when the walk does
+  double max_turn_rps = 1.5;  // rad/s, was 1.6; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double accel_mps2 = 0.408;  // m/s^2, was 0.8; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the linear ramp reaching 90 % of full speed when the walk does
   double turn_accel_rps2 = 2.27;  // rad/s^2, was 4.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   // motion noise: true motion differs from the walk engine's plan
   double motion_scale_sd = 0.08;      // 1, sd of the per-step speed scale error (foot slip), ours
-  double motion_scale_mean = 0.955;  // 1, was 1.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): true over planned distance
-  double motion_turn_scale_mean = 1.0;  // 1, was 1.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): 1.000
-  double motion_drift_sd_mps = 0.017;  // m/s, was 0.02; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
-  double motion_turn_drift_sd_rps = 0.0066;  // rad/s, was 0.03; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double motion_scale_mean = 0.948;  // 1, was 1.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): true over planned distance
+  double motion_turn_scale_mean = 0.999;  // 1, was 1.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): 1.000
+  double motion_drift_sd_mps = 0.019;  // m/s, was 0.02; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double motion_turn_drift_sd_rps = 0.00966;  // rad/s, was 0.03; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   double motion_drift_tau_s = 1.0;    // s, correlation time of the drifts, ours: about two steps
   // torso sway while walking (the camera moves with it)
-  double step_frequency_hz = 2.47;  // Hz, was 2.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the torso roll's frequency
-  double sway_roll_rad = 0.050;  // rad, was 0.035; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
-  double sway_pitch_rad = 0.017;  // rad, was 0.020; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
-  double sway_yaw_rad = 0.027;  // rad, was 0.035; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double step_frequency_hz = 2.16;  // Hz, was 2.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the torso roll's frequency
+  double sway_roll_rad = 0.0559;  // rad, was 0.035; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double sway_pitch_rad = 0.0202;  // rad, was 0.020; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double sway_yaw_rad = 0.0328;  // rad, was 0.035; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   // IMU estimate of the torso orientation (gyro integration + accelerometer)
-  double imu_error_standing_rad = 0.0020;  // rad, was 0.0005; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
-  double imu_drift_walking_rad = 0.012;  // rad, was 0.0035; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md), the lean taken out
+  double imu_error_standing_rad = 0.00202;  // rad, was 0.0005; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double imu_drift_walking_rad = 0.0112;  // rad, was 0.0035; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md), the lean taken out
   double imu_error_tau_s = 2.0;            // s, correlation time of the slow error (gyro drift corrected by gravity), ours
-  double imu_error_walking_rad = 0.021;  // rad, was 0.026; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
-  double imu_error_noise_rad = 0.0066;  // rad, was 0.004; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
-  double imu_lean_forward_rad = 0.072;  // rad, was 0.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
-  double imu_lean_side_rad = 0.052;  // rad, was 0.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double imu_error_walking_rad = 0.0259;  // rad, was 0.026; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double imu_error_noise_rad = 0.00697;  // rad, was 0.004; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double imu_lean_forward_rad = 0.0834;  // rad, was 0.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double imu_lean_side_rad = 0.0492;  // rad, was 0.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   // odometry: the walk engine's belief
   double odometry_noise_sd = 0.0;  // 1, was 0.02; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the live walk's odometry is its plan; the error is all in robot.motion_*
   // neck (SimSpark joint limits, simspark-facts.md 5)
@@ -61,20 +61,20 @@ struct RobotParams {
   double kick_zone_half_width_m = 0.08;  // m, was 0.06; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): a 2 cm grid
   double kick_max_distance_m = 3.16;  // m, was 5.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): median of 30 kicks
   double kick_min_distance_m = 3.16;  // m, was 0.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the kick has one strength
-  double kick_inward_rad = 0.076;  // rad, was 0.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
-  double kick_distance_sd = 0.056;  // 1, was 0.15; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
-  double kick_direction_sd_rad = 0.015;  // rad, was 0.07; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
-  double kick_offcentre_gain = -0.15;  // rad/m, was 4.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double kick_inward_rad = 0.0712;  // rad, was 0.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double kick_distance_sd = 0.0561;  // 1, was 0.15; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double kick_direction_sd_rad = 0.0153;  // rad, was 0.07; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  double kick_offcentre_gain = -0.291;  // rad/m, was 4.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   double kick_max_angle_rad = 0.0;  // rad, was 0.35; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the kick goes along the foot
   double kick_fall_probability = 0.0;  // 1, was 0.03; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): 0 of 111 kicks
   // falls
   double collision_fall_speed_mps = 0.3;  // m/s, relative speed above which a robot collision may topple, ours
   double collision_fall_probability = 0.0;  // 1, was 0.25; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): no flat part, the chance grows with the closing speed
-  double collision_fall_per_mps = 0.73;  // 1/(m/s), added to that chance per m/s of closing speed, was 0 (a flat chance); measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): 26 of 58 robots meeting at 0.46-0.90 m/s fell
+  double collision_fall_per_mps = 0.641;  // 1/(m/s), added to that chance per m/s of closing speed, was 0 (a flat chance); measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the robots that fell over their closing speeds, 28 robots meeting at 0.45-0.93 m/s
   double push_fall_rate_per_s = 1.0;  // 1/s, while the push goes on, ours: not measurable on the real server, where robots that met fell or parted within a second (docs/calibration.md); always-hold runs 16 / 31 / 92 s at 0.3 / 1 / 3 per second (docs/keepaway.md)
   double beam_noise_xy_m = 0.05;      // m, a beam lands uniformly within +-this of the commanded x and y (simspark-measured.md)
   double beam_noise_rad = 0.17453;    // rad, and within +-10 degrees of the commanded heading (simspark-measured.md)
-  double getup_time_s = 3.39;  // s, was 3.5; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls
+  double getup_time_s = 3.35;  // s, was 3.5; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls
   // contact
   double contact_friction = 1.0;      // 1, share of two touching robots' sliding past each other that the contact stops (1: they stick), SimSpark contacts have mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)
 
