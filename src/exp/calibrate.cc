@@ -129,22 +129,17 @@ Status RunWalkPart(const Config& config, const CalibrateOptions& opt, Calibratio
         }
         break;
       case Phase::kStand:
-        if (down) trial.fell = true;
-        if (down || now - phase_t >= opt.stand_s) {
-          out->walks.push_back(std::move(trial));
-          trial = {};
-          replace();
-        }
-        break;
       case Phase::kWalk:
+        // a trial ends after its time or at a fall; a walk stops standing before the robot is put back
         if (down) trial.fell = true;
-        if (down || now - phase_t >= opt.walk_s) {
+        if (down || now - phase_t >= (phase == Phase::kStand ? opt.stand_s : opt.walk_s)) {
+          const bool stop = phase == Phase::kWalk && !down;
           out->walks.push_back(std::move(trial));
           trial = {};
-          if (down) {
-            replace();
-          } else {
+          if (stop) {
             start(Phase::kStop);
+          } else {
+            replace();
           }
         }
         break;
@@ -329,11 +324,11 @@ Status RunGetUpPart(const Config& config, const CalibrateOptions& opt, Calibrati
 
 // --- statistics -----------------------------------------------------------
 
-// The sample of a trial nearest after time t (the last one if none).
-const WalkSample& At(const WalkTrial& w, double t) {
-  for (const WalkSample& s : w.samples)
-    if (s.t_s >= t - 1e-9) return s;
-  return w.samples.back();
+// The index of a trial's first sample at or after time t (the last one if none); the samples are in time order.
+std::size_t At(const WalkTrial& w, double t) {
+  const auto it = std::lower_bound(w.samples.begin(), w.samples.end(), t - 1e-9,
+                                   [](const WalkSample& s, double v) { return s.t_s < v; });
+  return it == w.samples.end() ? w.samples.size() - 1 : static_cast<std::size_t>(it - w.samples.begin());
 }
 
 // Heading unwrapped over a trial.
@@ -358,15 +353,20 @@ int Axis(const motion::WalkRequest& c, double* sign) {
 
 // The true motion along the trial's own axis over [t, t + dt] (m/s or rad/s), from the truth or the odometry.
 double AxisRate(const WalkTrial& w, int axis, double t, double dt, bool odometry) {
-  const WalkSample& a = At(w, t);
-  const WalkSample& b = At(w, t + dt);
+  const std::size_t ia = At(w, t), ib = At(w, t + dt);
+  const WalkSample& a = w.samples[ia];
+  const WalkSample& b = w.samples[ib];
   const double span = b.t_s - a.t_s;
   if (span <= 0) return 0;
   if (axis == 2) {
-    // summed turns, not wrapped
-    const auto th = Unwrapped(w, odometry);
-    const std::size_t ia = static_cast<std::size_t>(&a - w.samples.data()), ib = static_cast<std::size_t>(&b - w.samples.data());
-    return (th[ib] - th[ia]) / span;
+    // the turns summed cycle by cycle, not wrapped
+    double turned = 0;
+    for (std::size_t i = ia + 1; i <= ib; ++i) {
+      const Pose2& p0 = odometry ? w.samples[i - 1].odometry : w.samples[i - 1].truth;
+      const Pose2& p1 = odometry ? w.samples[i].odometry : w.samples[i].truth;
+      turned += NormalizeAngle(p1.theta - p0.theta);
+    }
+    return turned / span;
   }
   const Pose2 m = odometry ? Between(a.odometry, b.odometry) : Between(a.truth, b.truth);
   return (axis == 0 ? m.p.x : m.p.y) / span;
@@ -906,7 +906,7 @@ Status WalkFigure(const std::string& dir, const CalibrationResult& r) {
   p.xlabel = "s since the command";
   p.ylabel = "m/s or rad/s";
   int col = 2;
-  for (const WalkPlan& w : WalkPlans()) p.lines.push_back({w.name, col++});
+  for (const WalkPlan& w : WalkPlans()) p.lines.push_back({w.name, col++, "lines", "", 1.5});
   f.panels.push_back(p);
   return DrawFigure(f);
 }

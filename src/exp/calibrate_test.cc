@@ -44,7 +44,22 @@ TEST(Calibrate, WalkSpeedRampOdometryAndSwayComeBackFromTheirTrials) {
   r.walks.push_back(standing);
   r.walks.push_back(Forward(0.45, 1.0, 8.0, 0.05, 2.5, 1.0 / 0.9, 0.1));
   r.walks.push_back(Forward(0.45, 1.0, 8.0, 0.05, 2.5, 1.0 / 0.9, 0.1));
+  // turning at 1.5 rad/s: the heading wraps at +-pi several times
+  WalkTrial turn;
+  turn.name = "turn_left";
+  turn.command = {0, 0, 3.0};
+  for (int i = 0; i * 0.02 <= 8.0 + 1e-9; ++i) {
+    const double t = i * 0.02;
+    WalkSample s;
+    s.t_s = t;
+    s.truth = {{-4, 0}, NormalizeAngle(1.5 * t)};
+    s.odometry = {{0, 0}, NormalizeAngle(1.5 * t)};
+    turn.samples.push_back(s);
+  }
+  r.walks.push_back(turn);
   const auto e = ByKey(EstimateRobot(r, sim::RobotParams{}));
+  EXPECT_NEAR(e.at("robot.max_turn_rps").value, 1.5, 1e-6);
+  EXPECT_NEAR(e.at("robot.motion_turn_scale_mean").value, 1.0, 1e-9);
   EXPECT_NEAR(e.at("robot.max_forward_mps").value, 0.45, 1e-3);
   EXPECT_EQ(e.at("robot.max_forward_mps").n, 2);
   // a linear ramp: its gait-cycle means reach 90 % when the ramp does
@@ -57,7 +72,6 @@ TEST(Calibrate, WalkSpeedRampOdometryAndSwayComeBackFromTheirTrials) {
   EXPECT_NEAR(e.at("robot.imu_error_standing_rad").value, 0.001, 1e-9);
   // no trials of a kind: nothing adopted for it
   EXPECT_FALSE(e.at("robot.max_backward_mps").adopt);
-  EXPECT_FALSE(e.at("robot.max_turn_rps").adopt);
 }
 
 TEST(Calibrate, KickZoneIsTheHitsExtentAndDistanceTheZoneKicks) {
