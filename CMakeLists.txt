@@ -12,6 +12,7 @@ endif()
 option(KA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KA_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(KA_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(KA_PCH "Precompile the standard, JSON, CLI and test headers (a faster build)" ON)
 option(KA_WITH_MPI "Build `sweep --mpi` when an MPI library is found (OpenMPI: libopenmpi-dev)" ON)
 
 # Determinism: no fused multiply-add contraction, no fast-math (errno is

@@ -5,6 +5,12 @@
 # test executable ka_<NAME>_test; every *_bench.cc into ka_<NAME>_bench.
 # A module may only link the modules named in DEPS, so a wrong arrow in the
 # module map is a link error.
+# With KA_PCH, each library, test and benchmark target precompiles the
+# standard headers (and the test targets GoogleTest's), which most of the
+# build's time went into parsing again for every file.
+set(KA_PCH_STD <algorithm> <array> <cmath> <cstdint> <cstdio> <filesystem> <functional> <map> <memory> <optional>
+    <span> <string> <string_view> <utility> <vector>)
+
 function(ka_module name)
   cmake_parse_arguments(KA "" "" "DEPS;TEST_DEPS" ${ARGN})
   file(GLOB all_cc CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cc")
@@ -33,6 +39,9 @@ function(ka_module name)
     add_library(ka_${name} STATIC ${lib_cc})
     target_include_directories(ka_${name} PUBLIC "${PROJECT_SOURCE_DIR}/src")
     target_link_libraries(ka_${name} PUBLIC ${deps})
+    if(KA_PCH)
+      target_precompile_headers(ka_${name} PRIVATE ${KA_PCH_STD})
+    endif()
   else()
     add_library(ka_${name} INTERFACE)
     target_include_directories(ka_${name} INTERFACE "${PROJECT_SOURCE_DIR}/src")
@@ -42,6 +51,9 @@ function(ka_module name)
     add_executable(ka_${name}_test ${test_cc})
     target_link_libraries(ka_${name}_test PRIVATE ka_${name} ${KA_TEST_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
     target_compile_definitions(ka_${name}_test PRIVATE KA_TESTDATA_DIR="${KA_TESTDATA_DIR}" KA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    if(KA_PCH)
+      target_precompile_headers(ka_${name}_test PRIVATE ${KA_PCH_STD} <gtest/gtest.h> <gmock/gmock.h>)
+    endif()
     gtest_discover_tests(ka_${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
   endif()
   if(bench_cc AND KA_BUILD_BENCHMARKS)

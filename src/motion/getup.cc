@@ -11,6 +11,12 @@ void Describe(GetUpParams& p, ParamRegistry& r) {
   ParamRegistry::Scope s(r, "getup");
   r.Add("time_scale", &p.time_scale, "", "every get-up frame's move and hold time multiplied by this", "ours", {0.2, 5});
   r.Add("settle_max_s", &p.settle_max_s, "s", "longest wait for rest before the last rise", "ours", {0, 5});
+  r.Add("balance_kp", &p.balance_kp, "deg/deg", "back get-up, squat and rise: ankle pitch per degree of the feet's pitch from the ground",
+        "ours, chosen after trials on rcssserver3d 0.7.2 (0 to 3; 0.5 stood 75 % within 4 s of 60 falls, 0: 63 %; docs/motion.md)", {-5, 5});
+  r.Add("balance_kd_s", &p.balance_kd_s, "s", "back get-up, squat and rise: ankle pitch (deg) per deg/s of the feet's pitch rate",
+        "ours, after trials on rcssserver3d 0.7.2 (0.02 to 0.1 stood at most 55 % within 4 s; docs/motion.md)", {-2, 2});
+  r.Add("balance_squat", &p.balance_squat, "back get-up: the squat is balanced as well as the rise", "ours");
+  r.Add("balance_max_deg", &p.balance_max_deg, "deg", "back get-up: the largest ankle correction of the balance", "ours", {0, 60});
 }
 
 PoseDeg StandPose() {
@@ -25,6 +31,11 @@ namespace {
 
 KeyFrame Frame(const PoseDeg& pose, double move_s, double hold_s, const GetUpParams& p, double wait_max_s = 0) {
   return {pose, move_s * p.time_scale, hold_s * p.time_scale, wait_max_s};
+}
+
+KeyFrame Balanced(KeyFrame f) {
+  f.balance = true;
+  return f;
 }
 
 constexpr const char* kSource = "ours, designed on rcssserver3d 0.7.2 (docs/motion.md)";
@@ -68,9 +79,10 @@ KeyframeMotion GetUpBackMotion(const GetUpParams& p) {
                                      {.hip_yaw_pitch = -87, .hip_pitch = 99, .knee = -122, .ankle_pitch = 57}),
                            0.12, 0.24, p));
   // a deep squat on flat feet
-  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = -79, .shoulder_roll = 7}, {.hip_pitch = 68, .knee = -130, .ankle_pitch = 73}),
-                           0.45, 0.02, p));
-  m.frames.push_back(Frame(StandPose(), 0.65, 0.3, p));
+  KeyFrame squat = Frame(Symmetric({.shoulder_pitch = -79, .shoulder_roll = 7}, {.hip_pitch = 68, .knee = -130, .ankle_pitch = 73}), 0.45, 0.02, p);
+  m.frames.push_back(p.balance_squat ? Balanced(squat) : squat);
+  m.frames.push_back(Balanced(Frame(StandPose(), 0.65, 0.3, p)));
+  m.balance = {.kp = p.balance_kp, .kd_s = p.balance_kd_s, .max_deg = p.balance_max_deg};
   return m;
 }
 

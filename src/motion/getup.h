@@ -20,6 +20,11 @@ namespace ka::motion {
 struct GetUpParams {
   double time_scale = 1.0;     // every frame's move and hold time multiplied by this; ours
   double settle_max_s = 0.6;   // s, the longest a get-up waits for rest before its last rise; ours
+  // the ankle balance of the back get-up's squat and rise (AnkleBalance, keyframe.h)
+  double balance_kp = 0.5;     // deg of ankle per deg of the feet's pitch; ours, tried on the server (docs/motion.md)
+  double balance_kd_s = 0;     // deg of ankle per deg/s of the feet's pitch rate
+  bool balance_squat = true;   // the squat balanced too, not only the rise
+  double balance_max_deg = 25; // deg, the largest ankle correction
   Status Validate() const;
 };
 void Describe(GetUpParams& p, ParamRegistry& r);  // keys "getup.<field>"
@@ -51,6 +56,8 @@ class GetUp : public Skill {
   GetUpFrom chosen() const { return chosen_; }
   // s, the longest the chosen get-up can take (with every wait)
   double max_s() const;
+  // rad, the torso's pitch its balance uses (> 0 forward; KeyframePlayer::torso_pitch_rad)
+  double torso_pitch_rad() const { return main_ ? main_->torso_pitch_rad() : 0; }
 
  private:
   NaoModel model_;

@@ -18,6 +18,11 @@ void TorsoEstimator::Update(const Eigen::Vector3d& gyr_dps_server, const Eigen::
   UpdateOurFrame(FromServerTorso(gyr_dps_server) * (std::numbers::pi / 180.0), FromServerTorso(acc_server), dt);
 }
 
+void TorsoEstimator::ResetFromAcc(const Eigen::Vector3d& a) {
+  // the rotation taking the up ACC reads (torso frame) to the world's up
+  q_ = a.norm() > 0 ? Eigen::Quaterniond::FromTwoVectors(a.normalized(), Eigen::Vector3d::UnitZ()) : Eigen::Quaterniond::Identity();
+}
+
 void TorsoEstimator::UpdateOurFrame(const Eigen::Vector3d& w, const Eigen::Vector3d& a, double dt) {
   // the gyro: rotate by the body rate over the cycle
   const double angle = w.norm() * dt;

@@ -51,6 +51,20 @@ TEST(Imu, GravityCorrectsATiltTheGyroMissed) {
   EXPECT_NEAR(f.attitude().pitch_rad, 0, 1e-12);
 }
 
+// At rest, ACC alone gives roll and pitch at once, lying on the back as well as upright.
+TEST(Imu, AResetFromAccTakesGravitysTilt) {
+  for (double pitch : {0.0, 0.3, -0.5, 1.2}) {
+    TorsoEstimator e;
+    const Eigen::Quaterniond truth(Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()));
+    e.ResetFromAcc(FromServerTorso(RestingAcc(truth)));
+    EXPECT_NEAR(e.attitude().pitch_rad, pitch, 1e-9) << pitch;
+    EXPECT_NEAR(e.attitude().roll_rad, 0.1, 1e-9) << pitch;
+  }
+  TorsoEstimator e;
+  e.ResetFromAcc(Eigen::Vector3d::Zero());  // no reading: upright
+  EXPECT_NEAR(e.attitude().pitch_rad, 0, 1e-12);
+}
+
 TEST(Imu, FallsForwardAndBackward) {
   for (double pitch : {1.4, -1.4}) {
     TorsoEstimator e;

@@ -81,6 +81,8 @@ void KeyframePlayer::Start(const BodySensors& sensed, const BodyPose& /*last_tar
   t_ = frame_t_ = 0;
   frame_ = 0;
   still_cycles_ = 0;
+  torso_.ResetFromAcc(sensed.acc_mps2);
+  balance_chain_.reset();
   done_ = false;
 }
 
@@ -89,6 +91,7 @@ bool KeyframePlayer::Step(const BodySensors& sensed, BodyPose* targets) {
   if (!done_) {
     t_ += cycle_s_;
     frame_t_ += cycle_s_;
+    torso_.UpdateOurFrame(sensed.gyro_rps, sensed.acc_mps2, cycle_s_);
   }
   // the frames whose time is up, a wait for rest ending when the gyro is still
   constexpr double kEps = 1e-9;
@@ -116,6 +119,23 @@ bool KeyframePlayer::Step(const BodySensors& sensed, BodyPose* targets) {
   const BodyPose& prev = frame_ == 0 ? from_ : poses_[static_cast<std::size_t>(frame_ - 1)];
   const double w = f.move_s > 0 ? Smooth(frame_t_ / f.move_s) : 1.0;
   *targets = Blend(prev, poses_[static_cast<std::size_t>(frame_)], w);
+  const AnkleBalance& b = motion_.balance;
+  // only on the ground: a foot in the air has no pitch against it
+  if (f.balance && (b.kp != 0 || b.kd_s != 0) && sensed.foot_contact[0] && sensed.foot_contact[1]) {
+    double chain = 0;
+    for (Side s : {Side::kLeft, Side::kRight})
+      chain += 0.5 * (sensed.joints.leg(s, kHipPitch) + sensed.joints.leg(s, kKnee) + sensed.joints.leg(s, kAnklePitch));
+    const double feet_pitch = torso_.attitude().pitch_rad - chain;
+    // the feet's pitch rate: the torso's less the chain's (a planned rise turns the torso, not the feet)
+    const double feet_rate = balance_chain_ ? sensed.gyro_rps.y() - (chain - *balance_chain_) / cycle_s_ : 0.0;
+    balance_chain_ = chain;
+    const double limit = b.max_deg * kDeg;
+    const double d = std::clamp(b.kp * feet_pitch + b.kd_s * feet_rate, -limit, limit);
+    for (Side s : {Side::kLeft, Side::kRight}) targets->leg(s, kAnklePitch) += d;
+    *targets = ClampToRanges(*targets, model_);
+  } else {
+    balance_chain_.reset();
+  }
   return true;
 }
 

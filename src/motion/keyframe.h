@@ -12,10 +12,12 @@
 // server's hinge angles (radians).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "motion/body.h"
+#include "motion/imu.h"
 #include "motion/nao_model.h"
 
 namespace ka::motion {
@@ -53,6 +55,21 @@ struct KeyFrame {
   // s; > 0: after the hold, wait until every gyro axis is below the motion's
   // stable_gyro_rps for stable_cycles cycles, at most this long
   double wait_stable_max_s = 0;
+  // true: while this frame plays, the ankles balance the body on its soles (KeyframeMotion::balance)
+  bool balance = false;
+};
+
+// Ankle feedback for the frames marked `balance`: the feet's pitch from the
+// ground is the torso's pitch (TorsoEstimator's, from the motion's start) less
+// the legs' sensed pitch chain (hip + knee + ankle, 0 with flat feet under an
+// upright torso). A body rocking onto its toes (> 0) or heels (< 0) has both
+// ankle targets moved against it, and the feet's pitch rate damped, so a rise
+// from a squat ends on flat soles instead of tipping over. It acts only while
+// both soles touch the ground (FRP). 0 gains: none.
+struct AnkleBalance {
+  double kp = 0;        // deg of ankle pitch per deg of the feet's pitch
+  double kd_s = 0;      // deg of ankle pitch per deg/s of the feet's pitch rate
+  double max_deg = 25;  // deg, the largest correction
 };
 
 struct KeyframeMotion {
@@ -61,6 +78,7 @@ struct KeyframeMotion {
   std::vector<KeyFrame> frames;
   double stable_gyro_rps = 0.35;  // rad/s (20 deg/s), at rest for wait_stable_max_s; ours
   int stable_cycles = 3;          // consecutive cycles at rest; ours
+  AnkleBalance balance{};         // for the frames marked `balance`
   // s, the motion's length without its waits for rest
   double nominal_s() const;
   // s, the longest it can take (every wait to its end)
@@ -81,6 +99,8 @@ class KeyframePlayer : public Skill {
   const KeyframeMotion& motion() const { return motion_; }
   double elapsed_s() const { return t_; }
   int frame() const { return frame_; }  // the frame being played, frames().size() when done
+  // rad, the torso's pitch the balance feedback uses (> 0 forward), kept from the start
+  double torso_pitch_rad() const { return torso_.attitude().pitch_rad; }
 
  private:
   NaoModel model_;
@@ -92,6 +112,8 @@ class KeyframePlayer : public Skill {
   double frame_t_ = 0;           // s into the current frame
   int frame_ = 0;
   int still_cycles_ = 0;
+  TorsoEstimator torso_;         // from the start: the torso's pitch for the balance
+  std::optional<double> balance_chain_;  // rad, the legs' pitch chain the balance saw last cycle
   bool done_ = true;
 };
 

@@ -109,6 +109,40 @@ TEST(Keyframe, WaitsForRestAtMostItsLimit) {
 
 // Every built-in motion keeps its targets in the joints' ranges, for every
 // type, and ends within its longest duration.
+// The ankle balance: a body standing on its toes (the torso pitched forward
+// more than the legs' chain gives on flat feet) has both ankle targets
+// raised by the gain times the feet's pitch, on its heels lowered; nothing
+// with a foot off the ground, on a frame not marked, or at zero gains.
+TEST(Keyframe, TheBalanceTurnsTheAnklesAgainstTheFeetsPitch) {
+  const NaoModel model = Model();
+  KeyframeMotion m{"balance", "test", {}};
+  m.frames.push_back({StandPose(), 0.2, 1.0});
+  m.frames.back().balance = true;
+  m.frames.push_back({StandPose(), 0.2, 1.0});  // not balanced
+  m.balance = {.kp = 0.5, .kd_s = 0, .max_deg = 25};
+  const BodyPose plain = ClampToRanges(ToBodyPose(StandPose()), model);
+  auto ankle_after = [&](const KeyframeMotion& motion, double pitch_deg, bool both_feet, int cycles) {
+    KeyframePlayer player(model, motion);
+    BodySensors s;
+    s.joints = ToBodyPose(StandPose());  // chain 20 - 40 + 20 = 0: flat feet under an upright torso
+    s.acc_mps2 = {-9.81 * std::sin(pitch_deg * kDeg), 0, 9.81 * std::cos(pitch_deg * kDeg)};
+    s.foot_contact = {true, both_feet};
+    player.Start(s, s.joints);
+    BodyPose t;
+    for (int k = 0; k < cycles; ++k) player.Step(s, &t);
+    EXPECT_NEAR(t.leg(Side::kLeft, kAnklePitch), t.leg(Side::kRight, kAnklePitch), 1e-12);
+    return t.leg(Side::kLeft, kAnklePitch) - plain.leg(Side::kLeft, kAnklePitch);
+  };
+  EXPECT_NEAR(ankle_after(m, 10, true, 20), 0.5 * 10 * kDeg, 1e-6);   // on the toes: toes up
+  EXPECT_NEAR(ankle_after(m, -8, true, 20), -0.5 * 8 * kDeg, 1e-6);   // on the heels: toes down
+  EXPECT_NEAR(ankle_after(m, 10, false, 20), 0, 1e-12);               // a foot in the air
+  EXPECT_NEAR(ankle_after(m, 10, true, 70), 0, 1e-12);                // the second frame is not balanced
+  m.balance.max_deg = 2;
+  EXPECT_NEAR(ankle_after(m, 10, true, 20), 2 * kDeg, 1e-6);          // at most max_deg
+  m.balance.kp = 0;
+  EXPECT_NEAR(ankle_after(m, 10, true, 20), 0, 1e-12);
+}
+
 TEST(Keyframe, BuiltInMotionsStayInRangeAndEnd) {
   for (int type = 0; type <= 4; ++type) {
     const NaoModel model = Model(type);
