@@ -78,6 +78,13 @@ Status ValidateSay(std::string_view text) {
     const char c = text[i];
     if (c == '(' || c == ')')
       return Status::Error("say message has a parenthesis at position " + std::to_string(i));
+    // the server's S-expression parser (sfsexp, parser.c) ends an atom at a quote: '"' opens a
+    // string that swallows the rest of the message, its (syn) too (the server then waits for
+    // ever in sync mode), '\'' quotes what follows; '\\' escapes the next character (the say's
+    // closing parenthesis at the end); ';' opening an atom starts a comment
+    if (c == '"' || c == '\'' || c == '\\' || (c == ';' && i == 0))
+      return Status::Error("say message has " + std::string(1, c) + " at position " + std::to_string(i) +
+                           ", which the server's S-expression parser does not take inside a message");
     if (!IsTokenChar(c))
       return Status::Error("say message has character " + Hex(c) + " at position " + std::to_string(i) +
                            " (allowed: 0x21-0x7E)");

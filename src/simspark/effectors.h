@@ -34,7 +34,8 @@ std::string BeamMessage(double x_m, double y_m, double rot_deg);
 // server clamps to +-6.1395 rad/s; so do we.
 Result<std::string> JointVelocityMessage(std::string_view joint, double rad_per_s);
 // SimSpark 0.7.2's rules for a say message: 1..20 characters, each in
-// 0x21-0x7E, no '(' or ')'. The error names the first violation.
+// 0x21-0x7E, no '(' or ')', no quote ('"' or '\''), no '\\' and no ';' first: the server's parser
+// would cut the message there. The error names the first violation.
 Status ValidateSay(std::string_view text);
 Result<std::string> SayMessage(std::string_view text);
 // (syn): the agent's cycle is done (agent sync mode).

@@ -88,10 +88,16 @@ TEST(Effectors, SayFollowsTheServerRules) {
   EXPECT_FALSE(ValidateSay("\x7f").ok());
   EXPECT_FALSE(ValidateSay("caf\xc3\xa9").ok());
   EXPECT_FALSE(SayMessage("a b").ok());
+  // what the server's parser would cut: a quote anywhere, a comment's ';' first (a later one is an atom's)
+  EXPECT_NE(ValidateSay("ab\"c").message().find("parser"), std::string::npos);
+  EXPECT_FALSE(ValidateSay("a'b").ok());
+  EXPECT_FALSE(ValidateSay("ab\\").ok());
+  EXPECT_FALSE(ValidateSay(";ab").ok());
+  EXPECT_TRUE(ValidateSay("a;b").ok());
   // every single character: allowed iff 0x21..0x7E and not a parenthesis
   for (int c = 0; c < 256; ++c) {
     const std::string s(1, static_cast<char>(c));
-    const bool allowed = c >= 0x21 && c <= 0x7e && c != '(' && c != ')';
+    const bool allowed = c >= 0x21 && c <= 0x7e && c != '(' && c != ')' && c != '"' && c != '\'' && c != '\\' && c != ';';
     EXPECT_EQ(ValidateSay(s).ok(), allowed) << c;
   }
 }

@@ -1,6 +1,8 @@
 #include "simspark/monitor.h"
 
 #include <cmath>
+#include <iterator>
+#include <string>
 #include <utility>
 
 #include "simspark/effectors.h"
@@ -55,6 +57,7 @@ Status MonitorScene::Apply(std::string_view message) {
   // (header)(RSG|RDS 0 1)(scene); the scene part may be missing in a header-only message
   const SexpView header = doc_.root();
   if (!header.is_list()) return Bad("no header");
+  ApplyFouls(header);
   const SexpView kind = header.next();
   const SexpView scene = kind.next();
   if (kind.valid()) {
@@ -72,6 +75,25 @@ Status MonitorScene::Apply(std::string_view message) {
   }
   ApplyHeader(header);
   return Status::Ok();
+}
+
+std::string FoulTypeName(int type) {
+  static const char* const kNames[] = {"crowding", "touching", "illegal_defence", "illegal_attack",
+                                       "incapable", "kick_off", "charging", "self_collision"};
+  if (type >= 0 && type < static_cast<int>(std::size(kNames))) return kNames[type];
+  return "type_" + std::to_string(type);
+}
+
+void MonitorScene::ApplyFouls(SexpView header) {
+  for (SexpView e = header.first(); e.valid(); e = e.next()) {
+    if (!e.is_list() || e.size() != 5 || e.head() != "foul") continue;
+    int v[4];
+    bool ok = true;
+    for (int k = 0; k < 4; ++k) ok = ok && e.at(k + 1).is_atom() && AtomToInt(e.at(k + 1).atom(), &v[k]);
+    // each foul once: the index only grows
+    if (!ok || (!fouls_.empty() && v[0] <= fouls_.back().index)) continue;
+    fouls_.push_back({v[0], v[1], v[2] == 1 ? Side::kLeft : v[2] == 2 ? Side::kRight : Side::kNone, v[3]});
+  }
 }
 
 void MonitorScene::ApplyHeader(SexpView header) {

@@ -49,6 +49,21 @@ struct BodyPartTruth {
   Vec3 position_m;  // field frame
 };
 
+// A foul the server's referee called (soccerruleaspect.cpp), as its monitor
+// header reports it: (foul INDEX TYPE TEAM UNUM), TEAM 1 left, 2 right.
+// Types (SoccerRuleAspect::EFoulType in 0.7.2): 0 crowding, 1 touching,
+// 2 illegal defence, 3 illegal attack, 4 incapable (too long on the
+// ground or not standing: the robot is beamed out), 5 kick-off,
+// 6 charging, 7 self-collision.
+struct MonitorFoul {
+  int index = 0;  // the server's running foul number, from 1
+  int type = 0;
+  Side side = Side::kNone;
+  int unum = 0;
+};
+// "crowding", "touching", ..., "self_collision"; "type_N" beyond them.
+std::string FoulTypeName(int type);
+
 struct MonitorHeader {
   std::optional<double> time_s;        // (time T): the game clock
   std::optional<int> play_mode;        // (play_mode IDX)
@@ -72,6 +87,9 @@ class MonitorScene {
   int play_mode() const { return play_mode_; }
   const std::string& team_left() const { return team_left_; }
   const std::string& team_right() const { return team_right_; }
+  // Every foul reported so far, each once, in the server's order (a foul is
+  // kept even when the rest of its message did not fit the scene).
+  const std::vector<MonitorFoul>& fouls() const { return fouls_; }
 
   // The ball centre in the field frame.
   std::optional<Vec3> Ball() const;
@@ -103,6 +121,7 @@ class MonitorScene {
   Status ApplyFull(SexpView scene);
   Status ApplyDelta(SexpView scene);
   void ApplyHeader(SexpView header);
+  void ApplyFouls(SexpView header);
   Matrix4 WorldMatrix(std::int32_t node) const;
 
   SexpDoc doc_;
@@ -113,6 +132,7 @@ class MonitorScene {
   int play_mode_ = 0;
   std::string team_left_, team_right_;
   int full_frames_ = 0, delta_frames_ = 0;
+  std::vector<MonitorFoul> fouls_;
 };
 
 // Trainer commands (monitor -> server; trainercommandparser.cpp).

@@ -186,5 +186,25 @@ TEST(Monitor, MultiplyIsColumnMajor) {
   EXPECT_EQ(Multiply(IdentityMatrix(), r), r);
 }
 
+TEST(Monitor, FoulsFromTheHeaderEachOnce) {
+  MonitorScene s;
+  // header-only messages, as the server's referee adds (foul INDEX TYPE TEAM UNUM)
+  ASSERT_TRUE(s.Apply("((time 1.5)(foul 1 1 1 2)(foul 2 4 2 1))").ok());
+  ASSERT_EQ(s.fouls().size(), 2u);
+  EXPECT_EQ(s.fouls()[0].type, 1);
+  EXPECT_EQ(s.fouls()[0].side, Side::kLeft);
+  EXPECT_EQ(s.fouls()[0].unum, 2);
+  EXPECT_EQ(s.fouls()[1].side, Side::kRight);
+  EXPECT_EQ(FoulTypeName(s.fouls()[1].type), "incapable");
+  // a repeated foul (a full state sent again) is not counted twice; a new one is
+  ASSERT_TRUE(s.Apply("((time 1.6)(foul 2 4 2 1)(foul 3 6 1 3))").ok());
+  ASSERT_EQ(s.fouls().size(), 3u);
+  EXPECT_EQ(FoulTypeName(s.fouls()[2].type), "charging");
+  // a foul survives a message whose scene does not fit
+  EXPECT_FALSE(s.Apply("((time 1.7)(foul 4 1 2 1))(RDS 0 1)((nd))").ok());
+  EXPECT_EQ(s.fouls().size(), 4u);
+  EXPECT_EQ(FoulTypeName(42), "type_42");
+}
+
 }  // namespace
 }  // namespace ka::simspark
