@@ -94,6 +94,11 @@ class WorldModel {
   const track::BallTracker& tracker(int k) const { return *trackers_[k]; }
   Vec2 ball_global(int k) const;
   int control_index() const { return control_; }
+  // The skills act on tracker `k` from now on (every tracker sees every measurement).
+  void set_control(int k) {
+    KA_CHECK(k >= 0 && k < num_trackers());
+    control_ = k;
+  }
   // this cycle's inputs, for logging
   const std::optional<track::BallMeasurement>& measurement() const { return measurement_; }
   struct Heard {

@@ -65,6 +65,8 @@ keepaway::EpisodeStart KeepawayStart(const Config& c, std::uint64_t seed, int ep
   return keepaway::DrawStart(c.keepaway, rng);
 }
 
+Rng KeepawayPolicyStream(std::uint64_t seed, int episode) { return EpisodeRoot(seed, episode).Split(kStreamPolicy); }
+
 Result<KeepawayEpisodeOutcome> RunKeepawayEpisode(const Config& c, const KeepawayEpisodeSpec& spec,
                                                   std::span<keepaway::KeeperPolicy* const> policies,
                                                   keepaway::EpisodeObserver* observer,
@@ -102,7 +104,7 @@ Result<KeepawayEpisodeOutcome> RunKeepawayEpisode(const Config& c, const Keepawa
   KeepawayEpisodeOutcome out;
   out.episode = spec.episode;
   Recorder recorder(nk, observer, &out, recording);
-  keepaway::KeeperDecisions decisions(policies, root.Split(kStreamPolicy), &recorder);
+  keepaway::KeeperDecisions decisions(policies, KeepawayPolicyStream(spec.seed, spec.episode), &recorder);
   keepaway::Referee referee(kp);
   referee.Reset(0);
   decisions.StartEpisode(0);

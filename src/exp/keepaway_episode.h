@@ -56,6 +56,8 @@ struct KeepawayEpisodeOutcome {
 
 // The streams of an episode (fixed numbers, see docs/keepaway.md).
 keepaway::EpisodeStart KeepawayStart(const Config& c, std::uint64_t seed, int episode);
+// The keepers' exploration stream of an episode (KeeperDecisions splits it per keeper).
+Rng KeepawayPolicyStream(std::uint64_t seed, int episode);
 
 // Runs one episode with `policies[k]` deciding for keeper k; `observer` (may
 // be null) sees every decision and the end; `recording` (may be null) is

@@ -211,11 +211,10 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
   AgentLink& a = *s.agents()[0];
   live::NaoAgent& agent = *a.agent;
 
-  // a run's stages: the clock reset asked, the placement made, playing
-  enum class Stage { kStop, kReset, kSettle, kPlay, kDone } stage = Stage::kReset;
-  // s: between runs the robot stands this long before the trainer moves it, longer while a
-  // kick or a get-up ends, at most kStopMaxS (a robot that cannot get up is moved lying); ours
-  constexpr double kStopBeforePlacementS = 1.0, kStopMaxS = 4.0;
+  // a run's stages: the pause between runs (live::TrainerPause), the placement made, playing
+  enum class Stage { kPause, kSettle, kPlay, kDone } stage = Stage::kPause;
+  live::TrainerPause pause;
+  pause.Begin(false);
   int run = 0;
   bool kicked_off = false;
   double stage_since = 0, run_t0 = 0;
@@ -242,7 +241,8 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
     ++run;
     // before the next placement the robot stops and stands (a robot moved mid-stride lands on one foot)
     agent.set_paused(true);
-    stage = run < opt.runs ? Stage::kStop : Stage::kDone;
+    stage = run < opt.runs ? Stage::kPause : Stage::kDone;
+    pause.Begin(true);
   };
   s.set_done([&] { return stage == Stage::kDone; });
   s.set_on_clock([&]() -> Status {
@@ -262,20 +262,10 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
                    robot.pose.p.x, robot.pose.p.y, robot.pose.theta);
     }
     switch (stage) {
-      case Stage::kStop:
-        if (stage_since == 0) stage_since = now;
-        if ((now - stage_since >= kStopBeforePlacementS && !agent.motion().busy()) || now - stage_since >= kStopMaxS) {
-          stage = Stage::kReset;
-          stage_since = 0;
-        }
-        break;
-      case Stage::kReset:
-        // the clock back to 0 (a run may last a half), then wait until the monitor, whose stream
-        // lags the agents' by up to some 0.5 s of game time in sync mode, shows the new clock too
-        if (stage_since == 0) {
-          KA_RETURN_IF_ERROR(s.SendMonitor("(time 0)"));
-          stage_since = now;
-        } else if (t < 5.0 && s.scene().time_s() <= t + 0.05) {
+      case Stage::kPause: {
+        auto ready = pause.Step(s, now, t, agent.motion().busy());
+        if (!ready.ok()) return ready.status();
+        if (*ready) {
           Rng root = Rng(opt.seed).Split(static_cast<std::uint64_t>(run));
           Rng scen = root.Split(1);
           const Pose2 start{{scen.Uniform(sc.robot_x_min_m, sc.robot_x_max_m), scen.Uniform(-sc.robot_y_abs_m, sc.robot_y_abs_m)},
@@ -299,10 +289,9 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
           run_t0 = t;
           stage = Stage::kSettle;
           stage_since = now;
-        } else if (now - stage_since > 20.0) {
-          return Status::Error("the server did not set its clock back for the next run (trainer command (time 0))");
         }
         break;
+      }
       case Stage::kSettle: {
         // the referee judges once the monitor shows the ball where it was put (after a goal
         // its stream still has the ball in the goal for a few cycles), at most 2 s later

@@ -15,7 +15,7 @@ constexpr double kCycleS = 0.02;          // s, SimSpark's cycle (simspark-facts
 }  // namespace
 
 Result<std::unique_ptr<live::NaoAgent>> MakeNaoAgent(const Config& config, live::Behavior behavior, int robot_type,
-                                                     Pose2 start, const std::string& control_tracker) {
+                                                     Pose2 start, const std::string& control_tracker, int keepaway_index) {
   live::NaoAgentSetup s;
   s.behavior = behavior;
   s.robot_type = robot_type;
@@ -42,6 +42,8 @@ Result<std::unique_ptr<live::NaoAgent>> MakeNaoAgent(const Config& config, live:
   s.goal_centre = {config.sim.field.length_m / 2, 0};
   s.kick_distance_m = config.soccer.kick_distance_m;
   s.start_pose = start;
+  s.keepaway = config.keepaway;
+  s.keepaway_index = keepaway_index;
   s.tracker_names = track::TrackerNames();
   std::vector<std::unique_ptr<track::BallTracker>> trackers;
   s.control_tracker = -1;

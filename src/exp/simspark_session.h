@@ -43,9 +43,11 @@ using live::TruthTimeline;
 // (field frame). The soccer behaviour kicks at the right-hand goal, lining
 // up for the real kick's zone (kick.ball_*, kick.zone_half_*) rather than the
 // embedded robot's (skill.kick_behind_m, kick_foot_y_m, kick_tol_x_m/y_m).
+// A keeper or taker plays the configuration's keepaway (keepaway.*) as
+// keeper or taker `keepaway_index`.
 Result<std::unique_ptr<live::NaoAgent>> MakeNaoAgent(const Config& config, live::Behavior behavior = live::Behavior::kStand,
                                                      int robot_type = 0, Pose2 start = {},
-                                                     const std::string& control_tracker = "ekf");
+                                                     const std::string& control_tracker = "ekf", int keepaway_index = 0);
 
 struct EvaluationOptions {
   // s, added to an agent's game time to find the monitor sample describing

@@ -1,1 +1,1 @@
-ka_module(live DEPS simspark motion agent track sim_io core)
+ka_module(live DEPS simspark motion agent keepaway track sim_io core)

@@ -18,10 +18,20 @@ constexpr std::size_t kNeckPitchHinge = 2 * motion::kNumLegJoints + motion::kNec
 Result<Behavior> ParseBehavior(std::string_view name) {
   if (name == "soccer") return Behavior::kSoccer;
   if (name == "stand") return Behavior::kStand;
-  return Status::Error("unknown behaviour '" + std::string(name) + "' (soccer or stand)");
+  if (name == "keeper") return Behavior::kKeeper;
+  if (name == "taker") return Behavior::kTaker;
+  return Status::Error("unknown behaviour '" + std::string(name) + "' (soccer, stand, keeper or taker)");
 }
 
-const char* BehaviorName(Behavior b) { return b == Behavior::kSoccer ? "soccer" : "stand"; }
+const char* BehaviorName(Behavior b) {
+  switch (b) {
+    case Behavior::kSoccer: return "soccer";
+    case Behavior::kStand: return "stand";
+    case Behavior::kKeeper: return "keeper";
+    case Behavior::kTaker: return "taker";
+  }
+  return "stand";
+}
 
 Result<std::unique_ptr<NaoAgent>> NaoAgent::Make(const NaoAgentSetup& setup,
                                                   std::vector<std::unique_ptr<track::BallTracker>> trackers) {
@@ -35,12 +45,19 @@ Result<std::unique_ptr<NaoAgent>> NaoAgent::Make(const NaoAgentSetup& setup,
   KA_RETURN_IF_ERROR(setup.kick.Validate());
   KA_RETURN_IF_ERROR(setup.percepts.Validate());
   KA_RETURN_IF_ERROR(setup.skills.Validate());
+  if (setup.behavior == Behavior::kKeeper || setup.behavior == Behavior::kTaker) {
+    KA_RETURN_IF_ERROR(setup.keepaway.Validate());
+    const int n = setup.behavior == Behavior::kKeeper ? setup.keepaway.keepers : setup.keepaway.takers;
+    if (setup.keepaway_index < 0 || setup.keepaway_index >= n)
+      return Status::Error("keepaway index " + std::to_string(setup.keepaway_index) + " is not one of the " +
+                           std::to_string(n) + " " + BehaviorName(setup.behavior) + "s");
+  }
   if (trackers.size() != setup.tracker_names.size() || trackers.empty())
     return Status::Error("a live agent needs one tracker per tracker name");
   if (setup.control_tracker < 0 || setup.control_tracker >= static_cast<int>(trackers.size()))
     return Status::Error("the control tracker is not one of the trackers");
   agent::WorldModel::Config wc = setup.world;
-  wc.localize = setup.behavior == Behavior::kSoccer;
+  wc.localize = setup.behavior != Behavior::kStand;
   agent::WorldModel wm(wc, std::move(trackers), setup.control_tracker);
   return std::unique_ptr<NaoAgent>(new NaoAgent(setup, *model, std::move(wm)));
 }
@@ -52,6 +69,8 @@ NaoAgent::NaoAgent(const NaoAgentSetup& s, const motion::NaoModel& model, agent:
       soccer_(s.skills, s.goal_centre, s.kick_distance_m),
       engine_(model_, s.walk, s.imu, s.fall, s.engine),
       body_(model_, s.walk.cycle_s) {
+  if (s.behavior == Behavior::kKeeper) keeper_.emplace(s.keepaway, s.skills, s.keepaway_index);
+  if (s.behavior == Behavior::kTaker) taker_.emplace(s.keepaway, s.skills, s.keepaway_index);
   // the kick and the get-up (motion/kick.h, motion/getup.h)
   const motion::NaoModel model_copy = model_;
   const motion::KickParams kick = s.kick;
@@ -71,6 +90,8 @@ void NaoAgent::StartRun(const Pose2& start) {
   setup_.start_pose = start;
   wm_.Reset(start, last_now_.value_or(0));
   soccer_ = agent::SoccerAgent(setup_.skills, setup_.goal_centre, setup_.kick_distance_m);
+  if (keeper_) keeper_->Reset();
+  if (taker_) taker_->Reset();
   engine_.Restart();
   scoring_ = false;
   started_ = last_now_.has_value();
@@ -108,9 +129,12 @@ Status NaoAgent::OnMessage(std::string_view message) {
   const std::int64_t cycle = percepts_.cycle;
   simspark::ToPercepts(msg_, setup_.team, setup_.percepts, &percepts_);
   percepts_.cycle = started_ ? cycle + 1 : 0;
+  // the keepaway players take turns to speak by cycle number: the server's, shared by every agent
+  if (setup_.behavior == Behavior::kKeeper || setup_.behavior == Behavior::kTaker)
+    percepts_.cycle = static_cast<std::int64_t>(std::llround(now / kCycleS));
   ReadBody(msg_, &sensed_);
-  const bool soccer = setup_.behavior == Behavior::kSoccer;
-  if (soccer) {
+  const bool walks = walking();
+  if (walks) {
     // the body's own estimates: the engine's torso orientation, its odometry for the last cycle
     const motion::TorsoAttitude a = engine_.torso().attitude();
     percepts_.torso = {a.roll_rad, a.pitch_rad, 0.0};
@@ -153,24 +177,32 @@ Status NaoAgent::OnMessage(std::string_view message) {
     const track::BallEstimate e = wm_.tracker(k).Estimate();
     rec.est_m.push_back(e.valid ? e.pos_m : Vec2{});
   }
-  if (soccer) rec.self = wm_.self();
+  if (walks) rec.self = wm_.self();
   cycles_.push_back(std::move(rec));
 
   // decide and act
   cmd_ = sim::Command{};  // paused: nothing asked
-  if (!paused_) {
-    if (soccer) cmd_ = soccer_.Decide(wm_, percepts_);
-    else agent::TrackBallWithHead(wm_, setup_.skills, percepts_, &cmd_);
-  }
+  if (!paused_) Decide();
   Act();
   return Status::Ok();
+}
+
+void NaoAgent::Decide() {
+  switch (setup_.behavior) {
+    case Behavior::kSoccer: cmd_ = soccer_.Decide(wm_, percepts_); break;
+    case Behavior::kStand: agent::TrackBallWithHead(wm_, setup_.skills, percepts_, &cmd_); break;
+    case Behavior::kKeeper:
+      if (decisions_) cmd_ = keeper_->Act(wm_, percepts_, *decisions_);
+      break;
+    case Behavior::kTaker: cmd_ = taker_->Act(wm_, percepts_); break;
+  }
 }
 
 void NaoAgent::Act() {
   const double lim = simspark::kJointMaxSpeedRps;
   const double yaw = std::clamp(cmd_.neck_yaw_speed_rps, -lim, lim), pitch = std::clamp(cmd_.neck_pitch_speed_rps, -lim, lim);
   reply_.clear();
-  if (setup_.behavior == Behavior::kSoccer) {
+  if (walking()) {
     motion::MotionRequest req;
     req.walk = {cmd_.walk.vx_mps, cmd_.walk.vy_mps, cmd_.walk.omega_rps};
     if (cmd_.kick)
@@ -190,6 +222,7 @@ void NaoAgent::Act() {
   if (cmd_.say) {
     auto say = simspark::SayMessage(*cmd_.say);
     if (say.ok()) reply_ += *say;
+    else ++counts_.says_dropped;
   }
 }
 

@@ -20,6 +20,9 @@
 #include "agent/skills.h"
 #include "agent/soccer_agent.h"
 #include "agent/world_model.h"
+#include "keepaway/agents.h"
+#include "keepaway/decisions.h"
+#include "keepaway/task.h"
 #include "core/status.h"
 #include "live/records.h"
 #include "motion/body.h"
@@ -33,8 +36,8 @@
 
 namespace ka::live {
 
-enum class Behavior { kSoccer, kStand };
-Result<Behavior> ParseBehavior(std::string_view name);  // "soccer" | "stand"
+enum class Behavior { kSoccer, kStand, kKeeper, kTaker };
+Result<Behavior> ParseBehavior(std::string_view name);  // "soccer" | "stand" | "keeper" | "taker"
 const char* BehaviorName(Behavior b);
 
 struct NaoAgentSetup {
@@ -55,6 +58,8 @@ struct NaoAgentSetup {
   std::string team = "KeepAway3D";
   std::vector<std::string> tracker_names;
   int control_tracker = 0;          // index into tracker_names: the one the behaviour acts on
+  keepaway::KeepawayParams keepaway;  // the keeper's and taker's task and skills
+  int keepaway_index = 0;           // keeper or taker index (uniform number - 1)
 };
 
 class NaoAgent {
@@ -76,6 +81,12 @@ class NaoAgent {
   // (a kick or a get-up that runs ends first), the head still. For the
   // trainer's placements between runs.
   void set_paused(bool paused) { paused_ = paused; }
+  // A keeper decides through `d` (not owned; null: the keeper does nothing).
+  void set_decisions(keepaway::KeeperDecisions* d) { decisions_ = d; }
+  // The behaviour acts on tracker `k` (an index into tracker_names) from now on.
+  void set_control_tracker(int k) { wm_.set_control(k); }
+  // The keeper behaviour's player (null for other behaviours).
+  const keepaway::KeeperAgent* keeper() const { return keeper_ ? &*keeper_ : nullptr; }
   // The effectors for the last message (hinge speeds, say); without (syn).
   const std::string& Reply() const { return reply_; }
 
@@ -102,11 +113,16 @@ class NaoAgent {
  private:
   NaoAgent(const NaoAgentSetup& s, const motion::NaoModel& model, agent::WorldModel wm);
   void Act();
+  bool walking() const { return setup_.behavior != Behavior::kStand; }
+  void Decide();
 
   NaoAgentSetup setup_;
   motion::NaoModel model_;
   agent::WorldModel wm_;
   agent::SoccerAgent soccer_;
+  std::optional<keepaway::KeeperAgent> keeper_;
+  std::optional<keepaway::TakerAgent> taker_;
+  keepaway::KeeperDecisions* decisions_ = nullptr;
   motion::MotionEngine engine_;
   bool paused_ = false;
   motion::BodyController body_;

@@ -5,14 +5,16 @@
 
 #include <gtest/gtest.h>
 
+#include "keepaway/policy.h"
 #include "track/factory.h"
 
 namespace ka::live {
 namespace {
 
-std::unique_ptr<NaoAgent> MakeAgent(Behavior b) {
+std::unique_ptr<NaoAgent> MakeAgent(Behavior b, int keepaway_index = 0) {
   NaoAgentSetup s;
   s.behavior = b;
+  s.keepaway_index = keepaway_index;
   s.start_pose = {{-3, 0}, 0};
   s.tracker_names = track::TrackerNames();
   std::vector<std::unique_ptr<track::BallTracker>> trackers;
@@ -24,6 +26,16 @@ std::unique_ptr<NaoAgent> MakeAgent(Behavior b) {
   auto a = NaoAgent::Make(s, std::move(trackers));
   EXPECT_TRUE(a.ok()) << a.status().message();
   return std::move(a).value();
+}
+
+bool MakeAgentOk(Behavior b, int keepaway_index) {
+  NaoAgentSetup s;
+  s.behavior = b;
+  s.keepaway_index = keepaway_index;
+  s.tracker_names = {"ekf"};
+  std::vector<std::unique_ptr<track::BallTracker>> t;
+  t.push_back(std::move(track::MakeTracker("ekf", track::TrackParams{})).value());
+  return NaoAgent::Make(s, std::move(t)).ok();
 }
 
 // One cycle's message: standing upright, the neck level, the ball `ball_m`
@@ -102,9 +114,48 @@ TEST(NaoAgent, ANewRunStartsTheBeliefAfresh) {
   EXPECT_FALSE(a->cycles().back().scoring);
 }
 
+// The keepaway players are the embedded ones: a taker walks to the ball it
+// sees; a keeper next to the ball, seeing its teammates and the taker,
+// decides through the decisions it was given, and without them does nothing.
+TEST(NaoAgent, TheTakerWalksToTheBall) {
+  auto a = MakeAgent(Behavior::kTaker);
+  for (int c = 0; c < 60; ++c) ASSERT_TRUE(a->OnMessage(Message(c, 2.0)).ok());
+  EXPECT_GT(a->command().walk.vx_mps, 0.05);
+  EXPECT_NE(a->Reply().find("(lle1 "), std::string::npos);
+}
+
+TEST(NaoAgent, TheKeeperDecidesThroughItsDecisions) {
+  // everyone in view every frame: two teammates and the taker (SimSpark's P objects)
+  auto message = [](int c) {
+    std::string m = Message(c, 0);
+    if (c % 3 == 0)
+      m += "(See (B (pol 0.55 0.00 -58.00))(P (team KeepAway3D) (id 2) (head (pol 3.00 40.00 -5.00)))(P (team KeepAway3D) (id 3) (head (pol 3.00 -40.00 -5.00)))"
+           "(P (team Takers) (id 1) (head (pol 4.00 5.00 -5.00))))";
+    return m;
+  };
+  auto idle = MakeAgent(Behavior::kKeeper);
+  for (int c = 0; c < 60; ++c) ASSERT_TRUE(idle->OnMessage(message(c)).ok());
+  EXPECT_EQ(idle->command().walk.vx_mps, 0.0);
+  EXPECT_EQ(idle->command().walk.omega_rps, 0.0);
+  ASSERT_TRUE(idle->keeper());
+
+  auto a = MakeAgent(Behavior::kKeeper);
+  keepaway::AlwaysHoldPolicy hold[3];
+  keepaway::KeeperPolicy* policies[3] = {&hold[0], &hold[1], &hold[2]};
+  keepaway::KeeperDecisions d(policies, Rng(1), nullptr);
+  a->set_decisions(&d);
+  for (int c = 0; c < 60; ++c) ASSERT_TRUE(a->OnMessage(message(c)).ok());
+  EXPECT_GT(d.decisions(0), 0);
+  EXPECT_EQ(d.decisions(1), 0);
+  EXPECT_EQ(a->keeper()->role(), keepaway::KeeperRole::kHold);
+  EXPECT_FALSE(MakeAgentOk(Behavior::kKeeper, 3));  // keepers 0..2
+}
+
 TEST(NaoAgent, UnknownBehaviourIsAnError) {
   EXPECT_FALSE(ParseBehavior("dance").ok());
   EXPECT_EQ(*ParseBehavior("soccer"), Behavior::kSoccer);
+  EXPECT_EQ(*ParseBehavior("keeper"), Behavior::kKeeper);
+  EXPECT_STREQ(BehaviorName(Behavior::kTaker), "taker");
   NaoAgentSetup s;
   s.robot_type = 7;
   s.tracker_names = {"ekf"};

@@ -29,6 +29,7 @@ struct SessionCounts {
   long long bad_see_objects = 0;  // See objects of the wrong form (the server's nan lines), skipped
   long long fallen_cycles = 0;    // cycles the robot's own accelerometer said it was lying
   long long falls = 0;            // times it went from upright to lying
+  long long says_dropped = 0;     // say messages not sent: characters the server's parser cuts (simspark::ValidateSay)
 };
 
 // The monitor's ground truth over game time.

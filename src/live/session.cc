@@ -36,9 +36,12 @@ Status LiveSession::OpenMonitor() {
   return Status::Ok();
 }
 
-Status LiveSession::AddAgent(int unum, Vec3 beam, int robot_type, std::unique_ptr<NaoAgent> agent) {
+Status LiveSession::AddAgent(int unum, Vec3 beam, int robot_type, std::unique_ptr<NaoAgent> agent,
+                             const std::string& team, simspark::Side side) {
   auto link = std::make_unique<AgentLink>();
   link->unum = unum;
+  link->team = team.empty() ? server_.team : team;
+  link->side = side;
   link->beam = beam;
   link->report.unum = unum;
   link->agent = std::move(agent);
@@ -146,7 +149,7 @@ Status LiveSession::DrainAgent(AgentLink& a) {
     // start-up: init on the first message, beam on the next, then replies
     std::string reply;
     if (a.stage == 0) {
-      auto init = simspark::InitMessage(a.unum, server_.team);
+      auto init = simspark::InitMessage(a.unum, a.team);
       if (!init.ok()) return init.status();
       reply = *init;
       a.stage = 1;
@@ -200,7 +203,7 @@ void LiveSession::WatchFalls(const std::vector<simspark::RobotTruth>& robots) {
   for (auto& a : agents_) {
     if (a->stage < 3) continue;
     const auto r = std::find_if(robots.begin(), robots.end(), [&](const simspark::RobotTruth& x) {
-      return x.side == simspark::Side::kLeft && x.unum == a->unum;
+      return x.side == a->side && x.unum == a->unum;
     });
     if (r == robots.end()) continue;
     const bool lying = r->torso_m.z < kFallenTorsoHeightM;
@@ -222,6 +225,28 @@ void LiveSession::WatchFalls(const std::vector<simspark::RobotTruth>& robots) {
 
 Status PrepareRecordDir(const ServerOptions& s) {
   return s.record_dir.empty() ? Status::Ok() : EnsureDirectory(s.record_dir);
+}
+
+Result<bool> TrainerPause::Step(LiveSession& s, double now_s, double game_time_s, bool motion_busy) {
+  if (since_s_ < 0) since_s_ = now_s;
+  // the robots stand
+  if (stopping_) {
+    if ((now_s - since_s_ >= kStopS && !motion_busy) || now_s - since_s_ >= kStopMaxS) {
+      stopping_ = false;
+      since_s_ = -1;
+    }
+    return false;
+  }
+  // the clock back to 0, until both clocks show it
+  if (!reset_sent_) {
+    KA_RETURN_IF_ERROR(s.SendMonitor("(time 0)"));
+    reset_sent_ = true;
+    return false;
+  }
+  if (game_time_s < 5.0 && s.scene().time_s() <= game_time_s + 0.05) return true;
+  if (now_s - since_s_ > kClockResetMaxS)
+    return Status::Error("the server did not set its clock back for the next run (trainer command (time 0))");
+  return false;
 }
 
 Status KickOffWhenSettled(LiveSession& s, const NaoAgent& agent, bool* kicked_off) {

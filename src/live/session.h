@@ -50,6 +50,8 @@ struct AgentLink {
   simspark::TranscriptWriter recv, sent;
   std::unique_ptr<NaoAgent> agent;
   int unum = 1;
+  std::string team;      // the team it joins
+  simspark::Side side = simspark::Side::kLeft;  // the side its robot plays on (for the monitor's view)
   Vec3 beam;             // x, y (own team frame), rot (deg)
   int stage = 0;         // 0: scene sent, 1: init sent, 2: beam sent, 3: running
   double first_now = -1;
@@ -71,7 +73,10 @@ class LiveSession {
   // next agent only once the previous one is beamed (running()): robots
   // made in the same cycle appear in the same place and knock each other
   // over.
-  Status AddAgent(int unum, Vec3 beam, int robot_type, std::unique_ptr<NaoAgent> agent);
+  // `team` empty: the session's team, on the left; a robot of another team
+  // plays on `side` (the right, the server's second team).
+  Status AddAgent(int unum, Vec3 beam, int robot_type, std::unique_ptr<NaoAgent> agent, const std::string& team = "",
+                  simspark::Side side = simspark::Side::kLeft);
 
   // The newest agent has been beamed and has replied `cycles` times since.
   bool LastAgentSettled(long long cycles) const;
@@ -141,6 +146,31 @@ Status PrepareRecordDir(const ServerOptions& s);
 
 // Cycles an agent runs after its beam before the next robot is made.
 inline constexpr long long kSettleCyclesPerAgent = 25;  // 0.5 s: the beam acts two messages later; ours
+
+// The trainer between two runs: the robots stand still kStopS (longer
+// while a kick or a get-up ends, at most kStopMaxS: a robot that cannot get
+// up is moved lying), then the game clock goes back to 0 (a half lasts
+// 300 s) and the pause waits until the agents' clock and the monitor's,
+// whose stream lags theirs by up to some 0.5 s of game time in sync mode,
+// both show it; then the next run may be placed.
+class TrainerPause {
+ public:
+  static constexpr double kStopS = 1.0, kStopMaxS = 4.0;  // s; ours
+  static constexpr double kClockResetMaxS = 20.0;         // s of agent time for the server to set its clock back; ours
+  // Starts a pause; `stand_first` false: straight to the clock reset (the first run).
+  void Begin(bool stand_first) {
+    stopping_ = stand_first;
+    reset_sent_ = false;
+    since_s_ = -1;
+  }
+  // One step at the first agent's time `now_s` and game time; true once
+  // the next run may be placed (the pause is then over).
+  Result<bool> Step(LiveSession& s, double now_s, double game_time_s, bool motion_busy);
+
+ private:
+  bool stopping_ = false, reset_sent_ = false;
+  double since_s_ = -1;
+};
 
 // Once the newest robot stands where it was beamed, starts the game clock
 // unless it runs already (a fresh server waits before kick-off); once.
