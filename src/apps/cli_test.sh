@@ -118,6 +118,24 @@ else
 fi
 expect_bad "resume with a disagreeing option" learn --resume "$tmp/ck" --hours 3 --out "$tmp/r9"
 expect_bad "resume with a disagreeing override" learn --resume "$tmp/ck" --set sarsa.alpha=0.5 --out "$tmp/r10"
+# simspark keepaway: bad input is one line and exit 2, refused before a server is asked (port 1: none)
+ka=(simspark keepaway --port 1 --monitor-port 1 --timeout 2)
+expect_bad "keepaway: unknown behaviour" "${ka[@]}" --behaviors random,dance --out "$tmp/k1"
+expect_bad "keepaway: unknown tracker" "${ka[@]}" --trackers naive,telepathy --out "$tmp/k2"
+expect_bad "keepaway: learned without a policy" "${ka[@]}" --behaviors learned --out "$tmp/k3"
+expect_bad "keepaway: zero episodes" "${ka[@]}" --episodes 0 --out "$tmp/k4"
+expect_bad "keepaway: no server" "${ka[@]}" --episodes 1 --out "$tmp/k5"
+expect_bad "keepaway: not a policy file" "${ka[@]}" --policy "$tmp/good.toml" --out "$tmp/k6"
+"$bin" learn --hours 0.05 --seeds 1 --tracker naive --baseline-episodes 0 --set keepaway.keepers=4 --out "$tmp/l4" >/dev/null 2>&1
+p4=$(ls "$tmp"/l4/policies/* 2>/dev/null | head -1)
+if [ -n "$p4" ]; then
+  expect_bad "keepaway: a policy for another state layout" "${ka[@]}" --policy "$p4" --out "$tmp/k7"
+else
+  fail=$((fail + 1)); echo "FAIL: learn wrote no policy for 4 keepers"
+fi
+for d in k1 k2 k3 k4 k5 k6 k7; do
+  if [ -e "$tmp/$d" ]; then fail=$((fail + 1)); echo "FAIL: $d written for bad input"; fi
+done
 # docs/parameters.md is the output of `params --markdown`: it must not go stale
 docs="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/docs/parameters.md"
 if [ -f "$docs" ]; then

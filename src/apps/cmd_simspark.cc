@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -9,6 +10,7 @@
 #include "core/io.h"
 #include "core/params.h"
 #include "exp/calibrate.h"
+#include "exp/simspark_keepaway.h"
 #include "exp/simspark_live.h"
 #include "exp/simspark_replay.h"
 #include "exp/simspark_skills.h"
@@ -115,6 +117,10 @@ void RegisterAgent(CLI::App* parent, Context& ctx) {
     auto b = live::ParseBehavior(behavior);
     if (!b.ok()) {
       ctx.exit_code = BadInput(b.status());
+      return;
+    }
+    if (*b == live::Behavior::kKeeper || *b == live::Behavior::kTaker) {
+      ctx.exit_code = BadInput("--behavior " + behavior + " plays keepaway: use simspark keepaway");
       return;
     }
     ao.behavior = *b;
@@ -485,12 +491,90 @@ void RegisterCalibrate(CLI::App* parent, Context& ctx) {
 
 }  // namespace
 
+// `simspark keepaway`: Table II on the real server, resumable in its --out folder.
+void RegisterKeepaway(CLI::App* parent, Context& ctx) {
+  auto* cmd = parent->add_subcommand("keepaway", "Table II on the real server: 3 keepers and 1 taker, each a live Nao, "
+                                                  "placed and judged by the trainer from the monitor");
+  static CommonOptions opts;
+  static exp::SimsparkKeepawayOptions ko;
+  static std::vector<std::string> policy_files;
+  static bool no_embedded = false;
+  AddCommonOptions(cmd, &opts);
+  AddServerOptions(cmd, &ko.server);
+  cmd->add_option("--episodes", ko.episodes, "episodes per behaviour and tracker")->capture_default_str();
+  cmd->add_option("--seed", ko.seed, "root random seed (the episode starts of `baselines` with the same seed)")->capture_default_str();
+  cmd->add_option("--behaviors", ko.behaviors, "random, always-hold, hand-coded, learned (with --policy)")
+      ->delimiter(',')->capture_default_str();
+  cmd->add_option("--trackers", ko.trackers, "the keepers' ball trackers")->delimiter(',')->capture_default_str();
+  cmd->add_option("--policy", policy_files, "a policy saved by `learn` (one for every keeper, or one each), played greedily "
+                                            "as the behaviour 'learned'");
+  cmd->add_option("--type", ko.robot_type, "robot type 0-4")->capture_default_str();
+  cmd->add_option("--taker-team", ko.taker_team, "the takers' team name")->capture_default_str();
+  cmd->add_flag("--no-embedded", no_embedded, "do not run the embedded simulator's same cells beside it");
+  cmd->callback([&ctx] {
+    auto all = LoadConfig(opts);
+    if (!all.ok()) {
+      ctx.exit_code = BadInput(all.status());
+      return;
+    }
+    const exp::Config& config = all->config;
+    auto policies = exp::LoadKeeperPolicies(policy_files, config.keepaway.keepers, config.keepaway.takers);
+    if (!policies.ok()) {
+      ctx.exit_code = BadInput(policies.status());
+      return;
+    }
+    exp::SimsparkKeepawayOptions o = ko;
+    if (!policy_files.empty() && std::find(o.behaviors.begin(), o.behaviors.end(), "learned") == o.behaviors.end())
+      o.behaviors.push_back("learned");
+    o.progress_path = opts.out + "/progress.jsonl";
+    auto r = exp::RunSimsparkKeepaway(config, o, *policies, [](const exp::LiveEpisode& e, int done, int total) {
+      std::fprintf(stderr, "keepaway3d: episode %d/%d: %s %s episode %d: %.2f s, %s\n", done, total, e.behavior.c_str(),
+                   e.tracker.c_str(), e.outcome.episode, e.outcome.duration_s, std::string(keepaway::EndReasonName(e.outcome.reason)).c_str());
+    });
+    if (!r.ok()) {
+      ctx.exit_code = BadInput(r.status());
+      return;
+    }
+    // the embedded simulator's same cells (the baselines only: `learn --eval` plays a policy there)
+    std::optional<exp::BaselinesResult> embedded;
+    if (!no_embedded) {
+      exp::BaselinesOptions bo;
+      bo.episodes = o.episodes;
+      bo.seed = o.seed;
+      bo.behaviors.clear();
+      for (const auto& b : o.behaviors)
+        if (b != "learned") bo.behaviors.push_back(b);
+      bo.trackers = o.trackers;
+      bo.taker_tracker = o.taker_tracker;
+      if (!bo.behaviors.empty()) {
+        auto e = exp::RunBaselines(config, bo);
+        if (!e.ok()) {
+          ctx.exit_code = BadInput(e.status());
+          return;
+        }
+        embedded = std::move(e).value();
+        if (Status w = exp::WriteBaselinesOutputs(*embedded, all->overrides, opts.out + "/embedded"); !w.ok()) {
+          ctx.exit_code = BadInput(w);
+          return;
+        }
+      }
+    }
+    if (Status w = exp::WriteSimsparkKeepawayOutputs(*r, o, embedded ? &*embedded : nullptr, all->overrides, opts.out); !w.ok()) {
+      ctx.exit_code = BadInput(w);
+      return;
+    }
+    std::printf("%s", exp::FormatSimsparkKeepawayTable(*r, embedded ? &*embedded : nullptr).c_str());
+    std::printf("outputs in %s\n", opts.out.c_str());
+  });
+}
+
 void RegisterSimspark(CLI::App& app, Context& ctx) {
   auto* cmd = app.add_subcommand("simspark", "the real RoboCup 3D server (rcssserver3d): replay, agent, track");
   cmd->require_subcommand(1);
   RegisterReplay(cmd, ctx);
   RegisterAgent(cmd, ctx);
   RegisterLiveTrack(cmd, ctx);
+  RegisterKeepaway(cmd, ctx);
   RegisterWalk(cmd, ctx);
   RegisterGetUp(cmd, ctx);
   RegisterKick(cmd, ctx);
