@@ -210,7 +210,10 @@ void MonitorReferee::Reset(const simspark::MonitorScene& scene) {
 
 keepaway::EndReason MonitorReferee::Update(const simspark::MonitorScene& scene) {
   // the fouls called since the reset
-  for (; fouls_seen_ < scene.fouls().size(); ++fouls_seen_) ++fouls_[FoulKey(scene.fouls()[fouls_seen_])];
+  for (; fouls_seen_ < scene.fouls().size(); ++fouls_seen_) {
+    const simspark::MonitorFoul& f = scene.fouls()[fouls_seen_];
+    if (!f.repeat) ++fouls_[FoulKey(f)];
+  }
   if (referee_.ended() || !(scene.time_s() > last_time_s_)) return referee_.reason();
   const auto truth = KeepawayTruthFromScene(scene, p_.keepers, p_.takers);
   if (!truth) return referee_.reason();  // a robot or the ball not in the scene: not judged
@@ -557,7 +560,8 @@ Result<SimsparkKeepawayResult> RunSimsparkKeepaway(const Config& config, const S
     res.game_seconds = first.first_now >= 0 ? first.agent->last().now_s.value_or(0) - first.first_now : 0;
     // the fouls outside episodes: all the server called, less those during them
     FoulCounts all;
-    for (const auto& f : s.scene().fouls()) ++all[FoulKey(f)];
+    for (const auto& f : s.scene().fouls())
+      if (!f.repeat) ++all[FoulKey(f)];
     for (const auto& [k, v] : all) {
       const long long during = res.fouls.count(k) ? res.fouls.at(k) : 0;
       if (v > during) res.fouls_between[k] = v - during;

@@ -31,8 +31,9 @@
 
 namespace ka::exp {
 
-// Fouls by whom the server called them on and its name for them
-// (FoulKey: "keeper_charging", "taker_touching", ...).
+// Penalties (a foul's records less its repeats, simspark::MonitorFoul) by
+// whom the server called them on and its name for them (FoulKey:
+// "keeper_charging", "taker_touching", ...).
 using FoulCounts = std::map<std::string, long long>;
 std::string FoulKey(const simspark::MonitorFoul& f);
 

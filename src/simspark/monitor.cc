@@ -85,6 +85,10 @@ std::string FoulTypeName(int type) {
 }
 
 void MonitorScene::ApplyFouls(SexpView header) {
+  // the message's clock, for repeats
+  double t = time_s_;
+  for (SexpView e = header.first(); e.valid(); e = e.next())
+    if (e.is_list() && e.size() == 2 && e.head() == "time" && e.at(1).is_atom()) AtomToDouble(e.at(1).atom(), &t);
   for (SexpView e = header.first(); e.valid(); e = e.next()) {
     if (!e.is_list() || e.size() != 5 || e.head() != "foul") continue;
     int v[4];
@@ -92,7 +96,14 @@ void MonitorScene::ApplyFouls(SexpView header) {
     for (int k = 0; k < 4; ++k) ok = ok && e.at(k + 1).is_atom() && AtomToInt(e.at(k + 1).atom(), &v[k]);
     // each foul once: the index only grows
     if (!ok || (!fouls_.empty() && v[0] <= fouls_.back().index)) continue;
-    fouls_.push_back({v[0], v[1], v[2] == 1 ? Side::kLeft : v[2] == 2 ? Side::kRight : Side::kNone, v[3]});
+    MonitorFoul f{v[0], v[1], v[2] == 1 ? Side::kLeft : v[2] == 2 ? Side::kRight : Side::kNone, v[3], t, false};
+    // the same robot held up for the same foul: the newest earlier record of it
+    for (auto it = fouls_.rbegin(); it != fouls_.rend(); ++it)
+      if (it->side == f.side && it->unum == f.unum) {
+        f.repeat = it->type == f.type && std::abs(t - it->time_s) <= kFoulRepeatS;
+        break;
+      }
+    fouls_.push_back(f);
   }
 }
 

@@ -55,12 +55,20 @@ struct BodyPartTruth {
 // 2 illegal defence, 3 illegal attack, 4 incapable (too long on the
 // ground or not standing: the robot is beamed out), 5 kick-off,
 // 6 charging, 7 self-collision.
+//
+// The server records a penalised robot's foul again every cycle while it
+// holds the robot up (FoulHoldTime 0.5 s, then it is moved off the field:
+// 26 records, soccerruleaspect.cpp); a record on the same robot for the same
+// foul within kFoulRepeatS of game time of its previous one is a repeat.
 struct MonitorFoul {
   int index = 0;  // the server's running foul number, from 1
   int type = 0;
   Side side = Side::kNone;
   int unum = 0;
+  double time_s = 0;    // the game clock of the message that reported it
+  bool repeat = false;  // the same penalty as an earlier record
 };
+inline constexpr double kFoulRepeatS = 1.0;  // s: FoulHoldTime 0.5 s (naosoccersim.rb) and a margin; ours
 // "crowding", "touching", ..., "self_collision"; "type_N" beyond them.
 std::string FoulTypeName(int type);
 
@@ -87,8 +95,9 @@ class MonitorScene {
   int play_mode() const { return play_mode_; }
   const std::string& team_left() const { return team_left_; }
   const std::string& team_right() const { return team_right_; }
-  // Every foul reported so far, each once, in the server's order (a foul is
-  // kept even when the rest of its message did not fit the scene).
+  // Every foul record reported so far, each once, in the server's order (a
+  // foul is kept even when the rest of its message did not fit the scene);
+  // a penalty is a record that is not a repeat.
   const std::vector<MonitorFoul>& fouls() const { return fouls_; }
 
   // The ball centre in the field frame.

@@ -204,6 +204,27 @@ TEST(Monitor, FoulsFromTheHeaderEachOnce) {
   EXPECT_FALSE(s.Apply("((time 1.7)(foul 4 1 2 1))(RDS 0 1)((nd))").ok());
   EXPECT_EQ(s.fouls().size(), 4u);
   EXPECT_EQ(FoulTypeName(42), "type_42");
+  EXPECT_FALSE(s.fouls()[2].repeat);
+}
+
+// A penalised robot held up 0.5 s is recorded every cycle: one penalty, its
+// records after the first repeats; the same robot fouled again later is a new one.
+TEST(Monitor, AHeldRobotsFoulRecordsAreRepeats) {
+  MonitorScene s;
+  int index = 0;
+  for (int c = 0; c < 26; ++c) {
+    const std::string t = std::to_string(10 + 0.02 * c);
+    ASSERT_TRUE(s.Apply("((time " + t + ")(foul " + std::to_string(++index) + " 6 2 1))").ok());
+  }
+  ASSERT_TRUE(s.Apply("((time 10.6)(foul " + std::to_string(++index) + " 1 1 2))").ok());  // another robot
+  ASSERT_TRUE(s.Apply("((time 20)(foul " + std::to_string(++index) + " 6 2 1))").ok());    // the same, later
+  ASSERT_EQ(s.fouls().size(), 28u);
+  int penalties = 0;
+  for (const auto& f : s.fouls()) penalties += f.repeat ? 0 : 1;
+  EXPECT_EQ(penalties, 3);
+  EXPECT_FALSE(s.fouls()[0].repeat);
+  EXPECT_TRUE(s.fouls()[25].repeat);
+  EXPECT_DOUBLE_EQ(s.fouls()[27].time_s, 20);
 }
 
 }  // namespace
