@@ -16,3 +16,7 @@ add_test(NAME sweep_contract COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli
 # monitor logs and the replay page end to end
 add_test(NAME view_contract COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/view_cli_test.sh" "$<TARGET_FILE:keepaway3d>"
          "${KA_TESTDATA_DIR}")
+# simspark keepaway killed and resumed on the real server (skipped without one)
+add_test(NAME keepaway_live_resume COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/keepaway_live_test.sh" "$<TARGET_FILE:keepaway3d>"
+         "${PROJECT_SOURCE_DIR}")
+set_tests_properties(keepaway_live_resume PROPERTIES SKIP_RETURN_CODE 77 LABELS live)
