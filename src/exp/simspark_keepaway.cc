@@ -139,7 +139,9 @@ nlohmann::json LiveEpisodeJson(const LiveEpisode& e) {
           {"keeper_ball_unseen", o.keeper_ball_unseen},
           {"heard_ball_cycles", o.heard_ball_cycles},
           {"fouls", e.fouls},
-          {"play_on_restores", e.play_on_restores}};
+          {"play_on_restores", e.play_on_restores},
+          {"session_game_s", e.session_game_s},
+          {"session_wall_s", e.session_wall_s}};
 }
 
 Result<LiveEpisode> LiveEpisodeFromJson(const nlohmann::json& j) {
@@ -169,6 +171,9 @@ Result<LiveEpisode> LiveEpisodeFromJson(const nlohmann::json& j) {
     o.heard_ball_cycles = j.at("heard_ball_cycles").get<long long>();
     e.fouls = j.at("fouls").get<FoulCounts>();
     e.play_on_restores = j.at("play_on_restores").get<long long>();
+    // absent in files of runs before they were written
+    e.session_game_s = j.value("session_game_s", 0.0);
+    e.session_wall_s = j.value("session_wall_s", 0.0);
   } catch (const nlohmann::json::exception& x) {
     return Status::Error(std::string("a malformed episode: ") + x.what());
   }
@@ -360,6 +365,7 @@ Result<SimsparkKeepawayResult> RunSimsparkKeepaway(const Config& config, const S
     DecisionCounter counter;
     MonitorReferee referee(kp);
     bool kicked_off = false;
+    double last_end_game = -1, last_end_wall = wall0;
     double stage_since = 0, last_play_on = -1e9, monitor_t = -1, monitor_wall = 0;
     long long kicks0 = 0, falls0 = 0, restores = 0, err_n = 0, unseen_n = 0, heard_n = 0;
     double err_sum = 0;
@@ -408,6 +414,11 @@ Result<SimsparkKeepawayResult> RunSimsparkKeepaway(const Config& config, const S
       o.heard_ball_cycles = heard_n;
       e.fouls = referee.fouls();
       e.play_on_restores = restores;
+      const double game_now = first.agent->last().now_s.value_or(0);
+      e.session_game_s = game_now - (last_end_game < 0 ? first.first_now : last_end_game);
+      e.session_wall_s = WallNow() - last_end_wall;
+      last_end_game = game_now;
+      last_end_wall = WallNow();
       decisions->EndEpisode(agents_now(true), o.reason);
       for (int i = 0; i < nk; ++i) agent_of(i).set_decisions(nullptr);
       if (!opt.progress_path.empty()) {
@@ -568,6 +579,10 @@ Result<SimsparkKeepawayResult> RunSimsparkKeepaway(const Config& config, const S
     }
   }
   res.session_wall_seconds = WallNow() - wall0;
+  for (const auto& e : res.episodes) {
+    res.run_game_seconds += e.session_game_s;
+    res.run_wall_seconds += e.session_wall_s;
+  }
   // the fouls of the resumed episodes too
   for (int i = 0; i < res.resumed; ++i) Add(res.fouls, res.episodes[static_cast<std::size_t>(i)].fouls);
 
@@ -634,6 +649,10 @@ Status WriteSimsparkKeepawayOutputs(const SimsparkKeepawayResult& r, const Simsp
   j["game_seconds"] = r.game_seconds;
   j["session_wall_seconds"] = r.session_wall_seconds;
   j["speed_x_realtime"] = OrNull(r.session_wall_seconds > 0 && r.game_seconds > 0, r.game_seconds / r.session_wall_seconds);
+  // over every episode that recorded its cost (resumed sessions too)
+  j["run_game_seconds"] = r.run_game_seconds;
+  j["run_wall_seconds"] = r.run_wall_seconds;
+  j["run_speed_x_realtime"] = OrNull(r.run_wall_seconds > 0, r.run_game_seconds / r.run_wall_seconds);
   j["resumed_episodes"] = r.resumed;
   j["says_dropped"] = r.says_dropped;
   j["parse_errors"] = r.parse_errors;
@@ -668,7 +687,12 @@ std::string FormatSimsparkKeepawayTable(const SimsparkKeepawayResult& r, const B
                 r.game_seconds, r.session_wall_seconds, r.session_wall_seconds > 0 ? r.game_seconds / r.session_wall_seconds : 0.0,
                 r.resumed);
   out += buf;
-  out += "fouls during episodes:";
+  if (r.run_wall_seconds > 0) {
+    std::snprintf(buf, sizeof buf, "whole run: %.0f game seconds in %.1f s wall = %.2fx real time\n", r.run_game_seconds,
+                  r.run_wall_seconds, r.run_game_seconds / r.run_wall_seconds);
+    out += buf;
+  }
+  out += "fouls during episodes (penalties):";
   if (r.fouls.empty()) out += " none";
   for (const auto& [k, v] : r.fouls) out += " " + k + " " + std::to_string(v);
   out += "\n";

@@ -55,6 +55,9 @@ struct LiveEpisode {
   KeepawayEpisodeOutcome outcome;
   FoulCounts fouls;
   long long play_on_restores = 0;    // times the server's rules left PlayOn and the trainer set it back
+  // what the episode cost, its pause and placement included (since the previous
+  // episode's end, or the session's start): the server's time and the wall's
+  double session_game_s = 0, session_wall_s = 0;
 };
 nlohmann::json LiveEpisodeJson(const LiveEpisode& e);
 Result<LiveEpisode> LiveEpisodeFromJson(const nlohmann::json& j);
@@ -69,6 +72,8 @@ struct SimsparkKeepawayResult {
   long long parse_errors = 0;        // server messages the agents could not decode
   double game_seconds = 0;           // the server's simulated time in this session
   double session_wall_seconds = 0;
+  // the same summed over every episode with them (resumed ones too): the pace of the whole run
+  double run_game_seconds = 0, run_wall_seconds = 0;
 };
 
 // The truth the referee judges: the ball and the robots' ground points from

@@ -151,6 +151,8 @@ LiveEpisode MakeEpisode(const std::string& b, const std::string& t, int ep, doub
   e.outcome.reason = keepaway::EndReason::kTaken;
   e.outcome.decisions = 3;
   e.fouls["touching"] = ep;
+  e.session_game_s = d + 2;
+  e.session_wall_s = (d + 2) / 5;
   return e;
 }
 
@@ -211,6 +213,8 @@ TEST(SimsparkKeepaway, ResumesAFinishedRunFromItsProgressFile) {
   EXPECT_NEAR(naive->duration.mean, (5.0 + 7.0) / 2, 1e-12);
   EXPECT_NEAR(ekf->duration.mean, (6.0 + 8.0) / 2, 1e-12);
   EXPECT_EQ(r->fouls.at("touching"), 0 + 0 + 1 + 1);
+  // the run's pace from the episodes' own costs: 5x real time
+  EXPECT_NEAR(r->run_game_seconds / r->run_wall_seconds, 5.0, 1e-9);
   // the outputs in `baselines` form, plus the live keys
   ASSERT_TRUE(WriteSimsparkKeepawayOutputs(*r, o, nullptr, {}, dir).ok());
   auto text = ReadFile(dir + "/summary.json");
