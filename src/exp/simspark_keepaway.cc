@@ -608,7 +608,8 @@ Result<SimsparkKeepawayResult> RunSimsparkKeepaway(const Config& config, const S
       for (const auto& e : cell.episodes) tb.sim_seconds += e.duration_s;
       tb.cells.push_back(std::move(cell));
     }
-  tb.wall_seconds = res.session_wall_seconds;
+  // the wall time of the whole run where the episodes recorded it, else this session's
+  tb.wall_seconds = res.run_wall_seconds > 0 ? res.run_wall_seconds : res.game_seconds > 0 ? res.session_wall_seconds : 0.0;
   return res;
 }
 
@@ -681,7 +682,10 @@ Status WriteSimsparkKeepawayOutputs(const SimsparkKeepawayResult& r, const Simsp
 }
 
 std::string FormatSimsparkKeepawayTable(const SimsparkKeepawayResult& r, const BaselinesResult* embedded) {
-  std::string out = "On rcssserver3d (judged from the monitor):\n" + FormatBaselinesTable(r.table);
+  // the table without its speed line: the server's pace follows, in game seconds
+  std::string table = FormatBaselinesTable(r.table);
+  if (const auto at = table.find("\nspeed: "); at != std::string::npos) table.erase(at + 1);
+  std::string out = "On rcssserver3d (judged from the monitor):\n" + table;
   char buf[256];
   std::snprintf(buf, sizeof buf, "\nserver: %.0f game seconds in %.1f s wall = %.2fx real time (%d episodes resumed)\n",
                 r.game_seconds, r.session_wall_seconds, r.session_wall_seconds > 0 ? r.game_seconds / r.session_wall_seconds : 0.0,
