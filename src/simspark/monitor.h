@@ -49,6 +49,29 @@ struct BodyPartTruth {
   Vec3 position_m;  // field frame
 };
 
+// A foul the server's referee called (soccerruleaspect.cpp), as its monitor
+// header reports it: (foul INDEX TYPE TEAM UNUM), TEAM 1 left, 2 right.
+// Types (SoccerRuleAspect::EFoulType in 0.7.2): 0 crowding, 1 touching,
+// 2 illegal defence, 3 illegal attack, 4 incapable (too long on the
+// ground or not standing: the robot is beamed out), 5 kick-off,
+// 6 charging, 7 self-collision.
+//
+// The server records a penalised robot's foul again every cycle while it
+// holds the robot up (FoulHoldTime 0.5 s, then it is moved off the field:
+// 26 records, soccerruleaspect.cpp); a record on the same robot for the same
+// foul within kFoulRepeatS of game time of its previous one is a repeat.
+struct MonitorFoul {
+  int index = 0;  // the server's running foul number, from 1
+  int type = 0;
+  Side side = Side::kNone;
+  int unum = 0;
+  double time_s = 0;    // the game clock of the message that reported it
+  bool repeat = false;  // the same penalty as an earlier record
+};
+inline constexpr double kFoulRepeatS = 1.0;  // s: FoulHoldTime 0.5 s (naosoccersim.rb) and a margin; ours
+// "crowding", "touching", ..., "self_collision"; "type_N" beyond them.
+std::string FoulTypeName(int type);
+
 struct MonitorHeader {
   std::optional<double> time_s;        // (time T): the game clock
   std::optional<int> play_mode;        // (play_mode IDX)
@@ -72,6 +95,10 @@ class MonitorScene {
   int play_mode() const { return play_mode_; }
   const std::string& team_left() const { return team_left_; }
   const std::string& team_right() const { return team_right_; }
+  // Every foul record reported so far, each once, in the server's order (a
+  // foul is kept even when the rest of its message did not fit the scene);
+  // a penalty is a record that is not a repeat.
+  const std::vector<MonitorFoul>& fouls() const { return fouls_; }
 
   // The ball centre in the field frame.
   std::optional<Vec3> Ball() const;
@@ -103,6 +130,7 @@ class MonitorScene {
   Status ApplyFull(SexpView scene);
   Status ApplyDelta(SexpView scene);
   void ApplyHeader(SexpView header);
+  void ApplyFouls(SexpView header);
   Matrix4 WorldMatrix(std::int32_t node) const;
 
   SexpDoc doc_;
@@ -113,6 +141,7 @@ class MonitorScene {
   int play_mode_ = 0;
   std::string team_left_, team_right_;
   int full_frames_ = 0, delta_frames_ = 0;
+  std::vector<MonitorFoul> fouls_;
 };
 
 // Trainer commands (monitor -> server; trainercommandparser.cpp).
