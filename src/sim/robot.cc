@@ -65,6 +65,9 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("collision_fall_per_mps", &p.collision_fall_per_mps, "1/(m/s)", "added to robot.collision_fall_probability per m/s of closing speed (the chance at most 1)", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the robots that fell over their closing speeds, 28 robots meeting at 0.45-0.93 m/s; was 0 (a flat chance)", {0, 100});
   r.Add("push_fall_rate_per_s", &p.push_fall_rate_per_s, "1/s", "fall rate of each robot while a push goes on",
         "ours, not measurable on the real server: robots that met fell or parted within a second (docs/calibration.md); always-hold runs 16 / 31 / 92 s at 0.3 / 1 / 3 (docs/keepaway.md)", {0, 1000});
+  r.Add("walk_fall_rate_per_s", &p.walk_fall_rate_per_s, "1/s",
+        "falls per second of walking at full effort (forward, sideways or turning speed over its limit), in proportion to the effort",
+        "ours: none, the default; the real robot's rate while playing is in docs/calibration.md", {0, 100});
   r.Add("beam_noise_xy_m", &p.beam_noise_xy_m, "m", "a beam lands uniformly within +- this of the commanded x and y",
         "simspark-measured.md: +-0.05 m", {0, 1});
   r.Add("beam_noise_rad", &p.beam_noise_rad, "rad", "a beam lands uniformly within +- this of the commanded heading",
@@ -97,6 +100,12 @@ static double OuStep(double x, double sd, const RobotStepFactors::Ou& f, Rng& rn
   return f.a * x + sd * f.k * rng.Normal();
 }
 
+double WalkEffort(const RobotState& s, const RobotParams& p) {
+  return std::clamp(std::max({std::abs(s.vel_body.x) / p.max_forward_mps, std::abs(s.vel_body.y) / p.max_side_mps,
+                              std::abs(s.omega) / p.max_turn_rps}),
+                    0.0, 1.0);
+}
+
 void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double dt_s, Rng& rng) {
   StepRobot(s, p, cmd, MakeRobotStepFactors(p, dt_s), rng);
 }
@@ -120,10 +129,7 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, const Ro
   s.omega = Approach(s.omega, w.omega_rps, p.turn_accel_rps2 * dt_s);
 
   // how hard the robot is walking, 0..1, drives sway and IMU error
-  const double effort = std::clamp(std::max({std::abs(s.vel_body.x) / p.max_forward_mps,
-                                             std::abs(s.vel_body.y) / p.max_side_mps,
-                                             std::abs(s.omega) / p.max_turn_rps}),
-                                   0.0, 1.0);
+  const double effort = WalkEffort(s, p);
 
   // true motion: the plan scaled by slip and shifted by slowly varying drift
   s.drift.x = OuStep(s.drift.x, p.motion_drift_sd_mps * effort, f.drift, rng);

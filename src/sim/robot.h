@@ -72,6 +72,7 @@ struct RobotParams {
   double collision_fall_probability = 0.0;  // 1, was 0.25; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): no flat part, the chance grows with the closing speed
   double collision_fall_per_mps = 0.641;  // 1/(m/s), added to that chance per m/s of closing speed, was 0 (a flat chance); measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the robots that fell over their closing speeds, 28 robots meeting at 0.45-0.93 m/s
   double push_fall_rate_per_s = 1.0;  // 1/s, while the push goes on, ours: not measurable on the real server, where robots that met fell or parted within a second (docs/calibration.md); always-hold runs 16 / 31 / 92 s at 0.3 / 1 / 3 per second (docs/keepaway.md)
+  double walk_fall_rate_per_s = 0.0;  // 1/s, falls per second of walking at full effort (in proportion to it), ours: none; the real robot's rate is in docs/calibration.md
   double beam_noise_xy_m = 0.05;      // m, a beam lands uniformly within +-this of the commanded x and y (simspark-measured.md)
   double beam_noise_rad = 0.17453;    // rad, and within +-10 degrees of the commanded heading (simspark-measured.md)
   double getup_time_s = 3.35;  // s, was 3.5; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls
@@ -124,5 +125,8 @@ RobotStepFactors MakeRobotStepFactors(const RobotParams& p, double dt_s);
 void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, const RobotStepFactors& f, Rng& rng);
 // The same with the factors made for this call.
 void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, double dt_s, Rng& rng);
+// How hard the robot walks, 0..1: the largest of its forward, sideways and
+// turning speeds over their limits. Drives sway, the IMU's error and walking falls.
+double WalkEffort(const RobotState& s, const RobotParams& p);
 
 }  // namespace ka::sim

@@ -215,6 +215,19 @@ void Simulator::ResolveKick(int i) {
   }
 }
 
+void Simulator::MaybeFallWalking(int i) {
+  const RobotParams& p = params_.robot;
+  if (p.walk_fall_rate_per_s <= 0) return;  // no draw: the streams stay as without the form
+  RobotState& s = world_.robots[i].state;
+  if (s.fallen_timer >= 0 || MotionBusy(s)) return;
+  const double effort = WalkEffort(s, p);
+  if (effort <= 0) return;
+  if (robot_rngs_[static_cast<std::size_t>(i)].Bernoulli(1.0 - std::exp(-p.walk_fall_rate_per_s * effort * params_.timing.cycle_s))) {
+    s.fallen_timer = 0;
+    ++world_.falls;
+  }
+}
+
 void Simulator::ResolveCollisions() {
   const RobotParams& p = params_.robot;
   BallState& ball = world_.ball;
@@ -302,6 +315,7 @@ void Simulator::Step() {
     Command& c = active_[i];
     if (c.say) DeliverSay(i, *c.say);
     StepRobot(world_.robots[i].state, params_.robot, c, step_factors_, robot_rngs_[i]);
+    MaybeFallWalking(i);
     // a one-shot request (kick, say) acts once
     c.kick.reset();
     c.say.reset();

@@ -101,6 +101,8 @@ class Simulator {
   int AddRobotAt(Team team, int unum, const Pose2& pose, bool beam);
   void ResolveKick(int i);
   void ResolveCollisions();
+  // robot.walk_fall_rate_per_s: robot i may fall while it walks
+  void MaybeFallWalking(int i);
   void DeliverSay(int speaker, const std::string& text);
   void SenseVision(int i, VisionFrame* out);
 

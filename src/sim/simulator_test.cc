@@ -315,6 +315,35 @@ TEST(Simulator, PushingGoesOnTopplesAtTheRate) {
   EXPECT_NEAR(static_cast<double>(up) / worlds, std::exp(-2.0), 0.07);
 }
 
+// Walking falls: at full speed a robot stays up for 1 s with e^-rate; at
+// half the speed with e^-(rate/2); standing it never falls; without the
+// form (rate 0) the world is the one it was.
+TEST(Simulator, AWalkingRobotFallsInProportionToItsEffort) {
+  SimParams params = Quiet();
+  params.robot.walk_fall_rate_per_s = 0.5;
+  params.robot.accel_mps2 = 100;  // at the commanded speed at once
+  auto up_after_1s = [&](double vx) {
+    int up = 0;
+    const int worlds = 400;
+    for (int seed = 1; seed <= worlds; ++seed) {
+      Simulator sim(params, static_cast<std::uint64_t>(seed));
+      sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+      Percepts per;
+      Command c;
+      c.walk.vx_mps = vx;
+      for (int i = 0; i < 50; ++i) {
+        sim.Sense(0, &per), sim.Act(0, c);
+        sim.Step();
+      }
+      if (sim.truth().falls == 0) ++up;
+    }
+    return static_cast<double>(up) / worlds;
+  };
+  EXPECT_NEAR(up_after_1s(params.robot.max_forward_mps), std::exp(-0.5), 0.06);
+  EXPECT_NEAR(up_after_1s(0.5 * params.robot.max_forward_mps), std::exp(-0.25), 0.06);
+  EXPECT_EQ(up_after_1s(0), 1.0);
+}
+
 TEST(Simulator, SameSeedSameWorld) {
   auto run = [](std::uint64_t seed) {
     Simulator sim(SimParams{}, seed);
