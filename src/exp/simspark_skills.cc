@@ -149,9 +149,10 @@ Result<GetUpProbeResult> RunGetUpProbe(const Config& config, const GetUpProbeOpt
     const auto robot = ctx.scene().Robot(simspark::Side::kLeft, 1);
     const double z = robot ? robot->torso_m.z : 1.0;
     if (opt.trace && robot)
-      std::fprintf(stderr, "t %.2f ph %d z %.3f xy %.3f %.3f acc %.1f %.1f %.1f fallen %d rec %d mt %.2f pitch %.0f gy %.0f\n", now,
+      std::fprintf(stderr, "t %.2f ph %d z %.3f xy %.3f %.3f acc %.1f %.1f %.1f fallen %d rec %d mt %.2f pitch %.0f gy %.0f yaw %.1f\n", now,
                    static_cast<int>(phase), z, robot->torso_m.x, robot->torso_m.y, b.acc_mps2.x(), b.acc_mps2.y(), b.acc_mps2.z(), fall.fallen(),
-                   recovery.running(), ctx.scene().time_s(), recovery.torso_pitch_rad() * kRadToDeg, b.gyro_rps.y() * kRadToDeg);
+                   recovery.running(), ctx.scene().time_s(), recovery.torso_pitch_rad() * kRadToDeg, b.gyro_rps.y() * kRadToDeg,
+                   std::atan2(robot->forward.y, robot->forward.x) * kRadToDeg);
     if (opt.trace && robot) {
       // the body in its sagittal plane: offsets along the head's horizontal direction, heights;
       // tilt: the up axis from the vertical, > 0 face down

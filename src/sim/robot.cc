@@ -68,6 +68,10 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("walk_fall_rate_per_s", &p.walk_fall_rate_per_s, "1/s",
         "falls per second of walking at full effort (forward, sideways or turning speed over its limit), in proportion to the effort",
         "ours: none, the default; the real robot's rate while playing is in docs/calibration.md", {0, 100});
+  r.Add("fall_shift_sd_m", &p.fall_shift_sd_m, "m", "sd in x and in y of the shift a fall and its get-up give the body, unknown to odometry",
+        "ours: 0, off by default; the real robot's is in docs/calibration.md", {0, 10});
+  r.Add("fall_turn_sd_rad", &p.fall_turn_sd_rad, "rad", "sd of the turn a fall and its get-up give the body, unknown to odometry",
+        "ours: 0, off by default; the real robot's is in docs/calibration.md", {0, 3.1416});
   r.Add("beam_noise_xy_m", &p.beam_noise_xy_m, "m", "a beam lands uniformly within +- this of the commanded x and y",
         "simspark-measured.md: +-0.05 m", {0, 1});
   r.Add("beam_noise_rad", &p.beam_noise_rad, "rad", "a beam lands uniformly within +- this of the commanded heading",

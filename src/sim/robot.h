@@ -73,6 +73,8 @@ struct RobotParams {
   double collision_fall_per_mps = 0.641;  // 1/(m/s), added to that chance per m/s of closing speed, was 0 (a flat chance); measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the robots that fell over their closing speeds, 28 robots meeting at 0.45-0.93 m/s
   double push_fall_rate_per_s = 1.0;  // 1/s, while the push goes on, ours: not measurable on the real server, where robots that met fell or parted within a second (docs/calibration.md); always-hold runs 16 / 31 / 92 s at 0.3 / 1 / 3 per second (docs/keepaway.md)
   double walk_fall_rate_per_s = 0.0;  // 1/s, falls per second of walking at full effort (in proportion to it), ours: none; the real robot's rate is in docs/calibration.md
+  double fall_shift_sd_m = 0.0;   // m, sd in x and in y of where a fall and its get-up leave the body, ours: off by default; measured in docs/calibration.md
+  double fall_turn_sd_rad = 0.0;  // rad, sd of the heading a fall and its get-up turn the body by, ours: off by default; measured in docs/calibration.md
   double beam_noise_xy_m = 0.05;      // m, a beam lands uniformly within +-this of the commanded x and y (simspark-measured.md)
   double beam_noise_rad = 0.17453;    // rad, and within +-10 degrees of the commanded heading (simspark-measured.md)
   double getup_time_s = 3.35;  // s, was 3.5; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls

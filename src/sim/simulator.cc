@@ -208,11 +208,7 @@ void Simulator::ResolveKick(int i) {
     ++world_.kick_misses;
   }
   // a kick may topple the kicker
-  if (physics_rng_.Bernoulli(p.kick_fall_probability)) {
-    s.kick_timer = -1;
-    s.fallen_timer = 0;
-    ++world_.falls;
-  }
+  if (physics_rng_.Bernoulli(p.kick_fall_probability)) Topple(s);
 }
 
 void Simulator::MaybeFallWalking(int i) {
@@ -222,10 +218,19 @@ void Simulator::MaybeFallWalking(int i) {
   if (s.fallen_timer >= 0 || MotionBusy(s)) return;
   const double effort = WalkEffort(s, p);
   if (effort <= 0) return;
-  if (robot_rngs_[static_cast<std::size_t>(i)].Bernoulli(1.0 - std::exp(-p.walk_fall_rate_per_s * effort * params_.timing.cycle_s))) {
-    s.fallen_timer = 0;
-    ++world_.falls;
-  }
+  if (robot_rngs_[static_cast<std::size_t>(i)].Bernoulli(1.0 - std::exp(-p.walk_fall_rate_per_s * effort * params_.timing.cycle_s)))
+    Topple(s);
+}
+
+void Simulator::Topple(RobotState& s) {
+  const RobotParams& p = params_.robot;
+  s.fallen_timer = 0;
+  s.kick_timer = -1;
+  ++world_.falls;
+  // where it ends up: lying and getting up moves and turns the body, unknown to the walk's
+  // odometry (no draw without the form, so the streams stay as without it)
+  if (p.fall_shift_sd_m > 0) s.pose.p += Vec2{p.fall_shift_sd_m * physics_rng_.Normal(), p.fall_shift_sd_m * physics_rng_.Normal()};
+  if (p.fall_turn_sd_rad > 0) s.pose.theta = NormalizeAngle(s.pose.theta + p.fall_turn_sd_rad * physics_rng_.Normal());
 }
 
 void Simulator::ResolveCollisions() {
@@ -270,11 +275,7 @@ void Simulator::ResolveCollisions() {
       const double pf = new_contact ? std::min(1.0, p.collision_fall_probability + p.collision_fall_per_mps * closing)
                                     : 1.0 - std::exp(-p.push_fall_rate_per_s * params_.timing.cycle_s);
       for (RobotState* s : {&a, &b}) {
-        if (s->fallen_timer < 0 && physics_rng_.Bernoulli(pf)) {
-          s->fallen_timer = 0;
-          s->kick_timer = -1;
-          ++world_.falls;
-        }
+        if (s->fallen_timer < 0 && physics_rng_.Bernoulli(pf)) Topple(*s);
       }
     }
   }

@@ -103,6 +103,8 @@ class Simulator {
   void ResolveCollisions();
   // robot.walk_fall_rate_per_s: robot i may fall while it walks
   void MaybeFallWalking(int i);
+  // A fall: lying and then getting up (robot.getup_time_s), the pose moved and turned by it.
+  void Topple(RobotState& s);
   void DeliverSay(int speaker, const std::string& text);
   void SenseVision(int i, VisionFrame* out);
 

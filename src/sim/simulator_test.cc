@@ -344,6 +344,43 @@ TEST(Simulator, AWalkingRobotFallsInProportionToItsEffort) {
   EXPECT_EQ(up_after_1s(0), 1.0);
 }
 
+// A fall leaves the body elsewhere, turned (robot.fall_shift_sd_m,
+// robot.fall_turn_sd_rad): the kicker toppled by its kick moves by the sd
+// in x and y and turns by its sd; without the form it stays where it fell.
+TEST(Simulator, AFallMovesAndTurnsTheBody) {
+  SimParams params = Quiet();
+  params.robot.kick_fall_probability = 1.0;
+  auto after_fall = [&](std::uint64_t seed) {
+    Simulator sim(params, seed);
+    sim.AddRobot(Team::kLeft, 1, {{1, 2}, 0.5});
+    Percepts per;
+    Command kick;
+    kick.kick = KickCommand{Foot::kRight, 0.0, 3.0};
+    for (int i = 0; i < 150 && sim.truth().falls == 0; ++i) {
+      sim.Sense(0, &per), sim.Act(0, kick);
+      kick.kick.reset();
+      sim.Step();
+    }
+    EXPECT_EQ(sim.truth().falls, 1);
+    return sim.truth().robots[0].state.pose;
+  };
+  const Pose2 still = after_fall(1);
+  EXPECT_EQ(still.p.x, 1.0);
+  EXPECT_EQ(still.p.y, 2.0);
+  EXPECT_EQ(still.theta, 0.5);
+  params.robot.fall_shift_sd_m = 0.2;
+  params.robot.fall_turn_sd_rad = 0.3;
+  double sx = 0, sy = 0, st = 0;
+  const int worlds = 300;
+  for (int seed = 1; seed <= worlds; ++seed) {
+    const Pose2 p = after_fall(static_cast<std::uint64_t>(seed));
+    sx += (p.p.x - 1) * (p.p.x - 1), sy += (p.p.y - 2) * (p.p.y - 2), st += (p.theta - 0.5) * (p.theta - 0.5);
+  }
+  EXPECT_NEAR(std::sqrt(sx / worlds), 0.2, 0.025);
+  EXPECT_NEAR(std::sqrt(sy / worlds), 0.2, 0.025);
+  EXPECT_NEAR(std::sqrt(st / worlds), 0.3, 0.04);
+}
+
 TEST(Simulator, SameSeedSameWorld) {
   auto run = [](std::uint64_t seed) {
     Simulator sim(SimParams{}, seed);
