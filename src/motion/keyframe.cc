@@ -73,7 +73,11 @@ double KeyframeMotion::max_s() const {
 
 KeyframePlayer::KeyframePlayer(const NaoModel& model, KeyframeMotion motion, double cycle_s)
     : model_(model), motion_(std::move(motion)), cycle_s_(cycle_s) {
-  for (const KeyFrame& f : motion_.frames) poses_.push_back(ClampToRanges(ToBodyPose(f.pose), model_));
+  for (const KeyFrame& f : motion_.frames) {
+    poses_.push_back(ClampToRanges(ToBodyPose(f.pose), model_));
+    balances_ = balances_ || f.balance;
+  }
+  balances_ = balances_ && (motion_.balance.kp != 0 || motion_.balance.kd_s != 0);
 }
 
 void KeyframePlayer::Start(const BodySensors& sensed, const BodyPose& /*last_targets*/) {
@@ -81,7 +85,7 @@ void KeyframePlayer::Start(const BodySensors& sensed, const BodyPose& /*last_tar
   t_ = frame_t_ = 0;
   frame_ = 0;
   still_cycles_ = 0;
-  torso_.ResetFromAcc(sensed.acc_mps2);
+  if (balances_) torso_.ResetFromAcc(sensed.acc_mps2);
   balance_chain_.reset();
   done_ = false;
 }
@@ -91,7 +95,7 @@ bool KeyframePlayer::Step(const BodySensors& sensed, BodyPose* targets) {
   if (!done_) {
     t_ += cycle_s_;
     frame_t_ += cycle_s_;
-    torso_.UpdateOurFrame(sensed.gyro_rps, sensed.acc_mps2, cycle_s_);
+    if (balances_) torso_.UpdateOurFrame(sensed.gyro_rps, sensed.acc_mps2, cycle_s_);
   }
   // the frames whose time is up, a wait for rest ending when the gyro is still
   constexpr double kEps = 1e-9;
@@ -121,7 +125,7 @@ bool KeyframePlayer::Step(const BodySensors& sensed, BodyPose* targets) {
   *targets = Blend(prev, poses_[static_cast<std::size_t>(frame_)], w);
   const AnkleBalance& b = motion_.balance;
   // only on the ground: a foot in the air has no pitch against it
-  if (f.balance && (b.kp != 0 || b.kd_s != 0) && sensed.foot_contact[0] && sensed.foot_contact[1]) {
+  if (balances_ && f.balance && sensed.foot_contact[0] && sensed.foot_contact[1]) {
     double chain = 0;
     for (Side s : {Side::kLeft, Side::kRight})
       chain += 0.5 * (sensed.joints.leg(s, kHipPitch) + sensed.joints.leg(s, kKnee) + sensed.joints.leg(s, kAnklePitch));

@@ -100,6 +100,7 @@ class KeyframePlayer : public Skill {
   double elapsed_s() const { return t_; }
   int frame() const { return frame_; }  // the frame being played, frames().size() when done
   // rad, the torso's pitch the balance feedback uses (> 0 forward), kept from the start
+  // (0 for a motion without balance)
   double torso_pitch_rad() const { return torso_.attitude().pitch_rad; }
 
  private:
@@ -112,6 +113,7 @@ class KeyframePlayer : public Skill {
   double frame_t_ = 0;           // s into the current frame
   int frame_ = 0;
   int still_cycles_ = 0;
+  bool balances_ = false;        // a frame is marked and a gain is set: the torso is estimated
   TorsoEstimator torso_;         // from the start: the torso's pitch for the balance
   std::optional<double> balance_chain_;  // rad, the legs' pitch chain the balance saw last cycle
   bool done_ = true;

@@ -107,8 +107,6 @@ TEST(Keyframe, WaitsForRestAtMostItsLimit) {
   EXPECT_LE((n + 1) * 0.02, m.nominal_s() + 0.02 * (m.stable_cycles + 2));
 }
 
-// Every built-in motion keeps its targets in the joints' ranges, for every
-// type, and ends within its longest duration.
 // The ankle balance: a body standing on its toes (the torso pitched forward
 // more than the legs' chain gives on flat feet) has both ankle targets
 // raised by the gain times the feet's pitch, on its heels lowered; nothing
@@ -143,6 +141,8 @@ TEST(Keyframe, TheBalanceTurnsTheAnklesAgainstTheFeetsPitch) {
   EXPECT_NEAR(ankle_after(m, 10, true, 20), 0, 1e-12);
 }
 
+// Every built-in motion keeps its targets in the joints' ranges, for every
+// type, and ends within its longest duration.
 TEST(Keyframe, BuiltInMotionsStayInRangeAndEnd) {
   for (int type = 0; type <= 4; ++type) {
     const NaoModel model = Model(type);

@@ -7,14 +7,14 @@
 namespace ka::track {
 namespace {
 
-constexpr int kBase = 92;
+constexpr int kBase = 89;
 constexpr int kFieldDigits = 3;
-constexpr std::int64_t kFieldMax = kCycleModulus - 1;  // 92^3 - 1
+constexpr std::int64_t kFieldMax = kCycleModulus - 1;  // 89^3 - 1
 constexpr std::int64_t kPosLevels = 320001;             // 32 m / 0.1 mm + 1
 constexpr std::int64_t kVelLevels = 200001;             // 20 m/s / 0.1 mm/s + 1
 static_assert(kPosLevels - 1 <= kFieldMax && kVelLevels - 1 <= kFieldMax);
 
-// the 92 legal characters in ascending order, and the reverse map
+// the 89 characters the server passes intact, in ascending order, and the reverse map
 struct Alphabet {
   std::array<char, kBase> sym{};
   std::array<int, 256> val{};
@@ -22,7 +22,9 @@ struct Alphabet {
     for (int& v : val) v = -1;
     int n = 0;
     for (int c = 0x21; c <= 0x7E; ++c) {
-      if (c == '(' || c == ')') continue;
+      // not '(' or ')', which the say effector refuses, nor a quote or a backslash, which the
+      // server's S-expression parser cuts the message at (simspark::ValidateSay)
+      if (c == '(' || c == ')' || c == '"' || c == '\'' || c == '\\') continue;
       sym[n] = static_cast<char>(c);
       val[c] = n++;
     }

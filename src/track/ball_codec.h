@@ -1,19 +1,21 @@
 // A ball state for the say/hear channel: SimSpark passes at most 20
-// characters from 0x21-0x7E except '(' and ')' (simspark-facts.md §2.3), 92
-// symbols. The message is 17 characters:
+// characters from 0x21-0x7E except '(' and ')' (simspark-facts.md §2.3), and
+// its S-expression parser cuts a message at a quote ('"', '\'') or a
+// backslash (simspark::ValidateSay); the 89 others are the symbols. The
+// message is 17 characters:
 //
 //   [tag][x:3][y:3][vx:3][vy:3][cycle:3][check]
 //
 // tag 'B' = a valid ball, 'N' = the sender has no ball (the fields are then
 // 0 and only the cycle is meaningful). Each field is an unsigned integer in
-// 3 base-92 digits (most significant first; digit d is the d-th legal
-// character in ascending ASCII order). check is a weighted sum of all
-// preceding digits modulo 92.
+// 3 base-89 digits (most significant first; digit d is the d-th symbol in
+// ascending ASCII order). check is a weighted sum of all preceding digits
+// modulo 89.
 //
 // Quantisation: x, y in [-16, 16] m with steps of 0.1 mm (error <= 0.05 mm);
 // vx, vy in [-10, 10] m/s with steps of 0.1 mm/s (<= 0.05 mm/s); values
 // beyond the range are clamped to it. The cycle is the sender's simulation
-// cycle of the estimate modulo 92^3 = 778688 (4.3 h at 50 Hz).
+// cycle of the estimate modulo 89^3 = 704969 (3.9 h at 50 Hz).
 #pragma once
 
 #include <cstdint>
@@ -34,13 +36,13 @@ struct CommBall {
 };
 
 inline constexpr int kCommBallChars = 17;
-inline constexpr std::int64_t kCycleModulus = 92LL * 92 * 92;
+inline constexpr std::int64_t kCycleModulus = 89LL * 89 * 89;
 inline constexpr double kCommPosRangeM = 16.0;
 inline constexpr double kCommVelRangeMps = 10.0;
 inline constexpr double kCommPosStepM = 1e-4;
 inline constexpr double kCommVelStepMps = 1e-4;
 
-// Whether SimSpark's say effector accepts `c`.
+// Whether `c` is one of the codec's symbols: one SimSpark's say effector and parser pass intact.
 bool IsSayChar(char c);
 
 // The message; an error when a field is not finite.

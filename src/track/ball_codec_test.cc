@@ -7,14 +7,15 @@
 namespace ka::track {
 namespace {
 
-TEST(BallCodec, AlphabetIsSimSparksSayCharacters) {
+// SimSpark's say characters less the three its parser cuts a message at
+TEST(BallCodec, AlphabetIsWhatTheServerPassesIntact) {
   int n = 0;
   for (int c = 0; c < 256; ++c) {
-    const bool legal = c >= 0x21 && c <= 0x7E && c != '(' && c != ')';
+    const bool legal = c >= 0x21 && c <= 0x7E && c != '(' && c != ')' && c != '"' && c != '\'' && c != '\\';
     EXPECT_EQ(IsSayChar(static_cast<char>(c)), legal) << c;
     n += legal;
   }
-  EXPECT_EQ(n, 92);
+  EXPECT_EQ(n, 89);
 }
 
 TEST(BallCodec, RandomStatesRoundTripWithinTheQuantisation) {
@@ -105,12 +106,12 @@ TEST(BallCodec, MalformedMessagesAreRefused) {
   int sum = 0;
   for (std::size_t i = 0; i + 1 < big.size(); ++i) {
     int v = 0;
-    for (int c = 0x21; c < big[i]; ++c) v += (c != '(' && c != ')');
-    sum = (sum + v * static_cast<int>(i + 1)) % 92;
+    for (int c = 0x21; c < big[i]; ++c) v += IsSayChar(static_cast<char>(c));
+    sum = (sum + v * static_cast<int>(i + 1)) % 89;
   }
   int c = 0x21, n = 0;
   for (; c <= 0x7E; ++c) {
-    if (c == '(' || c == ')') continue;
+    if (!IsSayChar(static_cast<char>(c))) continue;
     if (n++ == sum) break;
   }
   big.back() = static_cast<char>(c);
