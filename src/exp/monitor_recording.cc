@@ -13,7 +13,7 @@ namespace ka::exp {
 namespace {
 constexpr int kCyclesPerFrame = 2;          // the monitor step, 0.04 s (rcssserver3d, RoboViz)
 constexpr double kFreshSightingS = 0.07;    // s, a ball seen this recently counts as seen (one camera period and a bit)
-std::string Num(double v) { return simspark::FormatNumber(v, 4); }
+std::string Fixed4(double v) { return simspark::FormatNumber(v, 4); }
 }  // namespace
 
 EpisodeRecording::EpisodeRecording(const Config& c, std::string label)
@@ -99,25 +99,25 @@ struct RecordingWriter {
       const EpisodeRecording* e = &ep;
       if (e->frames_.empty()) continue;
       offset -= e->frames_.front().time_s;
-      episodes += "# episode " + Num(e->frames_.front().time_s + offset) + " " + e->label_ + "\n";
+      episodes += "# episode " + Fixed4(e->frames_.front().time_s + offset) + " " + e->label_ + "\n";
       writer.Restart();
       for (std::size_t fi = 0; fi < e->frames_.size(); ++fi) {
         simspark::MonitorFrame f = e->frames_[fi];
         f.time_s += offset;
         log += writer.Message(f);
         log += '\n';
-        const std::string t = Num(f.time_s);
+        const std::string t = Fixed4(f.time_s);
         for (std::size_t i = 0; i < f.robots.size(); ++i) {
           const auto& b = e->beliefs_[fi][i];
           rows += t + (f.robots[i].side == simspark::Side::kLeft ? ",L," : ",R,") + std::to_string(f.robots[i].unum);
-          rows += "," + Num(b.self.p.x) + "," + Num(b.self.p.y) + "," + Num(b.self.theta) + "," + Num(b.cone_yaw);
+          rows += "," + Fixed4(b.self.p.x) + "," + Fixed4(b.self.p.y) + "," + Fixed4(b.self.theta) + "," + Fixed4(b.cone_yaw);
           rows += std::string(b.seen ? ",1," : ",0,") + b.role + "," + (b.target >= 0 ? std::to_string(b.target) : "");
           rows += "," + b.decision + "," + b.control;
           for (const auto& name : trackers) {
             std::optional<Vec2> est;
             for (const auto& [n, v] : b.estimates)
               if (n == name) est = v;
-            rows += est ? "," + Num(est->x) + "," + Num(est->y) : std::string(",,");
+            rows += est ? "," + Fixed4(est->x) + "," + Fixed4(est->y) : std::string(",,");
           }
           rows += '\n';
         }
@@ -127,10 +127,10 @@ struct RecordingWriter {
     // the beliefs: a header naming the log, the episodes, then one row per agent and frame
     std::string beliefs = "# keepaway3d beliefs 1\n# log " + simspark::MonitorLogDigest(log) + "\n";
     beliefs += "# written by keepaway3d " + std::string(kVersion) + "\n";
-    beliefs += "# cone_half_angle_rad " + Num(c.sim.vision.cone_horizontal_deg * kDegToRad / 2) + "\n";
+    beliefs += "# cone_half_angle_rad " + Fixed4(c.sim.vision.cone_horizontal_deg * kDegToRad / 2) + "\n";
     if (keepaway) {
       const double hx = c.keepaway.region_length_m / 2, hy = c.keepaway.region_width_m / 2;
-      beliefs += "# region " + Num(-hx) + " " + Num(-hy) + " " + Num(hx) + " " + Num(hy) + "\n";
+      beliefs += "# region " + Fixed4(-hx) + " " + Fixed4(-hy) + " " + Fixed4(hx) + " " + Fixed4(hy) + "\n";
     }
     beliefs += episodes;
     beliefs += "time_s,team,unum,self_x,self_y,self_theta,cone_yaw,seen,role,target,decision,control";

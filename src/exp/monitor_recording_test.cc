@@ -16,10 +16,10 @@
 namespace ka::exp {
 namespace {
 
-struct Policies {
+struct RecordingPolicies {
   std::vector<std::unique_ptr<keepaway::KeeperPolicy>> owned;
   std::vector<keepaway::KeeperPolicy*> ptrs;
-  explicit Policies(const std::string& name) {
+  explicit RecordingPolicies(const std::string& name) {
     for (int k = 0; k < 3; ++k) {
       owned.push_back(std::move(keepaway::MakeBaselinePolicy(name, 3, 1)).value());
       ptrs.push_back(owned.back().get());
@@ -27,14 +27,14 @@ struct Policies {
   }
 };
 
-std::string TempPath(const std::string& name) {
+std::string RecordingTempPath(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("ka_monitor_recording_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }
 
 EpisodeRecording Record(const Config& c, int episode, KeepawayEpisodeOutcome* outcome = nullptr) {
-  Policies p("hand-coded");
+  RecordingPolicies p("hand-coded");
   EpisodeRecording rec(c, "hand-coded ekf episode " + std::to_string(episode));
   auto r = RunKeepawayEpisode(c, {episode, 7, "ekf", "ekf"}, p.ptrs, nullptr, &rec);
   EXPECT_TRUE(r.ok());
@@ -45,7 +45,7 @@ EpisodeRecording Record(const Config& c, int episode, KeepawayEpisodeOutcome* ou
 TEST(MonitorRecording, RecordingChangesNothing) {
   const Config c;
   for (int ep = 0; ep < 3; ++ep) {
-    Policies p("hand-coded");
+    RecordingPolicies p("hand-coded");
     auto plain = RunKeepawayEpisode(c, {ep, 7, "ekf", "ekf"}, p.ptrs);
     ASSERT_TRUE(plain.ok()) << plain.status().message();
     KeepawayEpisodeOutcome recorded;
@@ -63,7 +63,7 @@ TEST(MonitorRecording, RecordingChangesNothing) {
 TEST(MonitorRecording, LogRoundTripsThroughTheMonitorParser) {
   const Config c;
   std::vector<EpisodeRecording> eps = {Record(c, 0), Record(c, 1)};
-  const std::string path = TempPath("round_trip.log");
+  const std::string path = RecordingTempPath("round_trip.log");
   ASSERT_TRUE(WriteMonitorRecordings(path, c, eps, true).ok());
   auto text = ReadFile(path);
   ASSERT_TRUE(text.ok());
@@ -96,7 +96,7 @@ TEST(MonitorRecording, LogRoundTripsThroughTheMonitorParser) {
 
 TEST(MonitorRecording, SameSeedSameBytesAndABeliefsFileNamingItsLog) {
   const Config c;
-  const std::string a = TempPath("a.log.gz"), b = TempPath("b.log.gz");
+  const std::string a = RecordingTempPath("a.log.gz"), b = RecordingTempPath("b.log.gz");
   ASSERT_TRUE(WriteMonitorRecordings(a, c, {Record(c, 2)}, true).ok());
   ASSERT_TRUE(WriteMonitorRecordings(b, c, {Record(c, 2)}, true).ok());
   EXPECT_EQ(*ReadFile(a), *ReadFile(b));

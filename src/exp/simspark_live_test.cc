@@ -58,7 +58,7 @@ std::vector<std::string> Frames(const std::string& bytes) {
   return out;
 }
 
-std::string TempDir(const std::string& name) {
+std::string LiveTempDir(const std::string& name) {
   const auto p = std::filesystem::temp_directory_path() / ("ka_live_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::remove_all(p);
   return p.string();
@@ -90,7 +90,7 @@ TEST(SimsparkLive, AgentRunsTheRecordedSession) {
   agent_srv.Serve(Chunks(f.agent_lines, 1), 20000);  // held until the agent closes; long for a loaded machine
   monitor_srv.Serve(Chunks(f.monitor_lines, 2), 20000);
   SimsparkAgentOptions o = AgentOptions(agent_srv.port(), monitor_srv.port());
-  o.server.record_dir = TempDir("agent");
+  o.server.record_dir = LiveTempDir("agent");
   auto r = RunSimsparkAgent(Config{}, o);
   ASSERT_TRUE(r.ok()) << r.status().message();
   SCOPED_TRACE("monitor messages " + std::to_string(r->monitor_messages) + ", truth samples " +
@@ -177,7 +177,7 @@ TEST(SimsparkLive, ServerClosingEarlyLosesNothingRecorded) {
   FakeServer agent_srv;
   agent_srv.Serve(Chunks(f.agent_lines, 4), 0);
   SimsparkAgentOptions o = AgentOptions(agent_srv.port(), 0);
-  o.server.record_dir = TempDir("closed");
+  o.server.record_dir = LiveTempDir("closed");
   auto r = RunSimsparkAgent(Config{}, o);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("closed the connection"), std::string::npos) << r.status().message();
@@ -442,7 +442,7 @@ TEST(SimsparkLive, TheAgentsAccelerometerCountsFalls) {
 // one robot and with two, made one at a time: no fall, errors of a
 // standing robot's size (simspark-measured.md: millimetres in view).
 TEST(SimsparkLive, RealServerIntegration) {
-  RealServer srv(TempDir("real"));
+  RealServer srv(LiveTempDir("real"));
   if (srv.not_installed()) GTEST_SKIP() << "no rcssserver3d installed: " << srv.error();
   ASSERT_TRUE(srv.running()) << srv.error();
   SimsparkAgentOptions ao;
@@ -483,7 +483,7 @@ TEST(SimsparkLive, RealServerIntegration) {
 // The walk on the real server: 8 s forward at 0.4 m/s covers more than 2 m
 // without a fall (measured: 4.4 m in 10 s at 0.5, docs/motion.md).
 TEST(SimsparkLive, RealServerWalksForwardWithoutFalling) {
-  RealServer srv(TempDir("walk"));
+  RealServer srv(LiveTempDir("walk"));
   if (srv.not_installed()) GTEST_SKIP() << "no rcssserver3d installed: " << srv.error();
   ASSERT_TRUE(srv.running()) << srv.error();
   SimsparkWalkOptions wo;
@@ -503,7 +503,7 @@ TEST(SimsparkLive, RealServerWalksForwardWithoutFalling) {
 // The soccer behaviour on the real server, the same agent as embedded: from
 // its beam 3 m behind the ball it walks to the ball on its own perception.
 TEST(SimsparkLive, RealServerSoccerAgentWalksToTheBall) {
-  RealServer srv(TempDir("soccer"));
+  RealServer srv(LiveTempDir("soccer"));
   if (srv.not_installed()) GTEST_SKIP() << "no rcssserver3d installed: " << srv.error();
   ASSERT_TRUE(srv.running()) << srv.error();
   SimsparkAgentOptions ao;

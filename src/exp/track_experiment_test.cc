@@ -12,7 +12,7 @@
 namespace ka::exp {
 namespace {
 
-TrackOptions Small(int threads) {
+TrackOptions SmallTrack(int threads) {
   TrackOptions o;
   o.runs = 3;
   o.seed = 7;
@@ -29,9 +29,9 @@ nlohmann::json Stable(const TrackResult& r) {
 
 TEST(TrackExperiment, SameResultAtAnyThreadCount) {
   Config c;
-  auto a = RunTrackExperiment(c, Small(1));
-  auto b = RunTrackExperiment(c, Small(2));
-  auto again = RunTrackExperiment(c, Small(2));
+  auto a = RunTrackExperiment(c, SmallTrack(1));
+  auto b = RunTrackExperiment(c, SmallTrack(2));
+  auto again = RunTrackExperiment(c, SmallTrack(2));
   ASSERT_TRUE(a.ok() && b.ok() && again.ok()) << (a.ok() ? std::string() : a.status().message());
   EXPECT_EQ(Stable(*a).dump(), Stable(*b).dump());
   EXPECT_EQ(Stable(*b).dump(), Stable(*again).dump());
@@ -39,7 +39,7 @@ TEST(TrackExperiment, SameResultAtAnyThreadCount) {
 
 TEST(TrackExperiment, ReplayOfTheLogGivesTheSameErrors) {
   Config c;
-  TrackOptions o = Small(2);
+  TrackOptions o = SmallTrack(2);
   o.keep_log = true;
   auto live = RunTrackExperiment(c, o);
   ASSERT_TRUE(live.ok());
@@ -63,7 +63,7 @@ TEST(TrackExperiment, MalformedLogsAreRefusedWithAReason) {
   Config c;
   EXPECT_FALSE(ReplayTrackLog(c, "", "x").ok());
   EXPECT_FALSE(ReplayTrackLog(c, "a,b,c\n1,2,3\n", "x").ok());
-  TrackOptions o = Small(1);
+  TrackOptions o = SmallTrack(1);
   o.runs = 1;
   o.keep_log = true;
   auto live = RunTrackExperiment(c, o);
@@ -98,7 +98,7 @@ TEST(TrackExperiment, BadOptionsAreRefused) {
 TEST(TrackExperiment, StandingCyclesJustAfterAPlacementAreNotScored) {
   Config c;
   c.standing.duration_s = 12;
-  TrackOptions o = Small(1);
+  TrackOptions o = SmallTrack(1);
   o.runs = 1;
   o.scenario = "standing";
   auto cut = RunTrackExperiment(c, o);
@@ -115,7 +115,7 @@ TEST(TrackExperiment, StandingCyclesJustAfterAPlacementAreNotScored) {
 TEST(TrackExperiment, TheEkfBeatsNaiveOnAWalkingRobot) {
   // the paper's effect on a small sample: odometry between camera frames
   Config c;
-  TrackOptions o = Small(2);
+  TrackOptions o = SmallTrack(2);
   o.runs = 4;
   auto r = RunTrackExperiment(c, o);
   ASSERT_TRUE(r.ok());
@@ -136,7 +136,7 @@ TEST(TrackExperiment, TheEkfBeatsNaiveOnAWalkingRobot) {
 // A small golden run: the numbers every tracker gives on seed 7, bit for bit.
 TEST(TrackExperiment, GoldenSmallRun) {
   Config c;
-  TrackOptions o = Small(2);
+  TrackOptions o = SmallTrack(2);
   o.runs = 2;
   auto r = RunTrackExperiment(c, o);
   ASSERT_TRUE(r.ok());

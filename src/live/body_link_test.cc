@@ -1,16 +1,15 @@
 #include "live/body_link.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <gtest/gtest.h>
 
+#include "geometry/geometry.h"
 #include "simspark/sexp.h"
 
 namespace ka::live {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 simspark::AgentMessage Decode(const std::string& text) {
   simspark::SexpDoc doc;
@@ -27,24 +26,24 @@ TEST(ReadBody, HingesGyroAccAndFeetInOurUnitsAndFrame) {
   motion::BodySensors b;
   ReadBody(m, &b);
   EXPECT_DOUBLE_EQ(b.time_s, 1.5);
-  EXPECT_NEAR(b.joints.up(motion::kNeckPitch), -20 * kDeg, 1e-12);
-  EXPECT_NEAR(b.joints.up(motion::kRightShoulderRoll), -30 * kDeg, 1e-12);
-  EXPECT_NEAR(b.joints.up(motion::kLeftElbowRoll), -5 * kDeg, 1e-12);
-  EXPECT_NEAR(b.joints.leg(motion::Side::kLeft, motion::kHipPitch), 45 * kDeg, 1e-12);
-  EXPECT_NEAR(b.joints.leg(motion::Side::kRight, motion::kAnkleRoll), 7 * kDeg, 1e-12);
-  EXPECT_NEAR(b.joints.toes[0], 10 * kDeg, 1e-12);
+  EXPECT_NEAR(b.joints.up(motion::kNeckPitch), -20 * kDegToRad, 1e-12);
+  EXPECT_NEAR(b.joints.up(motion::kRightShoulderRoll), -30 * kDegToRad, 1e-12);
+  EXPECT_NEAR(b.joints.up(motion::kLeftElbowRoll), -5 * kDegToRad, 1e-12);
+  EXPECT_NEAR(b.joints.leg(motion::Side::kLeft, motion::kHipPitch), 45 * kDegToRad, 1e-12);
+  EXPECT_NEAR(b.joints.leg(motion::Side::kRight, motion::kAnkleRoll), 7 * kDegToRad, 1e-12);
+  EXPECT_NEAR(b.joints.toes[0], 10 * kDegToRad, 1e-12);
   // SimSpark's torso frame (x right, y forward, z up) -> ours (x forward, y left, z up)
-  EXPECT_NEAR(b.gyro_rps.x(), 20 * kDeg, 1e-12);
-  EXPECT_NEAR(b.gyro_rps.y(), -10 * kDeg, 1e-12);
-  EXPECT_NEAR(b.gyro_rps.z(), 30 * kDeg, 1e-12);
+  EXPECT_NEAR(b.gyro_rps.x(), 20 * kDegToRad, 1e-12);
+  EXPECT_NEAR(b.gyro_rps.y(), -10 * kDegToRad, 1e-12);
+  EXPECT_NEAR(b.gyro_rps.z(), 30 * kDegToRad, 1e-12);
   EXPECT_DOUBLE_EQ(b.acc_mps2.x(), 2.0);
   EXPECT_DOUBLE_EQ(b.acc_mps2.y(), -1.0);
   EXPECT_TRUE(b.foot_contact[0]);
   EXPECT_FALSE(b.foot_contact[1]);
   // a later message without the hinge keeps its angle; the foot without FRP has no contact
   ReadBody(Decode("(time (now 1.52))(HJ (n llj3) (ax 40.00))"), &b);
-  EXPECT_NEAR(b.joints.leg(motion::Side::kLeft, motion::kHipPitch), 40 * kDeg, 1e-12);
-  EXPECT_NEAR(b.joints.up(motion::kNeckPitch), -20 * kDeg, 1e-12);
+  EXPECT_NEAR(b.joints.leg(motion::Side::kLeft, motion::kHipPitch), 40 * kDegToRad, 1e-12);
+  EXPECT_NEAR(b.joints.up(motion::kNeckPitch), -20 * kDegToRad, 1e-12);
   EXPECT_FALSE(b.foot_contact[0]);
 }
 

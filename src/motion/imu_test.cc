@@ -3,12 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
+
+#include "geometry/geometry.h"
 
 namespace ka::motion {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 // ACC at rest for a torso turned by q (torso to world): gravity's up in the
 // torso frame, in the server's axes.
@@ -28,13 +28,13 @@ TEST(Imu, TheServersFrameTurnsIntoOurs) {
 TEST(Imu, TheGyroGivesTheTiltAndGravityAgrees) {
   TorsoEstimator e;
   Eigen::Quaterniond truth = Eigen::Quaterniond::Identity();
-  const Eigen::Vector3d rate_ours(0, 30 / kDeg, 0);  // about our y: nose down
-  const Eigen::Vector3d gyr_server(-rate_ours.y() * kDeg, rate_ours.x() * kDeg, rate_ours.z() * kDeg);
+  const Eigen::Vector3d rate_ours(0, 30 / kRadToDeg, 0);  // about our y: nose down
+  const Eigen::Vector3d gyr_server(-rate_ours.y() * kRadToDeg, rate_ours.x() * kRadToDeg, rate_ours.z() * kRadToDeg);
   for (int k = 0; k < 50; ++k) {
     truth = truth * Eigen::Quaterniond(Eigen::AngleAxisd(rate_ours.norm() * 0.02, rate_ours.normalized()));
     e.Update(gyr_server, RestingAcc(truth), 0.02);
   }
-  EXPECT_NEAR(e.attitude().pitch_rad, 30 / kDeg, 1e-6);
+  EXPECT_NEAR(e.attitude().pitch_rad, 30 / kRadToDeg, 1e-6);
   EXPECT_NEAR(e.attitude().roll_rad, 0, 1e-9);
   EXPECT_FALSE(e.fallen());
 }

@@ -4,29 +4,30 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/geometry.h"
+
 namespace ka::motion {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // One arm's hinges: the right side's rolls and elbow yaw have the opposite
 // sign (the roll axes point the same way on both sides, nao-motion-facts.md 1.5).
 void PutArm(const ArmDeg& a, double side, UpperJoint first, BodyPose* p) {
-  p->upper[static_cast<std::size_t>(first)] = a.shoulder_pitch * kDeg;
-  p->upper[static_cast<std::size_t>(first + 1)] = side * a.shoulder_roll * kDeg;
-  p->upper[static_cast<std::size_t>(first + 2)] = side * a.elbow_yaw * kDeg;
+  p->upper[static_cast<std::size_t>(first)] = a.shoulder_pitch * kDegToRad;
+  p->upper[static_cast<std::size_t>(first + 1)] = side * a.shoulder_roll * kDegToRad;
+  p->upper[static_cast<std::size_t>(first + 2)] = side * a.elbow_yaw * kDegToRad;
   // the left elbow roll bends at < 0 (range -90..1), the right at > 0
-  p->upper[static_cast<std::size_t>(first + 3)] = -side * a.elbow_roll * kDeg;
+  p->upper[static_cast<std::size_t>(first + 3)] = -side * a.elbow_roll * kDegToRad;
 }
 
 void PutLeg(const LegDeg& l, double side, Side s, BodyPose* p) {
-  p->leg(s, kHipYawPitch) = l.hip_yaw_pitch * kDeg;
-  p->leg(s, kHipRoll) = side * l.hip_roll * kDeg;
-  p->leg(s, kHipPitch) = l.hip_pitch * kDeg;
-  p->leg(s, kKnee) = l.knee * kDeg;
-  p->leg(s, kAnklePitch) = l.ankle_pitch * kDeg;
-  p->leg(s, kAnkleRoll) = side * l.ankle_roll * kDeg;
+  p->leg(s, kHipYawPitch) = l.hip_yaw_pitch * kDegToRad;
+  p->leg(s, kHipRoll) = side * l.hip_roll * kDegToRad;
+  p->leg(s, kHipPitch) = l.hip_pitch * kDegToRad;
+  p->leg(s, kKnee) = l.knee * kDegToRad;
+  p->leg(s, kAnklePitch) = l.ankle_pitch * kDegToRad;
+  p->leg(s, kAnkleRoll) = side * l.ankle_roll * kDegToRad;
 }
 
 double Smooth(double w) { return 0.5 - 0.5 * std::cos(std::numbers::pi * std::clamp(w, 0.0, 1.0)); }
@@ -43,8 +44,8 @@ PoseDeg Symmetric(const ArmDeg& arm, const LegDeg& leg, double neck_pitch_deg) {
 
 BodyPose ToBodyPose(const PoseDeg& d) {
   BodyPose p;
-  p.up(kNeckYaw) = d.neck_yaw * kDeg;
-  p.up(kNeckPitch) = d.neck_pitch * kDeg;
+  p.up(kNeckYaw) = d.neck_yaw * kDegToRad;
+  p.up(kNeckPitch) = d.neck_pitch * kDegToRad;
   // left: + roll is away from the body; right: mirrored
   PutArm(d.left_arm, 1.0, kLeftShoulderPitch, &p);
   PutArm(d.right_arm, -1.0, kRightShoulderPitch, &p);
@@ -133,7 +134,7 @@ bool KeyframePlayer::Step(const BodySensors& sensed, BodyPose* targets) {
     // the feet's pitch rate: the torso's less the chain's (a planned rise turns the torso, not the feet)
     const double feet_rate = balance_chain_ ? sensed.gyro_rps.y() - (chain - *balance_chain_) / cycle_s_ : 0.0;
     balance_chain_ = chain;
-    const double limit = b.max_deg * kDeg;
+    const double limit = b.max_deg * kDegToRad;
     const double d = std::clamp(b.kp * feet_pitch + b.kd_s * feet_rate, -limit, limit);
     for (Side s : {Side::kLeft, Side::kRight}) targets->leg(s, kAnklePitch) += d;
     *targets = ClampToRanges(*targets, model_);

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/geometry.h"
 #include "motion/getup.h"
 #include "motion/kick.h"
 
 namespace ka::motion {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 NaoModel Model(int type = 0) { return *NaoModel::ForType(type); }
 
@@ -34,8 +34,8 @@ TEST(Keyframe, MirroredRollsHaveTheServersSigns) {
   PoseDeg p = Symmetric({.shoulder_roll = 30, .elbow_roll = 40}, {.hip_roll = 10, .ankle_roll = 5});
   const BodyPose b = ToBodyPose(p);
   // away from the body: the left shoulder roll > 0 (range -1..95), the right < 0 (-95..1)
-  EXPECT_NEAR(b.up(kLeftShoulderRoll), 30 * kDeg, 1e-12);
-  EXPECT_NEAR(b.up(kRightShoulderRoll), -30 * kDeg, 1e-12);
+  EXPECT_NEAR(b.up(kLeftShoulderRoll), 30 * kDegToRad, 1e-12);
+  EXPECT_NEAR(b.up(kRightShoulderRoll), -30 * kDegToRad, 1e-12);
   // a bent elbow: left < 0 (range -90..1), right > 0
   EXPECT_LT(b.up(kLeftElbowRoll), 0);
   EXPECT_GT(b.up(kRightElbowRoll), 0);
@@ -60,7 +60,7 @@ TEST(Keyframe, ReachesEachFrameAtItsTimeAndIsContinuous) {
     running = player.Step(s, &t);
     ++cycles;
     // continuous: at most the largest change (the shoulder's 120 deg in 0.3 s) at the (1 - cos)/2 blend's peak rate pi/2
-    EXPECT_LT(MaxDiff(prev, t), std::numbers::pi / 2 * (120 * kDeg) / 0.3 * 0.02 + 1e-9) << "cycle " << cycles;
+    EXPECT_LT(MaxDiff(prev, t), std::numbers::pi / 2 * (120 * kDegToRad) / 0.3 * 0.02 + 1e-9) << "cycle " << cycles;
     prev = t;
     if (cycles == 20) EXPECT_LT(MaxDiff(t, f0), 1e-9) << "frame 0 reached at 0.4 s";
     if (cycles == 30) EXPECT_LT(MaxDiff(t, f0), 1e-9) << "frame 0 held to 0.6 s";
@@ -123,7 +123,7 @@ TEST(Keyframe, TheBalanceTurnsTheAnklesAgainstTheFeetsPitch) {
     KeyframePlayer player(model, motion);
     BodySensors s;
     s.joints = ToBodyPose(StandPose());  // chain 20 - 40 + 20 = 0: flat feet under an upright torso
-    s.acc_mps2 = {-9.81 * std::sin(pitch_deg * kDeg), 0, 9.81 * std::cos(pitch_deg * kDeg)};
+    s.acc_mps2 = {-9.81 * std::sin(pitch_deg * kDegToRad), 0, 9.81 * std::cos(pitch_deg * kDegToRad)};
     s.foot_contact = {true, both_feet};
     player.Start(s, s.joints);
     BodyPose t;
@@ -131,12 +131,12 @@ TEST(Keyframe, TheBalanceTurnsTheAnklesAgainstTheFeetsPitch) {
     EXPECT_NEAR(t.leg(Side::kLeft, kAnklePitch), t.leg(Side::kRight, kAnklePitch), 1e-12);
     return t.leg(Side::kLeft, kAnklePitch) - plain.leg(Side::kLeft, kAnklePitch);
   };
-  EXPECT_NEAR(ankle_after(m, 10, true, 20), 0.5 * 10 * kDeg, 1e-6);   // on the toes: toes up
-  EXPECT_NEAR(ankle_after(m, -8, true, 20), -0.5 * 8 * kDeg, 1e-6);   // on the heels: toes down
+  EXPECT_NEAR(ankle_after(m, 10, true, 20), 0.5 * 10 * kDegToRad, 1e-6);   // on the toes: toes up
+  EXPECT_NEAR(ankle_after(m, -8, true, 20), -0.5 * 8 * kDegToRad, 1e-6);   // on the heels: toes down
   EXPECT_NEAR(ankle_after(m, 10, false, 20), 0, 1e-12);               // a foot in the air
   EXPECT_NEAR(ankle_after(m, 10, true, 70), 0, 1e-12);                // the second frame is not balanced
   m.balance.max_deg = 2;
-  EXPECT_NEAR(ankle_after(m, 10, true, 20), 2 * kDeg, 1e-6);          // at most max_deg
+  EXPECT_NEAR(ankle_after(m, 10, true, 20), 2 * kDegToRad, 1e-6);          // at most max_deg
   m.balance.kp = 0;
   EXPECT_NEAR(ankle_after(m, 10, true, 20), 0, 1e-12);
 }

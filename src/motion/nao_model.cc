@@ -1,13 +1,13 @@
 #include "motion/nao_model.h"
 
 #include <cmath>
-#include <numbers>
+
+#include "geometry/geometry.h"
 
 namespace ka::motion {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kMaxSpeed = 6.1395;  // rad/s, every hinge (hingejoint.rsg: 351.77 deg/s)
 
 // Per type (naorobottypes.rb, nao-motion-facts.md 1.4).
@@ -58,8 +58,8 @@ LegGeometry MakeLeg(const TypeValues& t, Side side) {
   for (int j = 0; j < kNumLegJoints; ++j) {
     g.joints[j].perceptor = kPer[k][j];
     g.joints[j].effector = kEff[k][j];
-    g.joints[j].min_rad = lims[j][0] * kDeg;
-    g.joints[j].max_rad = lims[j][1] * kDeg;
+    g.joints[j].min_rad = lims[j][0] * kDegToRad;
+    g.joints[j].max_rad = lims[j][1] * kDegToRad;
     g.joints[j].max_speed_rps = j == kAnklePitch ? t.lj5_speed : j == kAnkleRoll ? t.lj6_speed : kMaxSpeed;
   }
   return g;
@@ -77,7 +77,7 @@ std::array<JointSpec, kNumUpperJoints> UpperJoints() {
       {"laj3", "lae3", -120, 120}, {"laj4", "lae4", -90, 1},   {"raj1", "rae1", -120, 120}, {"raj2", "rae2", -95, 1},
       {"raj3", "rae3", -120, 120}, {"raj4", "rae4", -1, 90}};
   std::array<JointSpec, kNumUpperJoints> out;
-  for (int j = 0; j < kNumUpperJoints; ++j) out[j] = {kRows[j].per, kRows[j].eff, kRows[j].lo * kDeg, kRows[j].hi * kDeg, kMaxSpeed};
+  for (int j = 0; j < kNumUpperJoints; ++j) out[j] = {kRows[j].per, kRows[j].eff, kRows[j].lo * kDegToRad, kRows[j].hi * kDegToRad, kMaxSpeed};
   return out;
 }
 

@@ -14,13 +14,6 @@
 namespace ka::rl {
 namespace {
 
-std::unique_ptr<TileCodedLearner> Make(std::string_view kind, const SarsaParams& p, std::vector<TileVariable> vars,
-                                       int actions = 3) {
-  auto l = MakeLearner(kind, p, std::move(vars), actions);
-  KA_CHECK_MSG(l.ok(), l.status().message().c_str());
-  return std::move(*l);
-}
-
 double Q(const SmdpLearner& l, double x, int a) {
   std::vector<double> q(static_cast<std::size_t>(l.num_actions()));
   const double s[1] = {x};
@@ -71,7 +64,7 @@ TEST(SarsaParams, DefaultsAreThePapersAndKeysAreRegistered) {
 TEST(Sarsa, AlphaIsNormalisedByTheActiveFeatures) {
   // 15 variables x 32 tilings: one update moves Q(s, a) by alpha * delta
   SarsaParams p{.epsilon = 0.0};
-  auto l = Make("sarsa", p, testing::KeepawaySizedVars());
+  auto l = testing::MakeTestLearner("sarsa", p, testing::KeepawaySizedVars());
   EXPECT_DOUBLE_EQ(l->step_size(), 0.125 / 480);
   Rng rng(1);
   std::vector<double> s(15);
@@ -93,7 +86,7 @@ TEST_P(BothLearners, ChainConvergesToTheExpectedRemainingTime) {
   const testing::Chain chain{{0.2, 1.0, 0.5, 2.0}};
   for (int table_size : {0, 4096}) {
     for (double lambda : {0.0, 0.5, 0.9}) {
-      auto l = Make(GetParam(), SarsaParams{.alpha = 0.1, .epsilon = 0.1, .lambda = lambda, .table_size = table_size},
+      auto l = testing::MakeTestLearner(GetParam(), SarsaParams{.alpha = 0.1, .epsilon = 0.1, .lambda = lambda, .table_size = table_size},
                     chain.Vars(), 1);
       const std::vector<double> q = LearnChain(*l, chain, 4000, 2000, 42);
       for (int i = 0; i < chain.size(); ++i)
@@ -107,7 +100,7 @@ TEST_P(BothLearners, DiscountedChainConvergesToTheSmdpValues) {
   // gamma per second: Q(i) = d_i + gamma^d_i Q(i + 1)
   const testing::Chain chain{{0.5, 2.0, 1.0}, /*deterministic=*/true};
   const double g = 0.8;
-  auto l = Make(GetParam(), SarsaParams{.alpha = 0.5, .epsilon = 0.0, .lambda = 0.5, .gamma = g}, chain.Vars(), 1);
+  auto l = testing::MakeTestLearner(GetParam(), SarsaParams{.alpha = 0.5, .epsilon = 0.0, .lambda = 0.5, .gamma = g}, chain.Vars(), 1);
   LearnChain(*l, chain, 300, 1, 3);
   const double v2 = 1.0, v1 = 2.0 + std::pow(g, 2.0) * v2, v0 = 0.5 + std::pow(g, 0.5) * v1;
   EXPECT_NEAR(Q(*l, 0, 0), v0, 1e-6);
@@ -116,7 +109,7 @@ TEST_P(BothLearners, DiscountedChainConvergesToTheSmdpValues) {
 }
 
 TEST_P(BothLearners, FindsTheBetterActionOfATwoStepChoice) {
-  auto l = Make(GetParam(), SarsaParams{.alpha = 0.05, .epsilon = 0.2}, testing::Choice::Vars());
+  auto l = testing::MakeTestLearner(GetParam(), SarsaParams{.alpha = 0.05, .epsilon = 0.2}, testing::Choice::Vars());
   Rng lrng(5), erng(6);
   std::vector<double> avg(3, 0.0);
   const int n = 20000, last = 5000;
@@ -136,7 +129,7 @@ TEST_P(BothLearners, FindsTheBetterActionOfATwoStepChoice) {
 
 TEST_P(BothLearners, EpsilonGreedyFrequencies) {
   // teach action 1 to be best in state 0 (single-step episodes)
-  auto l = Make(GetParam(), SarsaParams{.epsilon = 1.0}, testing::Choice::Vars());
+  auto l = testing::MakeTestLearner(GetParam(), SarsaParams{.epsilon = 1.0}, testing::Choice::Vars());
   Rng rng(8);
   const double s0[1] = {0.0};
   for (int e = 0; e < 300; ++e) {
@@ -155,7 +148,7 @@ TEST_P(BothLearners, EpsilonGreedyFrequencies) {
 }
 
 TEST_P(BothLearners, GreedyTiesAreBrokenUniformly) {
-  auto l = Make(GetParam(), SarsaParams{.epsilon = 0.0}, testing::Choice::Vars());
+  auto l = testing::MakeTestLearner(GetParam(), SarsaParams{.epsilon = 0.0}, testing::Choice::Vars());
   l->SetLearning(false);
   Rng rng(2);
   const double s0[1] = {0.0};
@@ -166,7 +159,7 @@ TEST_P(BothLearners, GreedyTiesAreBrokenUniformly) {
 }
 
 TEST_P(BothLearners, LearningOffLeavesTheWeightsAlone) {
-  auto l = Make(GetParam(), SarsaParams{.lambda = 0.7}, testing::KeepawaySizedVars());
+  auto l = testing::MakeTestLearner(GetParam(), SarsaParams{.lambda = 0.7}, testing::KeepawaySizedVars());
   Rng rng(12);
   std::vector<double> s(15);
   testing::RandomState(rng, s);
@@ -187,7 +180,7 @@ TEST_P(BothLearners, LearningOffLeavesTheWeightsAlone) {
 
 TEST_P(BothLearners, SameSeedSameBitsOtherSeedOtherWeights) {
   auto run = [&](std::uint64_t seed) {
-    auto l = Make(GetParam(), SarsaParams{.epsilon = 0.1, .lambda = 0.5}, testing::KeepawaySizedVars());
+    auto l = testing::MakeTestLearner(GetParam(), SarsaParams{.epsilon = 0.1, .lambda = 0.5}, testing::KeepawaySizedVars());
     Rng lrng = Rng(seed).Split(1), erng = Rng(seed).Split(2);
     std::vector<double> s(15);
     for (int e = 0; e < 100; ++e) {
@@ -217,7 +210,7 @@ class SarsaReference : public ::testing::TestWithParam<double> {};
 
 TEST_P(SarsaReference, MatchesADenseReferenceImplementation) {
   const SarsaParams p{.epsilon = 0.2, .lambda = GetParam(), .min_trace = 0.0, .max_traces = 1 << 20};
-  auto l = Make("sarsa", p, testing::KeepawaySizedVars());
+  auto l = testing::MakeTestLearner("sarsa", p, testing::KeepawaySizedVars());
   const TileCoder& c = l->coder();
   const std::size_t nf = static_cast<std::size_t>(c.num_features()), m = static_cast<std::size_t>(c.active_per_action());
   std::vector<double> w(nf, 0.0), e(nf, 0.0);

@@ -16,13 +16,6 @@
 namespace ka::rl {
 namespace {
 
-std::unique_ptr<TileCodedLearner> Make(std::string_view kind, const SarsaParams& p,
-                                       std::vector<TileVariable> vars = testing::KeepawaySizedVars()) {
-  auto l = MakeLearner(kind, p, std::move(vars), 3);
-  KA_CHECK_MSG(l.ok(), l.status().message().c_str());
-  return std::move(*l);
-}
-
 bool SameBits(std::span<const double> a, std::span<const double> b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
@@ -73,7 +66,7 @@ struct ResumableRun {
 
 ResumableRun NewRun(std::string_view kind, const SarsaParams& p) {
   ResumableRun r;
-  r.learner = Make(kind, p);
+  r.learner = testing::MakeTestLearner(kind, p);
   r.lrng = Rng(99).Split(1);
   r.erng = Rng(99).Split(2);
   return r;
@@ -172,7 +165,7 @@ INSTANTIATE_TEST_SUITE_P(Rl, Formats, ::testing::Values(SarsaLambda::kKind, True
 
 // A small checkpoint, mid-episode with traces, to damage.
 std::string SmallCheckpoint() {
-  auto l = Make("sarsa", SarsaParams{.lambda = 0.5, .max_traces = 128},
+  auto l = testing::MakeTestLearner("sarsa", SarsaParams{.lambda = 0.5, .max_traces = 128},
                 {{.width = 1.0, .lo = 0.0, .hi = 2.0}, {.width = 0.5, .lo = -1.0, .hi = 1.0}});
   Rng rng(1);
   const double s1[2] = {0.3, 0.2}, s2[2] = {1.1, -0.4};
@@ -214,7 +207,7 @@ TEST(Checkpoint, EverySingleByteCorruptionIsRefused) {
 }
 
 TEST(Policy, HashedLearnerRoundTrips) {
-  auto l = Make("sarsa", SarsaParams{.lambda = 0.5, .table_size = 1 << 12});
+  auto l = testing::MakeTestLearner("sarsa", SarsaParams{.lambda = 0.5, .table_size = 1 << 12});
   Rng rng(4);
   std::vector<double> s(15);
   testing::RandomState(rng, s);
@@ -229,7 +222,7 @@ TEST(Policy, HashedLearnerRoundTrips) {
 }
 
 TEST(Checkpoint, RefusesOtherKindsOfFilesByName) {
-  auto l = Make("sarsa", SarsaParams{});
+  auto l = testing::MakeTestLearner("sarsa", SarsaParams{});
   const std::string policy = EncodePolicy(*l);
   auto c = DecodeCheckpoint(policy, "p.bin");
   ASSERT_FALSE(c.ok());
@@ -254,7 +247,7 @@ TEST(Checkpoint, ANewerVersionIsRefused) {
 
 TEST(Policy, SavedFileLoadsAndIsReplacedAtomically) {
   const std::string path = ::testing::TempDir() + "/rl_policy_test_" + std::to_string(::getpid()) + ".bin";
-  auto l = Make("true-online-sarsa", SarsaParams{.initial_weight = 0.25});
+  auto l = testing::MakeTestLearner("true-online-sarsa", SarsaParams{.initial_weight = 0.25});
   ASSERT_TRUE(SavePolicy(path, *l).ok());
   auto back = LoadPolicy(path);
   ASSERT_TRUE(back.ok()) << back.status().message();

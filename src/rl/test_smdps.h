@@ -2,11 +2,15 @@
 // benchmarks. Their rewards are step durations in seconds, as in keepaway.
 #pragma once
 
+#include <memory>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "core/rng.h"
+#include "core/status.h"
 #include "rl/learner.h"
+#include "rl/sarsa.h"
 #include "rl/tile_coder.h"
 
 namespace ka::rl::testing {
@@ -89,6 +93,16 @@ inline std::vector<TileVariable> KeepawaySizedVars() {
 }
 inline void RandomState(Rng& rng, std::span<double> s) {
   for (double& x : s) x = rng.Uniform(0.0, 10.0);
+}
+
+// A learner of `kind` ("sarsa", "true-online-sarsa") over `vars`; a kind or
+// layout the factory refuses stops the test binary.
+inline std::unique_ptr<TileCodedLearner> MakeTestLearner(std::string_view kind, const SarsaParams& p,
+                                                         std::vector<TileVariable> vars = KeepawaySizedVars(),
+                                                         int actions = 3) {
+  auto l = MakeLearner(kind, p, std::move(vars), actions);
+  KA_CHECK_MSG(l.ok(), l.status().message().c_str());
+  return std::move(*l);
 }
 
 }  // namespace ka::rl::testing

@@ -11,12 +11,6 @@
 namespace ka::rl {
 namespace {
 
-std::unique_ptr<TileCodedLearner> Make(std::string_view kind, const SarsaParams& p) {
-  auto l = MakeLearner(kind, p, testing::KeepawaySizedVars(), 3);
-  KA_CHECK_MSG(l.ok(), l.status().message().c_str());
-  return std::move(*l);
-}
-
 // Episodes of random states and durations, the same for every learner.
 template <class OnStep>
 void RandomEpisodes(SmdpLearner& l, std::uint64_t seed, int episodes, OnStep&& on_step) {
@@ -44,7 +38,7 @@ class TrueOnlineReference : public ::testing::TestWithParam<double> {};
 TEST_P(TrueOnlineReference, MatchesADenseReferenceImplementation) {
   // dense vectors, the update as printed in Sutton & Barto 12.8, gamma < 1
   const SarsaParams p{.epsilon = 0.2, .lambda = GetParam(), .gamma = 0.9, .min_trace = 0.0, .max_traces = 1 << 20};
-  auto l = Make("true-online-sarsa", p);
+  auto l = testing::MakeTestLearner("true-online-sarsa", p);
   const TileCoder& c = l->coder();
   const std::size_t nf = static_cast<std::size_t>(c.num_features()), m = static_cast<std::size_t>(c.active_per_action());
   const double alpha = p.alpha / static_cast<double>(m);
@@ -95,8 +89,8 @@ INSTANTIATE_TEST_SUITE_P(Rl, TrueOnlineReference, ::testing::Values(0.0, 0.8));
 
 TEST(TrueOnlineSarsa, WithLambdaZeroItIsSarsaZero) {
   const SarsaParams p{.epsilon = 0.1, .lambda = 0.0};
-  auto tos = Make("true-online-sarsa", p);
-  auto sarsa = Make("sarsa", p);
+  auto tos = testing::MakeTestLearner("true-online-sarsa", p);
+  auto sarsa = testing::MakeTestLearner("sarsa", p);
   std::vector<int> actions_tos, actions_sarsa;
   RandomEpisodes(*tos, 5, 200, [&](double, std::span<const double>, int a) { actions_tos.push_back(a); });
   RandomEpisodes(*sarsa, 5, 200, [&](double, std::span<const double>, int a) { actions_sarsa.push_back(a); });
@@ -109,8 +103,8 @@ TEST(TrueOnlineSarsa, WithLambdaZeroItIsSarsaZero) {
 
 TEST(TrueOnlineSarsa, DiffersFromReplacingTracesWhenLambdaIsPositive) {
   const SarsaParams p{.epsilon = 0.1, .lambda = 0.9};
-  auto tos = Make("true-online-sarsa", p);
-  auto sarsa = Make("sarsa", p);
+  auto tos = testing::MakeTestLearner("true-online-sarsa", p);
+  auto sarsa = testing::MakeTestLearner("sarsa", p);
   auto none = [](double, std::span<const double>, int) {};
   RandomEpisodes(*tos, 5, 50, none);
   RandomEpisodes(*sarsa, 5, 50, none);
