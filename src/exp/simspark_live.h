@@ -91,6 +91,7 @@ struct SimsparkSoccerRun {
   bool goal = false;
   double seconds = 0;         // game seconds played
   long long kicks = 0, falls = 0, get_ups = 0;
+  long long get_ups_back = 0;  // of the get-ups, those from lying on the back (the rest: front or side)
 };
 Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const SimsparkSoccerOptions& opt,
                                              std::vector<SimsparkSoccerRun>* runs);

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -344,7 +345,11 @@ TEST(SimsparkLive, TrackPlacesBallsWithinTheConfiguredBearing) {
   t.server.team = "Alpha";
   auto r = RunSimsparkTrack(config, t);
   ASSERT_TRUE(r.ok()) << r.status().message();
-  const auto robot = r->truth.RobotAt(simspark::Side::kLeft, 1, r->truth.samples().back().time_s);
+  // the robot in the latest monitor sample that shows it (under load the run
+  // may end while the monitor's stream is still before the robot was made)
+  std::optional<Pose2> robot;
+  for (auto it = r->truth.samples().rbegin(); it != r->truth.samples().rend() && !robot; ++it)
+    robot = r->truth.RobotAt(simspark::Side::kLeft, 1, it->time_s);
   ASSERT_TRUE(robot);
   int balls = 0;
   for (const std::string& c : Frames(monitor_srv.received())) {

@@ -107,6 +107,7 @@ void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request,
           StartSkill(make_get_up_(), sensed);
           skill_is_get_up_ = true;
           ++get_ups_;
+          get_ups_back_ += fall_.lying() == Lying::kBack;
         }
       }
       break;

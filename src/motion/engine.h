@@ -75,6 +75,7 @@ class MotionEngine {
   long long falls() const { return falls_; }
   long long kicks() const { return kicks_; }
   long long get_ups() const { return get_ups_; }
+  long long get_ups_back() const { return get_ups_back_; }  // of them, from lying on the back
 
  private:
   void StartSkill(std::unique_ptr<Skill> s, const BodySensors& sensed);
@@ -95,7 +96,7 @@ class MotionEngine {
   double blend_left_s_ = 0, blend_total_s_ = 0, lying_s_ = 0, settle_left_s_ = 0;
   bool started_ = false;
   bool fallen_ = false, skill_is_get_up_ = false;
-  long long falls_ = 0, kicks_ = 0, get_ups_ = 0;
+  long long falls_ = 0, kicks_ = 0, get_ups_ = 0, get_ups_back_ = 0;
 };
 
 // The arms and head of the walking stance: arms down beside the body, the head level.

@@ -32,6 +32,12 @@ BodySensors LyingOnTheBack() {
   return s;
 }
 
+BodySensors LyingOnTheFront() {
+  BodySensors s;
+  s.acc_mps2 = {-9.81, 0, 0};  // face down
+  return s;
+}
+
 EngineParams NoSettling() {
   EngineParams p;
   p.settle_s = 0;
@@ -87,10 +93,28 @@ TEST(MotionEngine, AFallWaitsForRestThenGetsUpAndRetries) {
   for (int i = 0; i < 25; ++i) e.Step(LyingOnTheBack(), {}, 0.02);
   EXPECT_EQ(get_ups, 2);
   EXPECT_EQ(e.falls(), 1);  // one fall, two tries
+  EXPECT_EQ(e.get_ups(), 2);
+  EXPECT_EQ(e.get_ups_back(), 2);  // both from lying on the back
   // upright again: the fall clears and the walk resumes after the get-up ends
   for (int i = 0; i < 60; ++i) e.Step(Upright(), {}, 0.02);
   EXPECT_FALSE(e.fallen());
   EXPECT_EQ(e.state(), MotionEngine::State::kWalk);
+}
+
+// The get-ups are counted by how the robot lay when each began.
+TEST(MotionEngine, GetUpsFromTheBackAreCountedApart) {
+  int kicks = 0, get_ups = 0;
+  MotionEngine e = Engine(&kicks, &get_ups);
+  for (int i = 0; i < 10; ++i) e.Step(Upright(), {}, 0.02);
+  for (int i = 0; i < 20; ++i) e.Step(LyingOnTheFront(), {}, 0.02);
+  ASSERT_EQ(e.get_ups(), 1);
+  EXPECT_EQ(e.get_ups_back(), 0);
+  for (int i = 0; i < 60; ++i) e.Step(Upright(), {}, 0.02);
+  for (int i = 0; i < 20; ++i) e.Step(LyingOnTheBack(), {}, 0.02);
+  EXPECT_EQ(e.falls(), 2);
+  const long long front = e.get_ups() - e.get_ups_back();
+  EXPECT_EQ(e.get_ups_back(), 1);
+  EXPECT_GE(front, 1);  // the front fall's (a try that ends before the fall clears is tried again)
 }
 
 TEST(MotionEngine, AtTheStartItOnlyEasesIntoTheStance) {

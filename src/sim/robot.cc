@@ -72,6 +72,11 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         "ours: 0, off by default; the real robot's is in docs/calibration.md", {0, 10});
   r.Add("fall_turn_sd_rad", &p.fall_turn_sd_rad, "rad", "sd of the turn a fall and its get-up give the body, unknown to odometry",
         "ours: 0, off by default; the real robot's is in docs/calibration.md", {0, 3.1416});
+  r.Add("back_fall_shift_m", &p.back_fall_shift_m, "m",
+        "mean shift backwards along the heading that a fall backwards and its get-up give the body (besides robot.fall_shift_sd_m), unknown to odometry",
+        "ours: 0, off by default; measured 0.13 m (20 back falls, docs/calibration.md)", {0, 10});
+  r.Add("back_fall_share", &p.back_fall_share, "1", "share of the falls that go backwards (drawn only when robot.back_fall_shift_m > 0)",
+        "ours: not measured in play", unit);
   r.Add("beam_noise_xy_m", &p.beam_noise_xy_m, "m", "a beam lands uniformly within +- this of the commanded x and y",
         "simspark-measured.md: +-0.05 m", {0, 1});
   r.Add("beam_noise_rad", &p.beam_noise_rad, "rad", "a beam lands uniformly within +- this of the commanded heading",

@@ -75,6 +75,8 @@ struct RobotParams {
   double walk_fall_rate_per_s = 0.0;  // 1/s, falls per second of walking at full effort (in proportion to it), ours: none; the real robot's rate is in docs/calibration.md
   double fall_shift_sd_m = 0.0;   // m, sd in x and in y of where a fall and its get-up leave the body, ours: off by default; measured in docs/calibration.md
   double fall_turn_sd_rad = 0.0;  // rad, sd of the heading a fall and its get-up turn the body by, ours: off by default; measured in docs/calibration.md
+  double back_fall_shift_m = 0.0;  // m, how far a fall backwards and the back get-up move the body back along its heading (mean), ours: off by default; measured 0.13 in docs/calibration.md
+  double back_fall_share = 0.5;    // 1, share of the falls that go backwards (with robot.back_fall_shift_m > 0), ours: not measured in play
   double beam_noise_xy_m = 0.05;      // m, a beam lands uniformly within +-this of the commanded x and y (simspark-measured.md)
   double beam_noise_rad = 0.17453;    // rad, and within +-10 degrees of the commanded heading (simspark-measured.md)
   double getup_time_s = 3.35;  // s, was 3.5; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls

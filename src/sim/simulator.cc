@@ -230,6 +230,9 @@ void Simulator::Topple(RobotState& s) {
   // where it ends up: lying and getting up moves and turns the body, unknown to the walk's
   // odometry (no draw without the form, so the streams stay as without it)
   if (p.fall_shift_sd_m > 0) s.pose.p += Vec2{p.fall_shift_sd_m * physics_rng_.Normal(), p.fall_shift_sd_m * physics_rng_.Normal()};
+  // a fall backwards: the back get-up brings the feet in under the hips, behind where they stood
+  if (p.back_fall_shift_m > 0 && physics_rng_.Bernoulli(p.back_fall_share))
+    s.pose.p -= FromPolar(p.back_fall_shift_m, s.pose.theta);
   if (p.fall_turn_sd_rad > 0) s.pose.theta = NormalizeAngle(s.pose.theta + p.fall_turn_sd_rad * physics_rng_.Normal());
 }
 

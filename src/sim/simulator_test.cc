@@ -347,23 +347,27 @@ TEST(Simulator, AWalkingRobotFallsInProportionToItsEffort) {
 // A fall leaves the body elsewhere, turned (robot.fall_shift_sd_m,
 // robot.fall_turn_sd_rad): the kicker toppled by its kick moves by the sd
 // in x and y and turns by its sd; without the form it stays where it fell.
+// Where a robot kicking from `start` lies once its kick toppled it
+// (robot.kick_fall_probability 1).
+Pose2 PoseAfterTheKicksFall(const SimParams& params, std::uint64_t seed, Pose2 start) {
+  Simulator sim(params, seed);
+  sim.AddRobot(Team::kLeft, 1, start);
+  Percepts per;
+  Command kick;
+  kick.kick = KickCommand{Foot::kRight, 0.0, 3.0};
+  for (int i = 0; i < 150 && sim.truth().falls == 0; ++i) {
+    sim.Sense(0, &per), sim.Act(0, kick);
+    kick.kick.reset();
+    sim.Step();
+  }
+  EXPECT_EQ(sim.truth().falls, 1);
+  return sim.truth().robots[0].state.pose;
+}
+
 TEST(Simulator, AFallMovesAndTurnsTheBody) {
   SimParams params = Quiet();
   params.robot.kick_fall_probability = 1.0;
-  auto after_fall = [&](std::uint64_t seed) {
-    Simulator sim(params, seed);
-    sim.AddRobot(Team::kLeft, 1, {{1, 2}, 0.5});
-    Percepts per;
-    Command kick;
-    kick.kick = KickCommand{Foot::kRight, 0.0, 3.0};
-    for (int i = 0; i < 150 && sim.truth().falls == 0; ++i) {
-      sim.Sense(0, &per), sim.Act(0, kick);
-      kick.kick.reset();
-      sim.Step();
-    }
-    EXPECT_EQ(sim.truth().falls, 1);
-    return sim.truth().robots[0].state.pose;
-  };
+  auto after_fall = [&](std::uint64_t seed) { return PoseAfterTheKicksFall(params, seed, {{1, 2}, 0.5}); };
   const Pose2 still = after_fall(1);
   EXPECT_EQ(still.p.x, 1.0);
   EXPECT_EQ(still.p.y, 2.0);
@@ -379,6 +383,33 @@ TEST(Simulator, AFallMovesAndTurnsTheBody) {
   EXPECT_NEAR(std::sqrt(sx / worlds), 0.2, 0.025);
   EXPECT_NEAR(std::sqrt(sy / worlds), 0.2, 0.025);
   EXPECT_NEAR(std::sqrt(st / worlds), 0.3, 0.04);
+}
+
+// A fall backwards moves the body back along its heading
+// (robot.back_fall_shift_m), in the share robot.back_fall_share of the falls;
+// the others leave it where it fell.
+TEST(Simulator, ABackFallMovesTheBodyBackAlongItsHeading) {
+  SimParams params = Quiet();
+  params.robot.kick_fall_probability = 1.0;
+  params.robot.back_fall_shift_m = 0.15;
+  params.robot.back_fall_share = 0.25;
+  const Pose2 start{{1, 2}, 0.5};
+  int back = 0, still = 0;
+  const int worlds = 400;
+  for (int seed = 1; seed <= worlds; ++seed) {
+    const Pose2 p = PoseAfterTheKicksFall(params, static_cast<std::uint64_t>(seed), start);
+    EXPECT_EQ(p.theta, start.theta);
+    const Vec2 d = p.p - start.p;
+    if (Norm(d) < 1e-12) {
+      ++still;
+      continue;
+    }
+    ++back;
+    EXPECT_NEAR(Norm(d), 0.15, 1e-9);
+    EXPECT_NEAR(Dot(d, FromPolar(1.0, start.theta)), -0.15, 1e-9);  // straight back
+  }
+  EXPECT_EQ(back + still, worlds);
+  EXPECT_NEAR(static_cast<double>(back) / worlds, 0.25, 0.06);
 }
 
 TEST(Simulator, SameSeedSameWorld) {
