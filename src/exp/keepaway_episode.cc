@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "agent/world_model.h"
+#include "exp/pass_follow.h"
 #include "keepaway/agents.h"
 #include "sim/simulator.h"
 #include "track/factory.h"
@@ -16,8 +17,6 @@ namespace {
 constexpr std::uint64_t kStreamStart = 21;
 constexpr std::uint64_t kStreamWorld = 22;
 constexpr std::uint64_t kStreamPolicy = 23;
-constexpr double kReceiveDistanceM = 0.3;   // m, a robot this near the ball after a kick has received it, ours
-constexpr double kStoppedSpeedMps = 0.05;   // m/s, a pass slower than this has stopped, ours
 
 Rng EpisodeRoot(std::uint64_t seed, int episode) { return Rng(seed).Split(static_cast<std::uint64_t>(episode)); }
 
@@ -42,19 +41,6 @@ class Recorder final : public keepaway::EpisodeObserver {
   keepaway::EpisodeObserver* next_;
   KeepawayEpisodeOutcome* out_;
   EpisodeRecording* recording_;
-};
-
-// Follows one kick on the true state until someone has the ball or it stops.
-struct PassTracker {
-  bool active = false;
-  PassRecord rec;
-  Vec2 from;
-  void Close(const std::string& outcome, Vec2 ball, std::vector<PassRecord>* done) {
-    rec.outcome = outcome;
-    rec.distance_m = Distance(from, ball);
-    active = false;
-    done->push_back(rec);
-  }
 };
 
 }  // namespace
@@ -111,8 +97,7 @@ Result<KeepawayEpisodeOutcome> RunKeepawayEpisode(const Config& c, const Keepawa
 
   std::vector<sim::Percepts> per(static_cast<std::size_t>(n));
   std::vector<Vec2> true_keepers(static_cast<std::size_t>(nk)), true_takers(static_cast<std::size_t>(nt));
-  const keepaway::Region region = keepaway::MakeRegion(kp);
-  PassTracker pass;
+  PassFollower pass(keepaway::MakeRegion(kp));
   long long last_kicks = 0;
   keepaway::EndReason reason = keepaway::EndReason::kNone;
   double err_sum = 0;
@@ -150,31 +135,19 @@ Result<KeepawayEpisodeOutcome> RunKeepawayEpisode(const Config& c, const Keepawa
     for (int i = 0; i < n; ++i) (i < nk ? true_keepers[i] : true_takers[i - nk]) = truth.robots[i].state.pose.p;
     const Vec2 ball = XY(truth.ball.pos);
     if (truth.kicks > last_kicks) {
+      // a keeper's kick met the ball: follow it
       last_kicks = truth.kicks;
       const int kicker = truth.last_touch;
-      if (kicker >= 0 && kicker < nk) {
-        if (pass.active) pass.Close("ended", ball, &out.passes);
-        pass = PassTracker{};
-        pass.active = true;
-        pass.from = ball;
-        pass.rec.passer = kicker;
-        pass.rec.intended = keepers[kicker].pass_receiver().value_or(-1);
-        pass.rec.skill_s = truth.time_s - recorder.pass_decision_s[kicker];
-        pass.rec.speed_mps = Norm(XY(truth.ball.vel));
-      }
-    } else if (pass.active) {
-      for (int i = 0; i < n && pass.active; ++i) {
-        if (i == pass.rec.passer || Distance(truth.robots[i].state.pose.p, ball) > kReceiveDistanceM) continue;
-        pass.rec.to_intended = i == pass.rec.intended;
-        pass.Close(i < nk ? "received" : "intercepted", ball, &out.passes);
-      }
-      if (pass.active && !region.Contains(ball)) pass.Close("out", ball, &out.passes);
-      if (pass.active && Norm(XY(truth.ball.vel)) < kStoppedSpeedMps)
-        pass.Close("stopped", ball, &out.passes);
+      if (kicker >= 0 && kicker < nk)
+        pass.Kick(kicker, keepers[kicker].pass_receiver().value_or(-1), truth.time_s - recorder.pass_decision_s[kicker],
+                  Norm(XY(truth.ball.vel)), ball);
+    } else {
+      pass.Update(ball, Norm(XY(truth.ball.vel)), true_keepers, true_takers);
     }
     reason = referee.Update({truth.time_s, ball, true_keepers, true_takers});
   }
-  if (pass.active) pass.Close("ended", XY(sim.truth().ball.pos), &out.passes);
+  pass.Finish(XY(sim.truth().ball.pos));
+  out.passes = pass.passes();
 
   // the terminal updates
   decisions.EndEpisode(referee.end_s(), reason);

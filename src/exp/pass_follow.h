@@ -1,0 +1,117 @@
+// What became of each keeper's kick, judged on the true state, with one set
+// of rules for both worlds. PassFollower follows one kick until a robot has
+// the ball (received by a keeper, intercepted by a taker), the ball leaves
+// the region or stops; a new kick ends the one followed ("ended"), so does
+// the episode's end.
+//
+// The embedded episode tells PassFollower of a kick the step its foot meets
+// the ball (the simulator knows). On the real server LivePassJudge finds
+// that moment on the monitor's truth: the ball's speed, from successive
+// monitor frames, jumps near a keeper whose kick motion started shortly
+// before; a kick motion with no such jump missed the ball.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "exp/keepaway_episode.h"
+#include "geometry/geometry.h"
+#include "keepaway/task.h"
+
+namespace ka::exp {
+
+struct PassFollowParams {
+  double receive_distance_m = 0.3;  // m, a robot this near the ball after a kick has received it, ours
+  double stopped_speed_mps = 0.05;  // m/s, a pass slower than this has stopped, ours
+};
+
+// Follows one kick at a time; the finished ones are kept in kick order.
+class PassFollower {
+ public:
+  explicit PassFollower(const keepaway::Region& region, PassFollowParams p = {}) : region_(region), p_(p) {}
+
+  // Keeper `passer`'s kick met the ball, now at `ball`: the kick followed so
+  // far ends there ("ended"), this one is followed. `intended` is the keeper
+  // it was aimed at (-1: none), `skill_s` the time since the decision to
+  // pass, `speed_mps` the ball's speed just after the kick.
+  void Kick(int passer, int intended, double skill_s, double speed_mps, Vec2 ball);
+  // The kick followed left the foot faster than first seen (the real
+  // server's foot pushes the ball over a few cycles): its speed is the highest.
+  void RaiseSpeed(double speed_mps);
+  // One look at the true state after a step without a kick: the first robot
+  // (keepers, then takers, in index order; not the passer) within the receive
+  // distance has the ball; else the ball out of the region; else a ball
+  // slower than the stopped speed.
+  void Update(Vec2 ball, double ball_speed_mps, std::span<const Vec2> keepers, std::span<const Vec2> takers);
+  // The episode's end: the kick followed ends "ended" at `ball`.
+  void Finish(Vec2 ball);
+
+  bool following() const { return active_; }
+  const std::vector<PassRecord>& passes() const { return done_; }
+  void Clear();
+
+ private:
+  void Close(const char* outcome, Vec2 ball);
+
+  keepaway::Region region_;
+  PassFollowParams p_;
+  bool active_ = false;
+  PassRecord rec_;
+  Vec2 from_;
+  std::vector<PassRecord> done_;
+};
+
+struct LivePassParams {
+  double kick_jump_mps = 0.5;       // m/s, a rise of the ball's speed between two monitor frames that is a kick, ours
+  double kick_reach_m = 0.5;        // m, the ball this near the kicker's ground point before the jump, ours
+  double kick_contact_max_s = 1.5;  // s of game time from a kick motion's start to its jump, at most; later: a miss, ours
+  double speed_window_s = 0.1;      // s, a kick's speed is the highest in this long after the jump, ours
+  double frame_gap_max_s = 0.2;     // s, two monitor frames further apart give no ball velocity, ours
+  PassFollowParams follow;
+};
+
+// The passes of a live episode, judged on the monitor's frames (game time).
+//
+// A kick starts at the monitor frame where the ball's speed rises by
+// kick_jump_mps or more over the previous frame's while the ball was within
+// kick_reach_m of a keeper whose kick motion started at most
+// kick_contact_max_s before (KickStarted; the nearest such keeper is the
+// passer). The kick motion alone would start it too early (the wind-up
+// before the foot meets the ball, the ball still at rest) and would count
+// kicks that miss; the jump alone would count a keeper walking into the
+// ball. A kick motion with no jump in its time is a kick miss.
+class LivePassJudge {
+ public:
+  LivePassJudge(const keepaway::KeepawayParams& kp, LivePassParams p = {});
+
+  // A new episode starting at game time `start_s`.
+  void Reset(double start_s);
+  // Keeper `keeper` decided to pass at game time `game_s` (its skill time starts).
+  void PassDecided(int keeper, double game_s);
+  // Keeper `keeper`'s kick motion started at game time `game_s`, aimed at keeper `intended` (-1: none).
+  void KickStarted(int keeper, int intended, double game_s);
+  // One monitor frame with a new game time: the ball and the robots' ground points.
+  void Update(const keepaway::RefereeInput& in);
+  // The episode's end: the kick followed ends "ended".
+  void Finish();
+
+  const std::vector<PassRecord>& passes() const { return follower_.passes(); }
+  long long kick_misses() const { return misses_; }
+
+ private:
+  struct PendingKick {
+    bool pending = false;
+    int intended = -1;
+    double started_s = 0;
+  };
+  LivePassParams p_;
+  PassFollower follower_;
+  std::vector<double> decided_s_;     // per keeper, its last pass decision (the episode's start if none)
+  std::vector<PendingKick> kicks_;    // per keeper, a kick motion not yet matched to a jump
+  bool have_prev_ = false, have_speed_ = false;
+  double prev_t_ = 0, prev_speed_ = 0, kick_t_ = -1;
+  Vec2 prev_ball_, last_ball_;
+  long long misses_ = 0;
+};
+
+}  // namespace ka::exp
