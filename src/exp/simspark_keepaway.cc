@@ -10,6 +10,7 @@
 
 #include "core/io.h"
 #include "exp/keepaway_episode.h"
+#include "exp/keepaway_trainer.h"
 #include "exp/simspark_session.h"
 #include "exp/track_output.h"
 #include "keepaway/decisions.h"
@@ -28,25 +29,38 @@ using live::LiveSession;
 using live::WallNow;
 using simspark::Side;
 
-// s: after the placement the referee starts once the monitor shows the ball
-// and every robot where they were put (within kPlacedM), at most kSettleMaxS later; ours
-constexpr double kSettleMaxS = 2.0;
-constexpr double kPlacedM = 0.3;
-// s of game time between two PlayOn commands when the server's rules stop play; ours
-constexpr double kPlayOnRetryS = 0.2;
 // s, a ball belief older than this counts as unseen (one camera period and a cycle, as embedded)
 constexpr double kUnseenS = 0.07;
 constexpr int kProgressVersion = 1;
 
-// Counts the keepers' decisions of an episode.
+// Counts the keepers' decisions of an episode; `on_pass` (may be empty) hears of each pass decision.
 class DecisionCounter final : public keepaway::EpisodeObserver {
  public:
   void OnDecision(const keepaway::DecisionRecord& d) override {
     ++decisions;
     (d.action == 0 ? holds : passes) += 1;
+    if (d.action != 0 && on_pass) on_pass(d.keeper);
   }
   long long decisions = 0, holds = 0, passes = 0;
+  std::function<void(int keeper)> on_pass;
 };
+
+nlohmann::json PassRecordJson(const PassRecord& p) {
+  return {{"passer", p.passer},         {"intended", p.intended},     {"skill_s", p.skill_s}, {"speed_mps", p.speed_mps},
+          {"distance_m", p.distance_m}, {"outcome", p.outcome},       {"to_intended", p.to_intended}};
+}
+
+PassRecord PassRecordFromJson(const nlohmann::json& j) {
+  PassRecord p;
+  p.passer = j.at("passer").get<int>();
+  p.intended = j.at("intended").get<int>();
+  p.skill_s = j.at("skill_s").get<double>();
+  p.speed_mps = j.at("speed_mps").get<double>();
+  p.distance_m = j.at("distance_m").get<double>();
+  p.outcome = j.at("outcome").get<std::string>();
+  p.to_intended = j.at("to_intended").get<bool>();
+  return p;
+}
 
 std::string CellKey(const std::string& b, const std::string& t, int ep) { return b + "/" + t + "/" + std::to_string(ep); }
 
@@ -122,6 +136,8 @@ std::string FoulKey(const simspark::MonitorFoul& f) {
 
 nlohmann::json LiveEpisodeJson(const LiveEpisode& e) {
   const KeepawayEpisodeOutcome& o = e.outcome;
+  nlohmann::json passes = nlohmann::json::array();
+  for (const PassRecord& p : o.passes) passes.push_back(PassRecordJson(p));
   return {{"behavior", e.behavior},
           {"tracker", e.tracker},
           {"episode", o.episode},
@@ -134,10 +150,12 @@ nlohmann::json LiveEpisodeJson(const LiveEpisode& e) {
           {"hold_decisions", o.hold_decisions},
           {"pass_decisions", o.pass_decisions},
           {"kicks", o.kicks},
+          {"kick_misses", o.kick_misses},
           {"falls", o.falls},
           {"keeper_ball_error_m", o.keeper_ball_error_m},
           {"keeper_ball_unseen", o.keeper_ball_unseen},
           {"heard_ball_cycles", o.heard_ball_cycles},
+          {"passes", passes},
           {"fouls", e.fouls},
           {"play_on_restores", e.play_on_restores},
           {"session_game_s", e.session_game_s},
@@ -174,6 +192,10 @@ Result<LiveEpisode> LiveEpisodeFromJson(const nlohmann::json& j) {
     // absent in files of runs before they were written
     e.session_game_s = j.value("session_game_s", 0.0);
     e.session_wall_s = j.value("session_wall_s", 0.0);
+    // absent in files of runs before the passes were judged live
+    o.kick_misses = j.value("kick_misses", 0LL);
+    if (j.contains("passes"))
+      for (const auto& p : j.at("passes")) o.passes.push_back(PassRecordFromJson(p));
   } catch (const nlohmann::json::exception& x) {
     return Status::Error(std::string("a malformed episode: ") + x.what());
   }
@@ -207,6 +229,7 @@ std::optional<KeepawayTruth> KeepawayTruthFromScene(const simspark::MonitorScene
 
 void MonitorReferee::Reset(const simspark::MonitorScene& scene) {
   referee_.Reset(scene.time_s());
+  passes_.Reset(scene.time_s());
   last_time_s_ = scene.time_s();
   fouls_seen_ = scene.fouls().size();
   fouls_.clear();
@@ -224,7 +247,10 @@ keepaway::EndReason MonitorReferee::Update(const simspark::MonitorScene& scene) 
   if (!truth) return referee_.reason();  // a robot or the ball not in the scene: not judged
   last_time_s_ = truth->time_s;
   ++judged_;
-  return referee_.Update({truth->time_s, truth->ball, truth->keepers, truth->takers});
+  const keepaway::RefereeInput in{truth->time_s, truth->ball, truth->keepers, truth->takers};
+  // the passes first, as embedded: a pass that ends the episode is judged on its last frame
+  passes_.Update(in);
+  return referee_.Update(in);
 }
 
 Result<std::vector<std::string>> KeepawayPlacementCommands(const keepaway::EpisodeStart& start, double torso_z_m,
@@ -353,23 +379,22 @@ Result<SimsparkKeepawayResult> RunSimsparkKeepaway(const Config& config, const S
     auto agent_of = [&](int i) -> live::NaoAgent& { return *s.agents()[static_cast<std::size_t>(i)]->agent; };
 
     // one episode's state
-    enum class Stage { kPause, kSettle, kPlay, kDone } stage = Stage::kPause;
-    live::TrainerPause pause;
-    pause.Begin(true);
-    std::size_t next_job = 0;
+    std::vector<keepaway::EpisodeStart> starts;
+    for (const Job& j : jobs) starts.push_back(KeepawayStart(config, opt.seed, j.episode));
     Job job;
-    keepaway::EpisodeStart start;
     std::vector<std::unique_ptr<keepaway::KeeperPolicy>> owned;
     std::vector<keepaway::KeeperPolicy*> raw;
     std::unique_ptr<keepaway::KeeperDecisions> decisions;
     DecisionCounter counter;
-    MonitorReferee referee(kp);
     bool kicked_off = false;
     double last_end_game = -1, last_end_wall = wall0;
-    double stage_since = 0, last_play_on = -1e9, monitor_t = -1, monitor_wall = 0;
-    long long kicks0 = 0, falls0 = 0, restores = 0, err_n = 0, unseen_n = 0, heard_n = 0;
+    long long kicks0 = 0, falls0 = 0, err_n = 0, unseen_n = 0, heard_n = 0;
     double err_sum = 0;
-    auto game_time = [&] { return first.agent->last().game_state ? first.agent->last().game_state->game_time_s : 0.0; };
+    auto game_time_of = [&](int i) {
+      const auto& gs = agent_of(i).last().game_state;
+      return gs ? gs->game_time_s : 0.0;
+    };
+    std::vector<long long> kicks_seen(static_cast<std::size_t>(nk), 0);
     auto agents_now = [&](bool latest) {
       double t = latest ? -1e18 : 1e18;
       for (int i = 0; i < nk; ++i) {
@@ -385,12 +410,80 @@ Result<SimsparkKeepawayResult> RunSimsparkKeepaway(const Config& config, const S
         *falls += s.agents()[static_cast<std::size_t>(i)]->report.monitor_falls;
       }
     };
-    auto pause_all = [&](bool p) {
-      for (int i = 0; i < n; ++i) agent_of(i).set_paused(p);
-    };
     Status failed = Status::Ok();
 
-    auto finish_episode = [&]() -> Status {
+    // what the trainer does to this session
+    class Host final : public KeepawayTrainerHost {
+     public:
+      std::function<Status(const std::string&)> send;
+      std::function<void(bool)> pause;
+      std::function<Status(int, const keepaway::EpisodeStart&)> placed;
+      std::function<void()> started;
+      std::function<void(const simspark::MonitorScene&)> judged;
+      std::function<Status(int, const MonitorReferee&, long long)> ended;
+      Status SendMonitor(const std::string& m) override { return send(m); }
+      void PauseAgents(bool p) override { pause(p); }
+      Status EpisodePlaced(int i, const keepaway::EpisodeStart& st) override { return placed(i, st); }
+      void PlayStarted() override { started(); }
+      void Judged(const simspark::MonitorScene& sc) override { judged(sc); }
+      Status EpisodeEnded(int i, const MonitorReferee& r, long long restores) override { return ended(i, r, restores); }
+    } host;
+    KeepawayTrainerParams tp;
+    tp.stall_s = opt.server.timeout_s;
+    tp.torso_z_m = torso_z;
+    tp.ball_radius_m = config.sim.ball.radius_m;
+    KeepawayTrainer trainer(tp, kp, starts, &host);
+
+    host.send = [&](const std::string& m) { return s.SendMonitor(m); };
+    host.pause = [&](bool p) {
+      for (int i = 0; i < n; ++i) agent_of(i).set_paused(p);
+    };
+
+    // the episode placed: the keepers' policies and decisions, seeded as the embedded episode's
+    host.placed = [&](int index, const keepaway::EpisodeStart& start) -> Status {
+      job = jobs[static_cast<std::size_t>(index)];
+      auto made = policies.Make(job.behavior, nk, nt);
+      if (!made.ok()) return made.status();
+      owned = std::move(made).value();
+      raw.clear();
+      for (auto& p : owned) raw.push_back(p.get());
+      counter = DecisionCounter{};
+      // a pass decision starts the keeper's skill time, on the game clock the monitor's frames carry
+      counter.on_pass = [&](int k) { trainer.referee().passes().PassDecided(k, game_time_of(k)); };
+      decisions = std::make_unique<keepaway::KeeperDecisions>(raw, KeepawayPolicyStream(opt.seed, job.episode), &counter);
+      decisions->StartEpisode(agents_now(false));
+      // every agent starts afresh where it is put (field frame), on the cell's tracker
+      for (int i = 0; i < n; ++i) {
+        live::NaoAgent& a = agent_of(i);
+        a.StartRun(i < nk ? start.keepers[static_cast<std::size_t>(i)] : start.takers[static_cast<std::size_t>(i - nk)]);
+        a.set_control_tracker(TrackerIndex(a, i < nk ? job.tracker : opt.taker_tracker));
+        if (i < nk) a.set_decisions(decisions.get());
+      }
+      return Status::Ok();
+    };
+
+    // the referee starts: the episode's counters
+    host.started = [&] {
+      for (int k = 0; k < nk; ++k) kicks_seen[static_cast<std::size_t>(k)] = agent_of(k).motion().kicks();
+      totals(&kicks0, &falls0);
+      err_n = unseen_n = heard_n = 0;
+      err_sum = 0;
+    };
+
+    // how well the keepers know the ball, and who acts on a heard one (evaluation only)
+    host.judged = [&](const simspark::MonitorScene& scene) {
+      const Vec2 ball = XY(*scene.Ball());
+      for (int i = 0; i < n; ++i) {
+        const agent::WorldModel& wm = agent_of(i).world();
+        if (wm.ball_known() && wm.ball_from_hearing()) ++heard_n;
+        if (i >= nk || !wm.ball_known()) continue;
+        err_sum += Distance(wm.ball(), ball);
+        ++err_n;
+        unseen_n += wm.time_since_ball_seen() > kUnseenS;
+      }
+    };
+
+    host.ended = [&](int, const MonitorReferee& referee, long long restores) -> Status {
       const keepaway::Referee& r = referee.referee();
       LiveEpisode e;
       e.behavior = job.behavior;
@@ -412,6 +505,9 @@ Result<SimsparkKeepawayResult> RunSimsparkKeepaway(const Config& config, const S
       o.keeper_ball_error_m = err_n > 0 ? err_sum / static_cast<double>(err_n) : 0.0;
       o.keeper_ball_unseen = err_n > 0 ? static_cast<double>(unseen_n) / static_cast<double>(err_n) : 0.0;
       o.heard_ball_cycles = heard_n;
+      // the passes on the monitor's truth
+      o.passes = referee.passes().passes();
+      o.kick_misses = referee.passes().kick_misses();
       e.fouls = referee.fouls();
       e.play_on_restores = restores;
       const double game_now = first.agent->last().now_s.value_or(0);
@@ -432,125 +528,30 @@ Result<SimsparkKeepawayResult> RunSimsparkKeepaway(const Config& config, const S
       return Status::Ok();
     };
 
-    auto place = [&]() -> Status {
-      job = jobs[next_job++];
-      start = KeepawayStart(config, opt.seed, job.episode);
-      auto cmds = KeepawayPlacementCommands(start, torso_z, config.sim.ball.radius_m);
-      if (!cmds.ok()) return cmds.status();
-      for (const auto& c : *cmds) KA_RETURN_IF_ERROR(s.SendMonitor(c));
-      // the keepers' policies and decisions, seeded as the embedded episode's
-      auto made = policies.Make(job.behavior, nk, nt);
-      if (!made.ok()) return made.status();
-      owned = std::move(made).value();
-      raw.clear();
-      for (auto& p : owned) raw.push_back(p.get());
-      counter = DecisionCounter{};
-      decisions = std::make_unique<keepaway::KeeperDecisions>(raw, KeepawayPolicyStream(opt.seed, job.episode), &counter);
-      decisions->StartEpisode(agents_now(false));
-      // every agent starts afresh where it is put (field frame), on the cell's tracker
-      for (int i = 0; i < n; ++i) {
-        live::NaoAgent& a = agent_of(i);
-        a.StartRun(i < nk ? start.keepers[static_cast<std::size_t>(i)] : start.takers[static_cast<std::size_t>(i - nk)]);
-        a.set_control_tracker(TrackerIndex(a, i < nk ? job.tracker : opt.taker_tracker));
-        if (i < nk) a.set_decisions(decisions.get());
-      }
-      return Status::Ok();
-    };
-
-    auto placed = [&] {
-      const auto t = KeepawayTruthFromScene(s.scene(), nk, nt);
-      if (!t || Distance(t->ball, start.ball) > kPlacedM) return false;
-      for (int k = 0; k < nk; ++k)
-        if (Distance(t->keepers[static_cast<std::size_t>(k)], start.keepers[static_cast<std::size_t>(k)].p) > kPlacedM) return false;
-      for (int j = 0; j < nt; ++j)
-        if (Distance(t->takers[static_cast<std::size_t>(j)], start.takers[static_cast<std::size_t>(j)].p) > kPlacedM) return false;
-      return true;
-    };
-
-    s.set_done([&] { return stage == Stage::kDone || !failed.ok(); });
+    s.set_done([&] { return trainer.done() || !failed.ok(); });
     s.set_on_clock([&]() -> Status {
-      if (!kicked_off || stage == Stage::kDone) return Status::Ok();
-      const double now = first.agent->last().now_s.value_or(0), t = game_time();
-      switch (stage) {
-        case Stage::kPause: {
-          // the robots stand, the clock goes back to 0; then the next episode's placement
-          if (next_job >= jobs.size()) {
-            stage = Stage::kDone;
-            break;
-          }
-          bool busy = false;
-          for (int i = 0; i < n; ++i) busy = busy || agent_of(i).motion().busy();
-          auto ready = pause.Step(s, now, t, busy);
-          if (!ready.ok()) return ready.status();
-          if (*ready) {
-            KA_RETURN_IF_ERROR(place());
-            stage = Stage::kSettle;
-            stage_since = now;
-          }
-          break;
+      if (!kicked_off || trainer.done()) return Status::Ok();
+      // the keepers' kick motions that started, each with the keeper it aims at
+      if (trainer.stage() == TrainerStage::kPlay)
+        for (int k = 0; k < nk; ++k) {
+          const long long kicks = agent_of(k).motion().kicks();
+          if (kicks == kicks_seen[static_cast<std::size_t>(k)]) continue;
+          kicks_seen[static_cast<std::size_t>(k)] = kicks;
+          const keepaway::KeeperAgent* keeper = agent_of(k).keeper();
+          trainer.referee().passes().KickStarted(k, keeper ? keeper->pass_receiver().value_or(-1) : -1, game_time_of(k));
         }
-        case Stage::kSettle:
-          if (placed() || now - stage_since > kSettleMaxS) {
-            referee.Reset(s.scene());
-            totals(&kicks0, &falls0);
-            restores = err_n = unseen_n = heard_n = 0;
-            err_sum = 0;
-            last_play_on = -1e9;
-            monitor_t = s.scene().time_s();
-            monitor_wall = WallNow();
-            pause_all(false);
-            stage = Stage::kPlay;
-          }
-          break;
-        case Stage::kPlay: {
-          const long long judged = referee.judged();
-          const keepaway::EndReason reason = referee.Update(s.scene());
-          if (referee.judged() > judged) {
-            // how well the keepers know the ball, and who acts on a heard one (evaluation only)
-            const Vec2 ball = XY(*s.scene().Ball());
-            for (int i = 0; i < n; ++i) {
-              const agent::WorldModel& wm = agent_of(i).world();
-              if (wm.ball_known() && wm.ball_from_hearing()) ++heard_n;
-              if (i >= nk || !wm.ball_known()) continue;
-              err_sum += Distance(wm.ball(), ball);
-              ++err_n;
-              unseen_n += wm.time_since_ball_seen() > kUnseenS;
-            }
-          }
-          // a server whose clock stands still stalls the run
-          if (s.scene().time_s() > monitor_t) {
-            monitor_t = s.scene().time_s();
-            monitor_wall = WallNow();
-          } else if (WallNow() - monitor_wall > opt.server.timeout_s) {
-            return Status::Error("the server stalls: the monitor's game clock stood still for " +
-                                 FormatDouble(opt.server.timeout_s) + " s");
-          }
-          if (reason != keepaway::EndReason::kNone) {
-            KA_RETURN_IF_ERROR(finish_episode());
-            pause_all(true);
-            stage = Stage::kPause;
-            pause.Begin(true);
-            break;
-          }
-          // the server's rules stopped play (a foul's free kick): play on
-          const auto& gs = first.agent->last().game_state;
-          if (gs && gs->play_mode != simspark::ServerPlayMode::kPlayOn && gs->play_mode != simspark::ServerPlayMode::kUnknown &&
-              t - last_play_on >= kPlayOnRetryS) {
-            KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)));
-            last_play_on = t;
-            ++restores;
-          }
-          break;
-        }
-        case Stage::kDone:
-          break;
-      }
-      return Status::Ok();
+      TrainerClocks c;
+      c.agent_s = first.agent->last().now_s.value_or(0);
+      c.game_s = game_time_of(0);
+      if (const auto& gs = first.agent->last().game_state) c.play_mode = gs->play_mode;
+      for (int i = 0; i < n; ++i) c.busy = c.busy || agent_of(i).motion().busy();
+      c.wall_s = WallNow();
+      return trainer.Step(c, s.scene());
     });
 
     // connect every robot, then kick off once the last one stands; then the episodes
     const double connect_limit_s = 30.0 + 10.0 * n;  // s of wall time to make every robot; ours
-    while (stage != Stage::kDone) {
+    while (!trainer.done()) {
       KA_RETURN_IF_ERROR(s.Pump());
       const int have = static_cast<int>(s.agents().size());
       if (have < n && s.LastAgentSettled(live::kSettleCyclesPerAgent)) {

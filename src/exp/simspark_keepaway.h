@@ -24,6 +24,7 @@
 #include "core/status.h"
 #include "exp/baselines.h"
 #include "exp/config.h"
+#include "exp/pass_follow.h"
 #include "keepaway/task.h"
 #include "live/session.h"
 #include "rl/sarsa.h"
@@ -88,19 +89,24 @@ std::optional<KeepawayTruth> KeepawayTruthFromScene(const simspark::MonitorScene
 
 // keepaway::Referee fed from monitor frames: each new game time of the
 // scene is one judgement; fouls the scene reports after Reset are counted.
+// The same frames go to the pass judge (passes()), which the live loop
+// tells of the keepers' pass decisions and kick motions.
 class MonitorReferee {
  public:
-  explicit MonitorReferee(const keepaway::KeepawayParams& p) : p_(p), referee_(p) {}
+  explicit MonitorReferee(const keepaway::KeepawayParams& p) : p_(p), referee_(p), passes_(p) {}
   void Reset(const simspark::MonitorScene& scene);
   // Judges the scene if its clock advanced; the end reason so far.
   keepaway::EndReason Update(const simspark::MonitorScene& scene);
   const keepaway::Referee& referee() const { return referee_; }
   const FoulCounts& fouls() const { return fouls_; }
   long long judged() const { return judged_; }
+  LivePassJudge& passes() { return passes_; }
+  const LivePassJudge& passes() const { return passes_; }
 
  private:
   keepaway::KeepawayParams p_;
   keepaway::Referee referee_;
+  LivePassJudge passes_;
   double last_time_s_ = -1;
   std::size_t fouls_seen_ = 0;
   FoulCounts fouls_;

@@ -12,6 +12,7 @@
 
 #include "core/io.h"
 #include "exp/keepaway_episode.h"
+#include "exp/monitor_frame_for_test.h"
 #include "exp/real_server_for_test.h"
 
 namespace ka::exp {
@@ -23,29 +24,7 @@ std::string TempDir(const std::string& name) {
   return p.string();
 }
 
-std::string Num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4f", v);
-  return b;
-}
-
-// A monitor full frame: the ball and each robot's torso at the given places
-// (a robot: its body mesh with the team and number materials), `header`
-// added to the header (fouls).
-std::string Frame(double t, Vec2 ball, const std::vector<Vec2>& keepers, const std::vector<Vec2>& takers,
-                  const std::string& header = "") {
-  std::string s = "((time " + Num(t) + ")(play_mode 3)" + header + ")(RSG 0 1)(";
-  s += "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 " + Num(ball.x) + " " + Num(ball.y) +
-       " 0.042 1)(nd StaticMesh (setVisible 1) (load models/soccerball.obj)))";
-  auto robot = [&](Vec2 p, int unum, const char* side) {
-    s += "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 " + Num(p.x) + " " + Num(p.y) +
-         " 0.38 1)(nd StaticMesh (load models/naobody0.obj) (resetMaterials matNum" + std::to_string(unum) + " " + side +
-         " naowhite)))";
-  };
-  for (std::size_t k = 0; k < keepers.size(); ++k) robot(keepers[k], static_cast<int>(k) + 1, "matLeft");
-  for (std::size_t j = 0; j < takers.size(); ++j) robot(takers[j], static_cast<int>(j) + 1, "matRight");
-  return s + ")";
-}
+using testing::Frame;
 
 const std::vector<Vec2> kKeepers = {{-2, -2}, {2, -2}, {2, 2}};
 
@@ -121,6 +100,136 @@ TEST(SimsparkKeepaway, MonitorRefereeEndsOnATakersTouchAndCountsFouls) {
   EXPECT_EQ(ref.fouls().count("keeper_incapable"), 0u);
 }
 
+// Monitor frames 50 a second for the pass judge behind a MonitorReferee:
+// the keepers stand at kKeepers, the ball starts 0.25 m in front of keeper 1.
+class LivePassScene {
+ public:
+  explicit LivePassScene(std::vector<Vec2> takers) : ref(keepaway::KeepawayParams{}), takers_(std::move(takers)) {
+    EXPECT_TRUE(s.Apply(Frame(t, ball, kKeepers, takers_)).ok());
+    ref.Reset(s);
+  }
+  // One frame later, the ball moved at `vel` (m/s) since the last one.
+  keepaway::EndReason Step(Vec2 vel) {
+    t += 0.02;
+    ball = ball + vel * 0.02;
+    EXPECT_TRUE(s.Apply(Frame(t, ball, kKeepers, takers_)).ok());
+    return ref.Update(s);
+  }
+  void Rest(int frames) {
+    for (int i = 0; i < frames; ++i) Step({0, 0});
+  }
+  // The ball rolls at `vel` until the episode ends or `frames` pass.
+  keepaway::EndReason Roll(Vec2 vel, int frames) {
+    keepaway::EndReason r = keepaway::EndReason::kNone;
+    for (int i = 0; i < frames && r == keepaway::EndReason::kNone; ++i) r = Step(vel);
+    return r;
+  }
+  MonitorReferee ref;
+  simspark::MonitorScene s;
+  double t = 0.5;
+  Vec2 ball{-1.75, -2};
+
+ private:
+  std::vector<Vec2> takers_;
+};
+
+// Keeper 1 decides to pass to keeper 2, its kick motion starts, the foot
+// meets the ball 0.2 s later (the ball's speed jumps, 1.5 then 2 m/s); the
+// ball rolls to keeper 2, who receives it. The skill time runs from the
+// decision to the jump, the speed is the kick's highest.
+TEST(SimsparkKeepaway, LivePassJudgeFollowsAPassToItsReceiver) {
+  LivePassScene sc({{-2, 2}});
+  sc.Rest(5);
+  sc.ref.passes().PassDecided(0, sc.t);
+  const double decided = sc.t;
+  sc.Rest(5);
+  sc.ref.passes().KickStarted(0, 1, sc.t);
+  sc.Rest(10);  // the wind-up: the ball at rest
+  EXPECT_TRUE(sc.ref.passes().passes().empty());
+  const Vec2 from = sc.ball + Vec2{0.03, 0};
+  sc.Step({1.5, 0});
+  const double jump = sc.t;
+  EXPECT_EQ(sc.Roll({2, 0}, 100), keepaway::EndReason::kNone);  // past keeper 2, still in the region
+  sc.ref.passes().Finish();
+  const auto& p = sc.ref.passes().passes();
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].outcome, "received");
+  EXPECT_EQ(p[0].passer, 0);
+  EXPECT_EQ(p[0].intended, 1);
+  EXPECT_TRUE(p[0].to_intended);
+  EXPECT_NEAR(p[0].skill_s, jump - decided, 1e-6);
+  EXPECT_NEAR(p[0].speed_mps, 2.0, 0.02);
+  // received 0.3 m before keeper 2 at (2, -2)
+  EXPECT_NEAR(p[0].distance_m, 1.7 - from.x, 0.05);
+  EXPECT_EQ(sc.ref.passes().kick_misses(), 0);
+}
+
+// A pass to keeper 3 runs into the taker standing on its line: intercepted,
+// not received, and the episode then ends with the taker's touch; the pass
+// is not counted again at the end. The passer standing by the ball does not
+// receive its own kick.
+TEST(SimsparkKeepaway, LivePassJudgeSeesAnInterception) {
+  LivePassScene sc({{0, 0}});
+  sc.ref.passes().PassDecided(0, sc.t);
+  sc.ref.passes().KickStarted(0, 2, sc.t);
+  sc.Rest(10);
+  const Vec2 dir = Normalized(kKeepers[2] - sc.ball);
+  EXPECT_EQ(sc.Roll(dir * 2.5, 300), keepaway::EndReason::kTaken);
+  sc.ref.passes().Finish();
+  const auto& p = sc.ref.passes().passes();
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].outcome, "intercepted");
+  EXPECT_EQ(p[0].intended, 2);
+  EXPECT_FALSE(p[0].to_intended);
+  EXPECT_NEAR(p[0].speed_mps, 2.5, 0.02);
+}
+
+// A kick out of the region: the pass ends "out" on the frame the referee
+// ends the episode. Before it, the ball pushed by a keeper without a kick
+// motion is no kick, and another keeper's kick motion that never meets the
+// ball is a miss once its time has passed.
+TEST(SimsparkKeepaway, LivePassJudgeSeesABallKickedOutAndCountsMisses) {
+  LivePassScene sc({{-2, 2}});
+  sc.Rest(3);
+  sc.Roll({0.8, 0}, 5);  // a push: the speed jumps, but no kick motion runs
+  sc.Rest(3);
+  EXPECT_TRUE(sc.ref.passes().passes().empty());
+  sc.ref.passes().KickStarted(2, 0, sc.t);  // keeper 3, far from the ball
+  sc.Rest(60);
+  EXPECT_EQ(sc.ref.passes().kick_misses(), 0);  // its time runs still
+  sc.ref.passes().KickStarted(0, 1, sc.t);
+  sc.Rest(30);
+  EXPECT_EQ(sc.ref.passes().kick_misses(), 1);
+  EXPECT_EQ(sc.Roll({0, -2}, 100), keepaway::EndReason::kOut);
+  sc.ref.passes().Finish();
+  const auto& p = sc.ref.passes().passes();
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].outcome, "out");
+  EXPECT_EQ(p[0].passer, 0);
+  EXPECT_EQ(sc.ref.passes().kick_misses(), 1);
+}
+
+// A weak kick that stops short of everyone is "stopped"; a reset starts
+// the next episode with no passes and no misses.
+TEST(SimsparkKeepaway, LivePassJudgeSeesAStoppedPassAndStartsAfreshEachEpisode) {
+  LivePassScene sc({{-2, 2}});
+  sc.ref.passes().KickStarted(0, 1, sc.t);
+  sc.Rest(5);
+  sc.Roll({1, 0}, 10);
+  sc.Rest(2);
+  sc.ref.passes().KickStarted(1, 0, sc.t);
+  sc.Rest(100);
+  sc.ref.passes().Finish();
+  ASSERT_EQ(sc.ref.passes().passes().size(), 1u);
+  EXPECT_EQ(sc.ref.passes().passes()[0].outcome, "stopped");
+  EXPECT_NEAR(sc.ref.passes().passes()[0].distance_m, 0.2 - 0.02, 1e-3);
+  EXPECT_EQ(sc.ref.passes().kick_misses(), 1);
+  sc.ref.Reset(sc.s);
+  sc.ref.passes().Finish();
+  EXPECT_TRUE(sc.ref.passes().passes().empty());
+  EXPECT_EQ(sc.ref.passes().kick_misses(), 0);
+}
+
 // The placement: every robot moved upright to the start the embedded task
 // draws for the same seed and episode, the ball, play on.
 TEST(SimsparkKeepaway, PlacementCommandsPutTheEmbeddedStart) {
@@ -151,6 +260,9 @@ LiveEpisode MakeEpisode(const std::string& b, const std::string& t, int ep, doub
   e.outcome.reason = keepaway::EndReason::kTaken;
   e.outcome.decisions = 3;
   e.fouls["touching"] = ep;
+  e.outcome.kick_misses = ep % 2;
+  e.outcome.passes.push_back({0, 1, 0.75, 2.5, 3.25, "received", true});
+  e.outcome.passes.push_back({1, 2, 1.5, 1.0, 0.5, "stopped", false});
   e.session_game_s = d + 2;
   e.session_wall_s = (d + 2) / 5;
   return e;
@@ -161,6 +273,16 @@ TEST(SimsparkKeepaway, EpisodesRoundTripThroughJson) {
   auto back = LiveEpisodeFromJson(LiveEpisodeJson(e));
   ASSERT_TRUE(back.ok()) << back.status().message();
   EXPECT_EQ(LiveEpisodeJson(*back), LiveEpisodeJson(e));
+  ASSERT_EQ(back->outcome.passes.size(), 2u);
+  EXPECT_EQ(back->outcome.passes[1].outcome, "stopped");
+  EXPECT_DOUBLE_EQ(back->outcome.passes[0].skill_s, 0.75);
+  // a line of a run before the passes were judged live reads with none
+  nlohmann::json old = LiveEpisodeJson(e);
+  old.erase("passes");
+  old.erase("kick_misses");
+  auto before = LiveEpisodeFromJson(old);
+  ASSERT_TRUE(before.ok()) << before.status().message();
+  EXPECT_TRUE(before->outcome.passes.empty());
   nlohmann::json bad = LiveEpisodeJson(e);
   bad["ended"] = "never";
   EXPECT_FALSE(LiveEpisodeFromJson(bad).ok());

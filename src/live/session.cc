@@ -228,6 +228,11 @@ Status PrepareRecordDir(const ServerOptions& s) {
 }
 
 Result<bool> TrainerPause::Step(LiveSession& s, double now_s, double game_time_s, bool motion_busy) {
+  return Step([&s](const std::string& m) { return s.SendMonitor(m); }, s.scene().time_s(), now_s, game_time_s, motion_busy);
+}
+
+Result<bool> TrainerPause::Step(const std::function<Status(const std::string&)>& send, double monitor_time_s, double now_s,
+                                double game_time_s, bool motion_busy) {
   if (since_s_ < 0) since_s_ = now_s;
   // the robots stand
   if (stopping_) {
@@ -239,11 +244,11 @@ Result<bool> TrainerPause::Step(LiveSession& s, double now_s, double game_time_s
   }
   // the clock back to 0, until both clocks show it
   if (!reset_sent_) {
-    KA_RETURN_IF_ERROR(s.SendMonitor("(time 0)"));
+    KA_RETURN_IF_ERROR(send("(time 0)"));
     reset_sent_ = true;
     return false;
   }
-  if (game_time_s < 5.0 && s.scene().time_s() <= game_time_s + 0.05) return true;
+  if (game_time_s < 5.0 && monitor_time_s <= game_time_s + 0.05) return true;
   if (now_s - since_s_ > kClockResetMaxS)
     return Status::Error("the server did not set its clock back for the next run (trainer command (time 0))");
   return false;

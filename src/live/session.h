@@ -166,6 +166,10 @@ class TrainerPause {
   // One step at the first agent's time `now_s` and game time; true once
   // the next run may be placed (the pause is then over).
   Result<bool> Step(LiveSession& s, double now_s, double game_time_s, bool motion_busy);
+  // The same without a session: `send` takes the trainer's command,
+  // `monitor_time_s` is the monitor scene's game clock.
+  Result<bool> Step(const std::function<Status(const std::string&)>& send, double monitor_time_s, double now_s,
+                    double game_time_s, bool motion_busy);
 
  private:
   bool stopping_ = false, reset_sent_ = false;
