@@ -36,6 +36,20 @@ track::BallMeasurement MakeBallMeasurement(Vec2 pos, const sim::Odometry& odo, c
   return z;
 }
 
+WorldModel::WorldModel(const WorldModel& o)
+    : config_(o.config_), localizer_(o.localizer_), was_fallen_(o.was_fallen_), fallback_(o.fallback_),
+      control_(o.control_), time_s_(o.time_s_), last_seen_s_(o.last_seen_s_), last_heard_s_(o.last_heard_s_),
+      cycle_(o.cycle_), camera_(o.camera_), self_frame_(o.self_frame_), odometry_(o.odometry_),
+      measurement_(o.measurement_), heard_(o.heard_), players_(o.players_) {
+  trackers_.reserve(o.trackers_.size());
+  for (const auto& t : o.trackers_) trackers_.push_back(t->Copy());
+}
+
+WorldModel& WorldModel::operator=(const WorldModel& o) {
+  if (this != &o) *this = WorldModel(o);
+  return *this;
+}
+
 WorldModel::WorldModel(const Config& config, std::vector<std::unique_ptr<track::BallTracker>> trackers, int control)
     : config_(config), localizer_(config.localizer, config.field), trackers_(std::move(trackers)), fallback_(config.comm), control_(control) {
   KA_CHECK(!trackers_.empty());

@@ -67,6 +67,11 @@ class WorldModel {
   // `trackers` all see the same measurements; `control` indexes the one the
   // skills use.
   WorldModel(const Config& config, std::vector<std::unique_ptr<track::BallTracker>> trackers, int control);
+  // A copy believes what the original believes, every tracker's state included.
+  WorldModel(const WorldModel& o);
+  WorldModel& operator=(const WorldModel& o);
+  WorldModel(WorldModel&&) noexcept = default;
+  WorldModel& operator=(WorldModel&&) noexcept = default;
 
   // Starts an episode at a known pose (the beam).
   void Reset(const Pose2& start_pose, double time_s);

@@ -1,4 +1,4 @@
-ka_module(exp DEPS sim agent track keepaway rl simspark live motion core nlohmann_json::nlohmann_json Threads::Threads)
+ka_module(exp DEPS sim agent track keepaway env rl simspark live motion core nlohmann_json::nlohmann_json Threads::Threads)
 if(KA_PCH)
   target_precompile_headers(ka_exp PRIVATE <nlohmann/json.hpp> <Eigen/Core>)
   target_precompile_headers(ka_exp_test PRIVATE <nlohmann/json.hpp> <Eigen/Core>)

@@ -90,6 +90,39 @@ TEST(KeepawayEpisode, ThreeVersusTwoAndFourVersusThreeRun) {
   }
 }
 
+TEST(KeepawayEpisode, ASteppedAlwaysHoldEpisodeIsTheRunnersEpisode) {
+  const Config c;
+  auto game = env::KeepawayGame::Create(MakeKeepawaySetup(c), 4, "ekf", "ekf");
+  ASSERT_TRUE(game.ok()) << game.status().message();
+  for (int ep = 0; ep < 3; ++ep) {
+    Policies p("always-hold", 3, 1);
+    Log log;
+    auto run = RunKeepawayEpisode(c, {ep, 4, "ekf", "ekf"}, p.ptrs, &log);
+    ASSERT_TRUE(run.ok());
+    auto stepped = env::KeepawayEpisode::Create(*game, ep);
+    ASSERT_TRUE(stepped.ok());
+    std::size_t i = 0;
+    while (!stepped->done()) {
+      const env::KeeperDecision& d = stepped->decision();
+      ASSERT_LT(i, log.decisions.size());
+      EXPECT_EQ(d.keeper, log.decisions[i].keeper);
+      EXPECT_EQ(d.time_s, log.decisions[i].time_s);
+      EXPECT_EQ(d.state, log.decisions[i].state);
+      EXPECT_EQ(d.reward_s, log.decisions[i].reward_s);
+      ASSERT_TRUE(stepped->Act(0).ok());
+      ++i;
+    }
+    EXPECT_EQ(i, log.decisions.size());
+    const KeepawayEpisodeOutcome& o = stepped->outcome();
+    EXPECT_EQ(o.duration_s, run->duration_s);
+    EXPECT_EQ(o.cycles, run->cycles);
+    EXPECT_EQ(o.kicks, run->kicks);
+    EXPECT_EQ(o.keeper_ball_error_m, run->keeper_ball_error_m);
+    EXPECT_EQ(o.heard_ball_cycles, run->heard_ball_cycles);
+    EXPECT_EQ(stepped->terminal_reward_s(), log.ends[0].terminal_reward_s);
+  }
+}
+
 TEST(KeepawayEpisode, BadSetupsAreRefused) {
   Config c;
   c.keepaway.region_length_m = c.keepaway.region_width_m = 0.5;

@@ -167,7 +167,14 @@ void KeeperAgent::ChooseOpenTarget(const Beliefs& b, double now) {
 }
 
 sim::Command KeeperAgent::Act(const agent::WorldModel& wm, const sim::Percepts& per, KeeperDecisions& decisions) {
-  sim::Command cmd;
+  const KeepawayState* s = Prepare(wm, per);
+  return Finish(wm, per, s ? decisions.Decide(index_, wm.time_s(), s->vars) : 0);
+}
+
+const KeepawayState* KeeperAgent::Prepare(const agent::WorldModel& wm, const sim::Percepts& per) {
+  cmd_ = sim::Command{};
+  cycle_done_ = deciding_ = false;
+  sim::Command& cmd = cmd_;
   const double now = wm.time_s();
   memory_.Update(wm, true);
   // broadcast the ball in turn: one keeper every second cycle, what a listener can hear (SimSpark)
@@ -179,9 +186,11 @@ sim::Command KeeperAgent::Act(const agent::WorldModel& wm, const sim::Percepts& 
     role_ = KeeperRole::kSearch;
     head_.Control(wm, per, false, &cmd);
     if (!per.fallen) cmd.walk.omega_rps = p_.skill.search_turn_rps;
-    return cmd;
+    cycle_done_ = true;
+    return nullptr;
   }
-  const Beliefs b = TakeBeliefs(wm);
+  beliefs_ = TakeBeliefs(wm);
+  const Beliefs& b = beliefs_;
   const Vec2 ball = b.ball;
   const double ball_dist = Distance(b.self.p, ball);
 
@@ -199,7 +208,8 @@ sim::Command KeeperAgent::Act(const agent::WorldModel& wm, const sim::Percepts& 
     action_ = Action::kNone;
   if (per.fallen) {
     head_.Control(wm, per, false, &cmd);
-    return cmd;
+    cycle_done_ = true;
+    return nullptr;
   }
 
   // in possession and free: decide (a keeper that does not know where everyone is holds)
@@ -207,14 +217,29 @@ sim::Command KeeperAgent::Act(const agent::WorldModel& wm, const sim::Percepts& 
     action_start_s_ = now;
     action_ = Action::kHold;
     if (auto view = View(b)) {
-      const KeepawayState s = ComputeState(*view);
-      const int a = decisions.Decide(index_, now, s.vars);
-      if (a >= 1) {
-        action_ = Action::kPass;
-        const int t = s.teammate_order[static_cast<std::size_t>(a - 1)];
-        receiver_ = t < index_ ? t : t + 1;  // view.teammates skips this keeper
-        kick_sent_ = kick_busy_seen_ = false;
-      }
+      state_ = ComputeState(*view);
+      deciding_ = true;
+      return &state_;
+    }
+  }
+  return nullptr;
+}
+
+sim::Command KeeperAgent::Finish(const agent::WorldModel& wm, const sim::Percepts& per, int a) {
+  if (cycle_done_) return cmd_;
+  sim::Command& cmd = cmd_;
+  const Beliefs& b = beliefs_;
+  const double now = wm.time_s();
+  const Vec2 ball = b.ball;
+  const double ball_dist = Distance(b.self.p, ball);
+  if (deciding_) {
+    deciding_ = false;
+    KA_CHECK(a >= 0 && a < NumActions(p_.keepers));
+    if (a >= 1) {
+      action_ = Action::kPass;
+      const int t = state_.teammate_order[static_cast<std::size_t>(a - 1)];
+      receiver_ = t < index_ ? t : t + 1;  // view.teammates skips this keeper
+      kick_sent_ = kick_busy_seen_ = false;
     }
   }
 

@@ -46,6 +46,13 @@ class KeeperAgent {
   void Reset();
   // One cycle: the world model has taken `per`. Decisions go through `decisions`.
   sim::Command Act(const agent::WorldModel& wm, const sim::Percepts& per, KeeperDecisions& decisions);
+  // The same cycle in two halves, for a caller that takes the decision
+  // itself (Act is Prepare, the decision, Finish): Prepare returns the state
+  // when this keeper must decide now (null otherwise, valid until Finish);
+  // Finish ends the cycle with `action` (0 hold, a >= 1 pass to the a-th
+  // nearest teammate; read only when Prepare asked for a decision).
+  const KeepawayState* Prepare(const agent::WorldModel& wm, const sim::Percepts& per);
+  sim::Command Finish(const agent::WorldModel& wm, const sim::Percepts& per, int action);
 
   KeeperRole role() const { return role_; }
   int index() const { return index_; }
@@ -82,6 +89,12 @@ class KeeperAgent {
   int glances_ = 0;
   std::optional<Vec2> open_target_;
   double open_chosen_s_ = -1e9;
+  // the cycle between Prepare and Finish
+  sim::Command cmd_;
+  Beliefs beliefs_;
+  bool cycle_done_ = false;   // the command is complete (searching, fallen)
+  bool deciding_ = false;     // Prepare asked for a decision
+  KeepawayState state_;
 };
 
 class TakerAgent {

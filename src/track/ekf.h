@@ -43,6 +43,7 @@ class PaperEkf final : public BallTracker {
   BallEstimate Estimate() const override;
   const TrackerStats& stats() const override { return stats_; }
   std::unique_ptr<BallTracker> Clone() const override;
+  std::unique_ptr<BallTracker> Copy() const override { return std::make_unique<PaperEkf>(*this); }
 
   // One axis: state [pos, vel] and its symmetric covariance.
   struct Axis {

@@ -23,6 +23,7 @@ class NaiveTracker final : public BallTracker {
   BallEstimate Estimate() const override { return est_; }
   const TrackerStats& stats() const override { return stats_; }
   std::unique_ptr<BallTracker> Clone() const override;
+  std::unique_ptr<BallTracker> Copy() const override { return std::make_unique<NaiveTracker>(*this); }
 
  private:
   DivergenceParams params_;

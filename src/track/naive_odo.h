@@ -22,6 +22,7 @@ class NaiveOdoTracker final : public BallTracker {
   BallEstimate Estimate() const override { return est_; }
   const TrackerStats& stats() const override { return stats_; }
   std::unique_ptr<BallTracker> Clone() const override;
+  std::unique_ptr<BallTracker> Copy() const override { return std::make_unique<NaiveOdoTracker>(*this); }
 
  private:
   void DivergenceReset();

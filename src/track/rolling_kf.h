@@ -51,6 +51,7 @@ class RollingKf final : public BallTracker {
   BallEstimate Estimate() const override;
   const TrackerStats& stats() const override { return stats_; }
   std::unique_ptr<BallTracker> Clone() const override;
+  std::unique_ptr<BallTracker> Copy() const override { return std::make_unique<RollingKf>(*this); }
 
   // The full 4x4 covariance of [x, y, vx, vy], column-major.
   const double* covariance() const { return cov_; }

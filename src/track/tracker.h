@@ -82,6 +82,9 @@ class BallTracker {
 
   // A fresh tracker of the same kind and parameters.
   virtual std::unique_ptr<BallTracker> Clone() const = 0;
+  // A copy of this tracker, its state included (a copied episode goes on
+  // from the same beliefs).
+  virtual std::unique_ptr<BallTracker> Copy() const = 0;
 };
 
 }  // namespace ka::track

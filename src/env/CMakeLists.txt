@@ -1,0 +1,1 @@
+ka_module(env DEPS sim agent track keepaway core)
