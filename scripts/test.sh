@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets everything up, builds in Release and under AddressSanitizer +
-# UndefinedBehaviorSanitizer, and runs every test in both; then fuzzes the
-# SimSpark parser for a bounded time.
+# UndefinedBehaviorSanitizer, and runs every test in both (and the Python
+# package's tests against the Release build); then fuzzes the SimSpark
+# parser for a bounded time.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -11,6 +12,7 @@ bash scripts/setup.sh
 servers_before=$(pgrep -x rcssserver3d | sort || true)
 bash scripts/build.sh release
 ctest --test-dir build --output-on-failure -j "$(nproc)"
+bash scripts/test_python.sh
 bash scripts/build.sh asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$(nproc)"
