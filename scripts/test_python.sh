@@ -9,9 +9,11 @@ if ! ls "$build"/python/_keepaway3d*.so >/dev/null 2>&1; then
   echo "test_python.sh: no _keepaway3d extension in $build/python (pybind11-dev and python3-dev: scripts/setup.sh)" >&2
   exit 1
 fi
-# an interpreter with numpy and pytest (Debian's python3 has them after scripts/setup.sh)
+# an interpreter with numpy and pytest: the one the extension was built for first, then
+# python3, then Debian's (which has them after scripts/setup.sh)
+built=$(sed -n 's/^_\{0,1\}Python3_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt" 2>/dev/null | head -1)
 py=""
-for c in python3 /usr/bin/python3; do
+for c in $built python3 /usr/bin/python3; do
   if "$c" -c 'import numpy, pytest' >/dev/null 2>&1; then py="$c"; break; fi
 done
 if [ -z "$py" ]; then
