@@ -1,10 +1,10 @@
-#include "exp/pass_follow.h"
+#include "env/pass_follow.h"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
-namespace ka::exp {
+namespace ka::env {
 namespace {
 
 const std::vector<Vec2> kFollowKeepers = {{-2, -2}, {2, -2}, {2, 2}};
@@ -62,4 +62,4 @@ TEST(PassFollow, ANewKickOrTheEndEndsTheOneFollowed) {
 }
 
 }  // namespace
-}  // namespace ka::exp
+}  // namespace ka::env
