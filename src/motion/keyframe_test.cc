@@ -62,10 +62,18 @@ TEST(Keyframe, ReachesEachFrameAtItsTimeAndIsContinuous) {
     // continuous: at most the largest change (the shoulder's 120 deg in 0.3 s) at the (1 - cos)/2 blend's peak rate pi/2
     EXPECT_LT(MaxDiff(prev, t), std::numbers::pi / 2 * (120 * kDegToRad) / 0.3 * 0.02 + 1e-9) << "cycle " << cycles;
     prev = t;
-    if (cycles == 20) EXPECT_LT(MaxDiff(t, f0), 1e-9) << "frame 0 reached at 0.4 s";
-    if (cycles == 30) EXPECT_LT(MaxDiff(t, f0), 1e-9) << "frame 0 held to 0.6 s";
-    if (cycles == 45) EXPECT_LT(MaxDiff(t, f1), 1e-9) << "frame 1 reached at 0.9 s";
-    if (cycles == 10) EXPECT_GT(MaxDiff(t, f0), 0.1) << "half way, not there yet";
+    if (cycles == 20) {
+      EXPECT_LT(MaxDiff(t, f0), 1e-9) << "frame 0 reached at 0.4 s";
+    }
+    if (cycles == 30) {
+      EXPECT_LT(MaxDiff(t, f0), 1e-9) << "frame 0 held to 0.6 s";
+    }
+    if (cycles == 45) {
+      EXPECT_LT(MaxDiff(t, f1), 1e-9) << "frame 1 reached at 0.9 s";
+    }
+    if (cycles == 10) {
+      EXPECT_GT(MaxDiff(t, f0), 0.1) << "half way, not there yet";
+    }
   }
   // ends after its nominal 1.0 s: 50 cycles, the last one returning false with the final pose
   EXPECT_EQ(cycles, 50);

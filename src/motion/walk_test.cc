@@ -193,7 +193,9 @@ TEST(Walk, GyroFeedbackCorrectsTheHeading) {
   double max_turn = 0;
   for (int k = 0; k < 200; ++k) {
     w.Step({0, 0, 0.5}, &b);
-    if (!w.standing()) EXPECT_NEAR(w.odometry().dtheta_rad, 0.2 * p.cycle_s, 1e-12);
+    if (!w.standing()) {
+      EXPECT_NEAR(w.odometry().dtheta_rad, 0.2 * p.cycle_s, 1e-12);
+    }
     max_turn = std::max(max_turn, w.step().dtheta_rad);
   }
   EXPECT_GT(max_turn, 0.5 * p.step_period_s + 0.05);

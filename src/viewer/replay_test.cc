@@ -30,7 +30,9 @@ TEST(Replay, DecodesARealServersLog) {
     int present = 0;
     for (const RobotFrame& f : t.frames) {
       if (!f.present) continue;
-      if (present++ == 0) EXPECT_NEAR(std::abs(f.x), 2.0, 0.1);  // beamed at x = -2 and 2
+      if (present++ == 0) {
+        EXPECT_NEAR(std::abs(f.x), 2.0, 0.1);  // beamed at x = -2 and 2
+      }
       EXPECT_LT(std::abs(f.y), 1.0);
     }
     EXPECT_GT(present, 100);
