@@ -5,7 +5,7 @@
 set -euo pipefail
 pkgs=(cmake ninja-build g++ pkg-config zlib1g-dev libeigen3-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
       libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox clang libclang-rt-14-dev
-      python3 python3-dev python3-numpy python3-pytest python3-venv python3-setuptools pybind11-dev iproute2 procps libopenmpi-dev openmpi-bin chromium)
+      python3 python3-dev python3-numpy python3-pytest python3-venv python3-setuptools python3-wheel pybind11-dev iproute2 procps libopenmpi-dev openmpi-bin chromium)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
