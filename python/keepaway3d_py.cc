@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,17 @@ template <typename T>
 T Take(Result<T> r) {
   if (!r.ok()) Raise(r.status());
   return std::move(r).value();
+}
+// Runs a command without the GIL (it may run threads of its own for long),
+// then takes its result with the GIL held again.
+template <typename F>
+auto TakeWithoutGil(F&& run) {
+  std::optional<decltype(run())> r;
+  {
+    py::gil_scoped_release release;
+    r.emplace(run());
+  }
+  return Take(std::move(*r));
 }
 
 // A configuration: the defaults, then a TOML file (may be empty), then each "key=value".
@@ -238,16 +250,7 @@ PYBIND11_MODULE(_keepaway3d, m) {
         o.threads = threads;
         if (!behaviors.empty()) o.behaviors = behaviors;
         if (!trackers.empty()) o.trackers = trackers;
-        exp::BaselinesResult r;
-        {
-          py::gil_scoped_release release;
-          auto res = exp::RunBaselines(c, o);
-          if (!res.ok()) {
-            py::gil_scoped_acquire acquire;
-            Raise(res.status());
-          }
-          r = std::move(res).value();
-        }
+        const auto r = TakeWithoutGil([&] { return exp::RunBaselines(c, o); });
         if (!out.empty()) Check(exp::WriteBaselinesOutputs(r, overrides, out));
         return JsonToPython(exp::BaselinesSummaryJson(r, overrides));
       },
@@ -269,18 +272,9 @@ PYBIND11_MODULE(_keepaway3d, m) {
         if (!trackers.empty()) o.trackers = trackers;
         o.baseline_episodes = baseline_episodes;
         o.overrides = overrides;
-        std::optional<exp::LearnResult> r;
-        {
-          py::gil_scoped_release release;
-          auto res = exp::RunLearn(c, o);
-          if (!res.ok()) {
-            py::gil_scoped_acquire acquire;
-            Raise(res.status());
-          }
-          r.emplace(std::move(res).value());
-        }
-        if (!out.empty()) Check(exp::WriteLearnOutputs(*r, overrides, out));
-        return JsonToPython(exp::LearnSummaryJson(*r, overrides));
+        const auto r = TakeWithoutGil([&] { return exp::RunLearn(c, o); });
+        if (!out.empty()) Check(exp::WriteLearnOutputs(r, overrides, out));
+        return JsonToPython(exp::LearnSummaryJson(r, overrides));
       },
       py::arg("hours") = 10.0, py::arg("seeds") = 2, py::arg("seed") = 1, py::arg("threads") = 1,
       py::arg("trackers") = std::vector<std::string>{}, py::arg("baseline_episodes") = 100,
@@ -299,18 +293,9 @@ PYBIND11_MODULE(_keepaway3d, m) {
         o.threads = threads;
         o.scenario = scenario;
         o.keep_log = !log.empty();
-        std::optional<exp::TrackResult> r;
-        {
-          py::gil_scoped_release release;
-          auto res = exp::RunTrackExperiment(c, o);
-          if (!res.ok()) {
-            py::gil_scoped_acquire acquire;
-            Raise(res.status());
-          }
-          r.emplace(std::move(res).value());
-        }
-        if (!out.empty()) Check(exp::WriteTrackOutputs(*r, overrides, out, log));
-        return JsonToPython(exp::TrackSummaryJson(*r, overrides));
+        const auto r = TakeWithoutGil([&] { return exp::RunTrackExperiment(c, o); });
+        if (!out.empty()) Check(exp::WriteTrackOutputs(r, overrides, out, log));
+        return JsonToPython(exp::TrackSummaryJson(r, overrides));
       },
       py::arg("runs") = 15, py::arg("seed") = 1, py::arg("seeds") = 5, py::arg("threads") = 1,
       py::arg("scenario") = "soccer", py::arg("sets") = std::vector<std::string>{}, py::arg("out") = "",

@@ -4,19 +4,12 @@
 #include <benchmark/benchmark.h>
 
 #include "env/keepaway_env.h"
+#include "env/test_setup_for_test.h"
 
 namespace ka::env {
 namespace {
 
-KeepawayGame BenchGame() {
-  KeepawaySetup s;
-  const auto& f = s.sim.field;
-  s.world_model.field = agent::MakeFieldKnowledge(f.length_m, f.width_m, f.goal_width_m, f.goal_height_m);
-  s.world_model.camera = s.sim.camera;
-  s.world_model.cycle_s = s.sim.timing.cycle_s;
-  s.world_model.comm = s.track.comm;
-  return KeepawayGame::Create(s, 1).value();
-}
+KeepawayGame BenchGame() { return KeepawayGame::Create(testing::DefaultTestSetup(), 1).value(); }
 
 void BM_EnvHoldDecision(benchmark::State& state) {
   const KeepawayGame g = BenchGame();

@@ -1,4 +1,5 @@
 #include "env/keepaway_env.h"
+#include "env/test_setup_for_test.h"
 
 #include <gtest/gtest.h>
 
@@ -7,15 +8,7 @@
 namespace ka::env {
 namespace {
 
-KeepawaySetup TestSetup() {
-  KeepawaySetup s;
-  const auto& f = s.sim.field;
-  s.world_model.field = agent::MakeFieldKnowledge(f.length_m, f.width_m, f.goal_width_m, f.goal_height_m);
-  s.world_model.camera = s.sim.camera;
-  s.world_model.cycle_s = s.sim.timing.cycle_s;
-  s.world_model.comm = s.track.comm;
-  return s;
-}
+KeepawaySetup TestSetup() { return testing::DefaultTestSetup(); }
 
 KeepawayGame TestGame(std::uint64_t seed, const std::string& tracker = "ekf") {
   auto g = KeepawayGame::Create(TestSetup(), seed, tracker);
