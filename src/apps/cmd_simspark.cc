@@ -169,7 +169,7 @@ void RunLiveSoccer(const exp::Config& config, const std::vector<std::string>& ov
   long long goals = 0;
   for (const auto& run : runs) {
     goals += run.goal ? 1 : 0;
-    rj.push_back({{"goal", run.goal}, {"seconds", run.seconds}, {"kicks", run.kicks}, {"falls", run.falls}, {"get_ups", run.get_ups}, {"get_ups_back", run.get_ups_back}});
+    rj.push_back({{"goal", run.goal}, {"seconds", run.seconds}, {"kicks", run.kicks}, {"falls", run.falls}, {"get_ups", run.get_ups}, {"get_ups_back", run.get_ups_back}, {"falls_back", run.falls_back}});
   }
   extra["soccer_runs"] = rj;
   extra["goals"] = goals;

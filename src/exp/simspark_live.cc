@@ -220,7 +220,7 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
   double stage_since = 0, run_t0 = 0;
   Vec3 placed_ball{0, 0, 0};
   std::size_t run_first_cycle = 0;
-  long long kicks0 = 0, falls0 = 0, get_ups0 = 0, back0 = 0;
+  long long kicks0 = 0, falls0 = 0, get_ups0 = 0, back0 = 0, falls_back0 = 0;
   std::vector<RunOutcome> outcomes;
   std::vector<EvaluationOptions> evals;
   EvaluationOptions eval;
@@ -237,7 +237,8 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
     o.falls = agent.motion().falls() - falls0;
     outcomes.push_back(std::move(o));
     runs->push_back({goal, game_time() - run_t0, agent.motion().kicks() - kicks0, agent.motion().falls() - falls0,
-                     agent.motion().get_ups() - get_ups0, agent.motion().get_ups_back() - back0});
+                     agent.motion().get_ups() - get_ups0, agent.motion().get_ups_back() - back0,
+                     agent.motion().falls_back() - falls_back0});
     ++run;
     // before the next placement the robot stops and stands (a robot moved mid-stride lands on one foot)
     agent.set_paused(true);
@@ -287,6 +288,7 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
           falls0 = agent.motion().falls();
           get_ups0 = agent.motion().get_ups();
           back0 = agent.motion().get_ups_back();
+          falls_back0 = agent.motion().falls_back();
           run_t0 = t;
           stage = Stage::kSettle;
           stage_since = now;

@@ -92,6 +92,7 @@ struct SimsparkSoccerRun {
   double seconds = 0;         // game seconds played
   long long kicks = 0, falls = 0, get_ups = 0;
   long long get_ups_back = 0;  // of the get-ups, those from lying on the back (the rest: front or side)
+  long long falls_back = 0;    // of the falls, those whose first get-up began on the back
 };
 Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const SimsparkSoccerOptions& opt,
                                              std::vector<SimsparkSoccerRun>* runs);

@@ -83,7 +83,10 @@ void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request,
   }
   const bool was_fallen = fallen_;
   fallen_ = fall_.fallen();
-  if (fallen_ && !was_fallen) ++falls_;
+  if (fallen_ && !was_fallen) {
+    ++falls_;
+    first_get_up_ = true;
+  }
 
   // a fall ends whatever runs, except a get-up (which starts lying)
   const bool getting_up = state_ == State::kSkill && skill_is_get_up_;
@@ -108,6 +111,8 @@ void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request,
           skill_is_get_up_ = true;
           ++get_ups_;
           get_ups_back_ += fall_.lying() == Lying::kBack;
+          if (first_get_up_) falls_back_ += fall_.lying() == Lying::kBack;
+          first_get_up_ = false;
         }
       }
       break;

@@ -76,6 +76,8 @@ class MotionEngine {
   long long kicks() const { return kicks_; }
   long long get_ups() const { return get_ups_; }
   long long get_ups_back() const { return get_ups_back_; }  // of them, from lying on the back
+  // falls whose first get-up began on the back (a fall's retries not counted again)
+  long long falls_back() const { return falls_back_; }
 
  private:
   void StartSkill(std::unique_ptr<Skill> s, const BodySensors& sensed);
@@ -96,7 +98,8 @@ class MotionEngine {
   double blend_left_s_ = 0, blend_total_s_ = 0, lying_s_ = 0, settle_left_s_ = 0;
   bool started_ = false;
   bool fallen_ = false, skill_is_get_up_ = false;
-  long long falls_ = 0, kicks_ = 0, get_ups_ = 0, get_ups_back_ = 0;
+  bool first_get_up_ = false;  // the fall being lain has not had its get-up yet
+  long long falls_ = 0, kicks_ = 0, get_ups_ = 0, get_ups_back_ = 0, falls_back_ = 0;
 };
 
 // The arms and head of the walking stance: arms down beside the body, the head level.

@@ -95,6 +95,7 @@ TEST(MotionEngine, AFallWaitsForRestThenGetsUpAndRetries) {
   EXPECT_EQ(e.falls(), 1);  // one fall, two tries
   EXPECT_EQ(e.get_ups(), 2);
   EXPECT_EQ(e.get_ups_back(), 2);  // both from lying on the back
+  EXPECT_EQ(e.falls_back(), 1);    // but one fall
   // upright again: the fall clears and the walk resumes after the get-up ends
   for (int i = 0; i < 60; ++i) e.Step(Upright(), {}, 0.02);
   EXPECT_FALSE(e.fallen());
@@ -109,11 +110,13 @@ TEST(MotionEngine, GetUpsFromTheBackAreCountedApart) {
   for (int i = 0; i < 20; ++i) e.Step(LyingOnTheFront(), {}, 0.02);
   ASSERT_EQ(e.get_ups(), 1);
   EXPECT_EQ(e.get_ups_back(), 0);
+  EXPECT_EQ(e.falls_back(), 0);
   for (int i = 0; i < 60; ++i) e.Step(Upright(), {}, 0.02);
   for (int i = 0; i < 20; ++i) e.Step(LyingOnTheBack(), {}, 0.02);
   EXPECT_EQ(e.falls(), 2);
   const long long front = e.get_ups() - e.get_ups_back();
   EXPECT_EQ(e.get_ups_back(), 1);
+  EXPECT_EQ(e.falls_back(), 1);
   EXPECT_GE(front, 1);  // the front fall's (a try that ends before the fall clears is tried again)
 }
 
