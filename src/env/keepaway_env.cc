@@ -50,7 +50,8 @@ KeepawayEpisode::KeepawayEpisode(const KeepawayGame& game, int episode)
     : game_(game),
       sim_(game.setup().sim, KeepawayWorldSeed(game.seed(), episode)),
       referee_(game.setup().keepaway),
-      pass_(keepaway::MakeRegion(game.setup().keepaway)) {
+      pass_(keepaway::MakeRegion(game.setup().keepaway)),
+      contact_(game.setup().keepaway.contact) {
   out_.episode = episode;
 }
 
@@ -167,9 +168,15 @@ void KeepawayEpisode::EndCycle() {
 
   // the true state, for the referee and the pass statistics
   const sim::WorldTruth& truth = sim_.truth();
-  for (int i = 0; i < n; ++i)
-    (i < nk ? true_keepers_[static_cast<std::size_t>(i)] : true_takers_[static_cast<std::size_t>(i - nk)]) =
-        truth.robots[static_cast<std::size_t>(i)].state.pose.p;
+  robots_at_.resize(static_cast<std::size_t>(n));
+  robots_lying_.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const sim::RobotState& r = truth.robots[static_cast<std::size_t>(i)].state;
+    (i < nk ? true_keepers_[static_cast<std::size_t>(i)] : true_takers_[static_cast<std::size_t>(i - nk)]) = r.pose.p;
+    robots_at_[static_cast<std::size_t>(i)] = r.pose.p;
+    robots_lying_[static_cast<std::size_t>(i)] = r.fallen_timer >= 0;
+  }
+  contact_.Update(truth.time_s, robots_at_, robots_lying_);
   const Vec2 ball = XY(truth.ball.pos);
   if (truth.kicks > last_kicks_) {
     // a keeper's kick met the ball: follow it
@@ -196,6 +203,7 @@ void KeepawayEpisode::EndEpisode() {
   out_.kicks = sim_.truth().kicks;
   out_.kick_misses = sim_.truth().kick_misses;
   out_.falls = sim_.truth().falls;
+  out_.contact = contact_.counts();
   out_.keeper_ball_error_m = err_n_ > 0 ? err_sum_ / static_cast<double>(err_n_) : 0.0;
   out_.keeper_ball_unseen = err_n_ > 0 ? static_cast<double>(unseen_n_) / static_cast<double>(err_n_) : 0.0;
   // the terminal rewards: the time from each keeper's last decision to the end

@@ -30,6 +30,7 @@
 #include "env/pass_follow.h"
 #include "env/pass_record.h"
 #include "keepaway/agents.h"
+#include "keepaway/contact.h"
 #include "keepaway/task.h"
 #include "sim/simulator.h"
 #include "track/params.h"
@@ -56,6 +57,7 @@ struct KeepawayEpisodeOutcome {
   double keeper_ball_unseen = 0;    // fraction of keeper cycles with the ball unseen for more than one camera period
   long long heard_ball_cycles = 0;  // player cycles (keepers and takers) whose ball belief came from a teammate's message
   std::vector<PassRecord> passes;
+  keepaway::ContactCounts contact;  // robots touching and falling, on the truth (evaluation only)
 };
 
 // The streams of an episode (fixed numbers, see docs/keepaway.md).
@@ -174,6 +176,9 @@ class KeepawayEpisode {
   std::vector<double> last_decision_s_, pass_decision_s_, terminal_s_;
   std::vector<bool> decided_;
   PassFollower pass_;   // each keeper's kick, followed on the true state
+  keepaway::ContactMeter contact_;  // robots touching and falling, on the true state
+  std::vector<Vec2> robots_at_;     // every robot's true ground point (keepers, then takers)
+  std::vector<char> robots_lying_;
   long long last_kicks_ = 0;
   double err_sum_ = 0;
   long long err_n_ = 0, unseen_n_ = 0;

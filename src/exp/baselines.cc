@@ -38,6 +38,7 @@ void SummarizeCell(CellResult& cell) {
   cell.ended_out = cell.ended_taken = cell.ended_time = 0;
   cell.decisions = cell.pass_decisions = cell.kick_misses = cell.falls = 0;
   cell.heard_ball_cycles = 0;
+  cell.contact = {};
   double skill = 0, speed = 0, dist = 0, err = 0, unseen = 0;
   for (const auto& e : cell.episodes) {
     err += e.keeper_ball_error_m;
@@ -51,6 +52,7 @@ void SummarizeCell(CellResult& cell) {
     cell.pass_decisions += e.pass_decisions;
     cell.kick_misses += e.kick_misses;
     cell.falls += e.falls;
+    cell.contact.Add(e.contact);
     // every kick of a keeper, by how it ended
     for (const auto& p : e.passes) {
       ++ps.kicks;

@@ -47,6 +47,7 @@ struct CellResult {
   double keeper_ball_unseen = 0;   // mean over episodes of the fraction of keeper cycles without a fresh sighting
   long long heard_ball_cycles = 0; // player cycles acting on a ball heard from a teammate, over the cell's episodes
   PassSummary passes;
+  keepaway::ContactCounts contact; // robots touching and falling, over the cell's episodes
 };
 
 struct BaselinesResult {
@@ -73,6 +74,11 @@ double ImprovementPct(double naive_s, double ekf_s);
 // The EKF cell's change over the naive cell, paired episode by episode
 // (both cells play the same episode starts), with its 95 % CI.
 PairedChange PairedImprovement(const CellResult& naive, const CellResult& other);
+
+// A cell's or an episode's contact counts (keepaway/contact.h), with their rates;
+// ContactFromJson reads the counts back (absent: zero, as in files before them).
+nlohmann::json ContactJson(const keepaway::ContactCounts& c);
+keepaway::ContactCounts ContactFromJson(const nlohmann::json& j);
 
 nlohmann::json BaselinesSummaryJson(const BaselinesResult& r, const std::vector<std::string>& overrides);
 // The printed table: ours beside the paper's, end reasons, passes, speed.

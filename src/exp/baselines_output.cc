@@ -35,6 +35,29 @@ std::string CellFile(const CellResult& c) { return "episodes_" + c.behavior + "_
 
 }  // namespace
 
+nlohmann::json ContactJson(const keepaway::ContactCounts& c) {
+  return {{"contact_robot_s", c.contact_robot_s},
+          {"push_robot_s", c.push_robot_s},
+          {"spells", c.spells},
+          {"falls", c.falls},
+          {"impact_falls", c.impact_falls},
+          {"push_falls", c.push_falls},
+          {"push_fall_rate_per_s", OrNull(c.push_robot_s > 0, c.push_fall_rate_per_s())},
+          {"impact_fall_share", OrNull(c.spells > 0, c.impact_fall_share())}};
+}
+
+keepaway::ContactCounts ContactFromJson(const nlohmann::json& j) {
+  keepaway::ContactCounts c;
+  if (!j.is_object()) return c;
+  c.contact_robot_s = j.value("contact_robot_s", 0.0);
+  c.push_robot_s = j.value("push_robot_s", 0.0);
+  c.spells = j.value("spells", 0LL);
+  c.falls = j.value("falls", 0LL);
+  c.impact_falls = j.value("impact_falls", 0LL);
+  c.push_falls = j.value("push_falls", 0LL);
+  return c;
+}
+
 nlohmann::json BaselinesSummaryJson(const BaselinesResult& r, const std::vector<std::string>& overrides) {
   nlohmann::json j = RunMetadata("baselines", r.options.seed, overrides);
   j["episodes"] = r.options.episodes;
@@ -61,6 +84,7 @@ nlohmann::json BaselinesSummaryJson(const BaselinesResult& r, const std::vector<
     cell["keeper_ball_error_m"] = c.keeper_ball_error_m;
     cell["keeper_ball_unseen_fraction"] = c.keeper_ball_unseen;
     cell["heard_ball_cycles"] = c.heard_ball_cycles;
+    cell["contact"] = ContactJson(c.contact);
     cell["log"] = CellFile(c);
   }
   for (const auto& b : r.options.behaviors) {

@@ -16,6 +16,7 @@
 #include "keepaway/decisions.h"
 #include "keepaway/policy.h"
 #include "keepaway/state.h"
+#include "live/session.h"
 #include "rl/serialize.h"
 #include "simspark/effectors.h"
 #include "track/factory.h"
@@ -156,6 +157,7 @@ nlohmann::json LiveEpisodeJson(const LiveEpisode& e) {
           {"keeper_ball_unseen", o.keeper_ball_unseen},
           {"heard_ball_cycles", o.heard_ball_cycles},
           {"passes", passes},
+          {"contact", ContactJson(o.contact)},
           {"fouls", e.fouls},
           {"play_on_restores", e.play_on_restores},
           {"session_game_s", e.session_game_s},
@@ -196,6 +198,8 @@ Result<LiveEpisode> LiveEpisodeFromJson(const nlohmann::json& j) {
     o.kick_misses = j.value("kick_misses", 0LL);
     if (j.contains("passes"))
       for (const auto& p : j.at("passes")) o.passes.push_back(PassRecordFromJson(p));
+    // absent in files of runs before contacts were measured
+    if (j.contains("contact")) o.contact = ContactFromJson(j.at("contact"));
   } catch (const nlohmann::json::exception& x) {
     return Status::Error(std::string("a malformed episode: ") + x.what());
   }
@@ -209,20 +213,22 @@ std::optional<KeepawayTruth> KeepawayTruthFromScene(const simspark::MonitorScene
   t.time_s = scene.time_s();
   t.ball = {ball->x, ball->y};
   const std::vector<simspark::RobotTruth> robots = scene.Robots();
-  auto find = [&](Side side, int unum) -> std::optional<Vec2> {
+  auto find = [&](Side side, int unum) -> const simspark::RobotTruth* {
     for (const auto& r : robots)
-      if (r.side == side && r.unum == unum) return r.pose.p;
-    return std::nullopt;
+      if (r.side == side && r.unum == unum) return &r;
+    return nullptr;
   };
   for (int k = 1; k <= keepers; ++k) {
-    const auto p = find(Side::kLeft, k);
-    if (!p) return std::nullopt;
-    t.keepers.push_back(*p);
+    const simspark::RobotTruth* r = find(Side::kLeft, k);
+    if (!r) return std::nullopt;
+    t.keepers.push_back(r->pose.p);
+    t.lying.push_back(r->torso_m.z < live::kFallenTorsoHeightM);
   }
   for (int j = 1; j <= takers; ++j) {
-    const auto p = find(Side::kRight, j);
-    if (!p) return std::nullopt;
-    t.takers.push_back(*p);
+    const simspark::RobotTruth* r = find(Side::kRight, j);
+    if (!r) return std::nullopt;
+    t.takers.push_back(r->pose.p);
+    t.lying.push_back(r->torso_m.z < live::kFallenTorsoHeightM);
   }
   return t;
 }
@@ -230,6 +236,7 @@ std::optional<KeepawayTruth> KeepawayTruthFromScene(const simspark::MonitorScene
 void MonitorReferee::Reset(const simspark::MonitorScene& scene) {
   referee_.Reset(scene.time_s());
   passes_.Reset(scene.time_s());
+  contact_.Reset();
   last_time_s_ = scene.time_s();
   fouls_seen_ = scene.fouls().size();
   fouls_.clear();
@@ -250,6 +257,9 @@ keepaway::EndReason MonitorReferee::Update(const simspark::MonitorScene& scene) 
   const keepaway::RefereeInput in{truth->time_s, truth->ball, truth->keepers, truth->takers};
   // the passes first, as embedded: a pass that ends the episode is judged on its last frame
   passes_.Update(in);
+  std::vector<Vec2> robots = truth->keepers;
+  robots.insert(robots.end(), truth->takers.begin(), truth->takers.end());
+  contact_.Update(truth->time_s, robots, truth->lying);
   return referee_.Update(in);
 }
 
@@ -508,6 +518,7 @@ Result<SimsparkKeepawayResult> RunSimsparkKeepaway(const Config& config, const S
       // the passes on the monitor's truth
       o.passes = referee.passes().passes();
       o.kick_misses = referee.passes().kick_misses();
+      o.contact = referee.contact().counts();
       e.fouls = referee.fouls();
       e.play_on_restores = restores;
       const double game_now = first.agent->last().now_s.value_or(0);

@@ -84,16 +84,18 @@ struct KeepawayTruth {
   double time_s = 0;
   Vec2 ball;
   std::vector<Vec2> keepers, takers;
+  std::vector<char> lying;  // keepers then takers: torso below live::kFallenTorsoHeightM
 };
 std::optional<KeepawayTruth> KeepawayTruthFromScene(const simspark::MonitorScene& scene, int keepers, int takers);
 
 // keepaway::Referee fed from monitor frames: each new game time of the
 // scene is one judgement; fouls the scene reports after Reset are counted.
 // The same frames go to the pass judge (passes()), which the live loop
-// tells of the keepers' pass decisions and kick motions.
+// tells of the keepers' pass decisions and kick motions, and to the
+// contact meter (robots touching and falling).
 class MonitorReferee {
  public:
-  explicit MonitorReferee(const keepaway::KeepawayParams& p) : p_(p), referee_(p), passes_(p) {}
+  explicit MonitorReferee(const keepaway::KeepawayParams& p) : p_(p), referee_(p), passes_(p), contact_(p.contact) {}
   void Reset(const simspark::MonitorScene& scene);
   // Judges the scene if its clock advanced; the end reason so far.
   keepaway::EndReason Update(const simspark::MonitorScene& scene);
@@ -102,11 +104,13 @@ class MonitorReferee {
   long long judged() const { return judged_; }
   LivePassJudge& passes() { return passes_; }
   const LivePassJudge& passes() const { return passes_; }
+  const keepaway::ContactMeter& contact() const { return contact_; }
 
  private:
   keepaway::KeepawayParams p_;
   keepaway::Referee referee_;
   LivePassJudge passes_;
+  keepaway::ContactMeter contact_;
   double last_time_s_ = -1;
   std::size_t fouls_seen_ = 0;
   FoulCounts fouls_;

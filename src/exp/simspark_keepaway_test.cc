@@ -100,6 +100,37 @@ TEST(SimsparkKeepaway, MonitorRefereeEndsOnATakersTouchAndCountsFouls) {
   EXPECT_EQ(ref.fouls().count("keeper_incapable"), 0u);
 }
 
+// The taker pushes keeper 1 for 2 s, then the keeper's torso is on the
+// ground: the referee's contact meter counts a push fall, and its exposure.
+TEST(SimsparkKeepaway, MonitorRefereeCountsAFallUnderPushing) {
+  keepaway::KeepawayParams p;
+  MonitorReferee ref(p);
+  simspark::MonitorScene s;
+  const Vec2 taker = kKeepers[0] + Vec2{0.2, 0};
+  const Vec2 ball{1, 1};  // away from the taker: the episode goes on
+  ASSERT_TRUE(s.Apply(Frame(1.0, ball, kKeepers, {taker})).ok());
+  ref.Reset(s);
+  double t = 1.0;
+  for (int i = 0; i < 50; ++i) {
+    t += 0.04;
+    ASSERT_TRUE(s.Apply(Frame(t, ball, kKeepers, {taker})).ok());
+    ASSERT_EQ(ref.Update(s), keepaway::EndReason::kNone);
+  }
+  EXPECT_EQ(ref.contact().counts().falls, 0);
+  for (int i = 0; i < 5; ++i) {
+    t += 0.04;
+    ASSERT_TRUE(s.Apply(Frame(t, ball, kKeepers, {taker}, "", {0.1})).ok());
+    ASSERT_EQ(ref.Update(s), keepaway::EndReason::kNone);
+  }
+  const keepaway::ContactCounts& c = ref.contact().counts();
+  EXPECT_EQ(c.falls, 1);
+  EXPECT_EQ(c.push_falls, 1);
+  EXPECT_EQ(c.spells, 2);  // the keeper's and the taker's
+  // the first judged frame only sets how they stand: 49 frames of 40 ms in contact each
+  EXPECT_NEAR(c.contact_robot_s, 2 * 49 * 0.04, 1e-6);
+  EXPECT_NEAR(c.push_robot_s, 2 * (49 * 0.04 - 0.5), 1e-6);
+}
+
 // Monitor frames 50 a second for the pass judge behind a MonitorReferee:
 // the keepers stand at kKeepers, the ball starts 0.25 m in front of keeper 1.
 class LivePassScene {
@@ -269,10 +300,17 @@ LiveEpisode MakeEpisode(const std::string& b, const std::string& t, int ep, doub
 }
 
 TEST(SimsparkKeepaway, EpisodesRoundTripThroughJson) {
-  const LiveEpisode e = MakeEpisode("hand-coded", "ekf", 4, 7.25);
+  LiveEpisode e = MakeEpisode("hand-coded", "ekf", 4, 7.25);
+  e.outcome.contact.contact_robot_s = 3.5;
+  e.outcome.contact.push_robot_s = 1.25;
+  e.outcome.contact.spells = 4;
+  e.outcome.contact.falls = 3;
+  e.outcome.contact.push_falls = 2;
   auto back = LiveEpisodeFromJson(LiveEpisodeJson(e));
   ASSERT_TRUE(back.ok()) << back.status().message();
   EXPECT_EQ(LiveEpisodeJson(*back), LiveEpisodeJson(e));
+  EXPECT_EQ(back->outcome.contact.push_falls, 2);
+  EXPECT_DOUBLE_EQ(back->outcome.contact.push_fall_rate_per_s(), 1.6);
   ASSERT_EQ(back->outcome.passes.size(), 2u);
   EXPECT_EQ(back->outcome.passes[1].outcome, "stopped");
   EXPECT_DOUBLE_EQ(back->outcome.passes[0].skill_s, 0.75);
@@ -280,9 +318,11 @@ TEST(SimsparkKeepaway, EpisodesRoundTripThroughJson) {
   nlohmann::json old = LiveEpisodeJson(e);
   old.erase("passes");
   old.erase("kick_misses");
+  old.erase("contact");
   auto before = LiveEpisodeFromJson(old);
   ASSERT_TRUE(before.ok()) << before.status().message();
   EXPECT_TRUE(before->outcome.passes.empty());
+  EXPECT_EQ(before->outcome.contact.spells, 0);
   nlohmann::json bad = LiveEpisodeJson(e);
   bad["ended"] = "never";
   EXPECT_FALSE(LiveEpisodeFromJson(bad).ok());

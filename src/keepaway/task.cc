@@ -16,6 +16,7 @@ Status KeepawayParams::Validate() const {
   if (control_distance_m < touch_distance_m)
     return Status::Error("keepaway.control_distance_m must not be below keepaway.touch_distance_m");
   if (hold_duration_s <= 0) return Status::Error("keepaway.hold_duration_s must be positive");
+  KA_RETURN_IF_ERROR(contact.Validate());
   return skill.Validate();
 }
 
@@ -50,6 +51,7 @@ void Describe(KeepawayParams& p, ParamRegistry& r) {
   r.Add("max_episode_s", &p.max_episode_s, "s", "an episode is cut (truncated) here", "ours", {1, 1e6});
   r.Add("hold_duration_s", &p.hold_duration_s, "s", "duration of HOLD-BALL", "the paper: 200 ms", {0.02, 100});
   Describe(p.skill, r);
+  Describe(p.contact, r);
 }
 
 Vec2 Region::Clamp(Vec2 p, double margin_m) const {

@@ -14,6 +14,7 @@
 #include "core/params.h"
 #include "core/rng.h"
 #include "geometry/geometry.h"
+#include "keepaway/contact.h"
 #include "keepaway/skills.h"
 
 namespace ka::keepaway {
@@ -38,6 +39,7 @@ struct KeepawayParams {
   // the SMDP
   double hold_duration_s = 0.2;     // s, HOLD-BALL lasts this long, the paper (Section IV-B)
   KeeperSkillParams skill;          // the hand-coded skills
+  ContactParams contact;            // measuring falls under contact (evaluation only)
   Status Validate() const;
 };
 void Describe(KeepawayParams& p, ParamRegistry& r);
