@@ -192,7 +192,14 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, const Ro
   }
   if (s.fallen_timer >= 0) {
     s.fallen_timer += dt_s;
-    if (s.fallen_timer >= p.getup_time_s) s.fallen_timer = -1;
+    if (s.fallen_timer >= p.getup_time_s) {
+      // up again: the body lay where it fell, and the get-up put its feet elsewhere
+      s.fallen_timer = -1;
+      s.pose.p += s.getup_shift;
+      s.pose.theta = NormalizeAngle(s.pose.theta + s.getup_turn);
+      s.getup_shift = {};
+      s.getup_turn = 0;
+    }
   }
   if (!MotionBusy(s) && cmd.kick) {
     s.kick_timer = 0;

@@ -73,7 +73,7 @@ struct RobotParams {
   double collision_fall_per_mps = 0.641;  // 1/(m/s), added to that chance per m/s of closing speed, was 0 (a flat chance); measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the robots that fell over their closing speeds, 28 robots meeting at 0.45-0.93 m/s
   double push_fall_rate_per_s = 1.0;  // 1/s, while the push goes on, ours: not measurable on the real server, where robots that met fell or parted within a second (docs/calibration.md); always-hold runs 16 / 31 / 92 s at 0.3 / 1 / 3 per second (docs/keepaway.md)
   double walk_fall_rate_per_s = 0.0;  // 1/s, falls per second of walking at full effort (in proportion to it), ours: none; the real robot's rate is in docs/calibration.md
-  double fall_shift_sd_m = 0.0;   // m, sd in x and in y of where a fall and its get-up leave the body, ours: off by default; measured in docs/calibration.md
+  double fall_shift_sd_m = 0.0;   // m, sd in x and in y of where a fall's get-up leaves the body (moved when it ends), ours: off by default; measured in docs/calibration.md
   double fall_turn_sd_rad = 0.0;  // rad, sd of the heading a fall and its get-up turn the body by, ours: off by default; measured in docs/calibration.md
   double back_fall_shift_m = 0.0;  // m, how far a fall backwards and the back get-up move the body back along its heading (mean), ours: off by default; measured 0.13 in docs/calibration.md
   double back_fall_share = 0.5;    // 1, share of the falls that go backwards (with robot.back_fall_shift_m > 0), ours: not measured in play
@@ -105,6 +105,8 @@ struct RobotState {
   bool kick_contact_done = false;
   KickCommand kick;
   double fallen_timer = -1;        // >= 0 while lying / getting up
+  Vec2 getup_shift;                // where the get-up will leave the body, field frame (drawn at the fall)
+  double getup_turn = 0;           // and how far it turns it
   // what the walk engine believes it moved over the last step
   Odometry odometry;
 };

@@ -227,13 +227,16 @@ void Simulator::Topple(RobotState& s) {
   s.fallen_timer = 0;
   s.kick_timer = -1;
   ++world_.falls;
-  // where it ends up: lying and getting up moves and turns the body, unknown to the walk's
-  // odometry (no draw without the form, so the streams stay as without it)
-  if (p.fall_shift_sd_m > 0) s.pose.p += Vec2{p.fall_shift_sd_m * physics_rng_.Normal(), p.fall_shift_sd_m * physics_rng_.Normal()};
+  // where it ends up: the body lies where it fell, and the get-up moves and turns it when it
+  // ends (robot.cc), unknown to the walk's odometry; drawn now (no draw without the form, so
+  // the streams stay as without it)
+  s.getup_shift = {};
+  s.getup_turn = 0;
+  if (p.fall_shift_sd_m > 0) s.getup_shift = Vec2{p.fall_shift_sd_m * physics_rng_.Normal(), p.fall_shift_sd_m * physics_rng_.Normal()};
   // a fall backwards: the back get-up brings the feet in under the hips, behind where they stood
   if (p.back_fall_shift_m > 0 && physics_rng_.Bernoulli(p.back_fall_share))
-    s.pose.p -= FromPolar(p.back_fall_shift_m, s.pose.theta);
-  if (p.fall_turn_sd_rad > 0) s.pose.theta = NormalizeAngle(s.pose.theta + p.fall_turn_sd_rad * physics_rng_.Normal());
+    s.getup_shift -= FromPolar(p.back_fall_shift_m, s.pose.theta);
+  if (p.fall_turn_sd_rad > 0) s.getup_turn = p.fall_turn_sd_rad * physics_rng_.Normal();
 }
 
 void Simulator::ResolveCollisions() {

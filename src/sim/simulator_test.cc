@@ -344,11 +344,11 @@ TEST(Simulator, AWalkingRobotFallsInProportionToItsEffort) {
   EXPECT_EQ(up_after_1s(0), 1.0);
 }
 
-// A fall leaves the body elsewhere, turned (robot.fall_shift_sd_m,
+// A fall's get-up leaves the body elsewhere, turned (robot.fall_shift_sd_m,
 // robot.fall_turn_sd_rad): the kicker toppled by its kick moves by the sd
 // in x and y and turns by its sd; without the form it stays where it fell.
-// Where a robot kicking from `start` lies once its kick toppled it
-// (robot.kick_fall_probability 1).
+// Where a robot kicking from `start` stands once the get-up after its kick's
+// fall (robot.kick_fall_probability 1) ended; until then it lies where it fell.
 Pose2 PoseAfterTheKicksFall(const SimParams& params, std::uint64_t seed, Pose2 start) {
   Simulator sim(params, seed);
   sim.AddRobot(Team::kLeft, 1, start);
@@ -361,6 +361,14 @@ Pose2 PoseAfterTheKicksFall(const SimParams& params, std::uint64_t seed, Pose2 s
     sim.Step();
   }
   EXPECT_EQ(sim.truth().falls, 1);
+  const Pose2 fell = sim.truth().robots[0].state.pose;
+  for (int i = 0; i < 400 && sim.truth().robots[0].state.fallen_timer >= 0; ++i) {
+    EXPECT_EQ(sim.truth().robots[0].state.pose.p.x, fell.p.x);  // lying where it fell
+    EXPECT_EQ(sim.truth().robots[0].state.pose.theta, fell.theta);
+    sim.Sense(0, &per), sim.Act(0, Command{});
+    sim.Step();
+  }
+  EXPECT_LT(sim.truth().robots[0].state.fallen_timer, 0);
   return sim.truth().robots[0].state.pose;
 }
 
