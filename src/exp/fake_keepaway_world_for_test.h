@@ -179,7 +179,7 @@ class FakeKeepawayWorld {
     return ::accept4(listen_fd, nullptr, nullptr, SOCK_CLOEXEC);
   }
 
-  bool Send(int fd, std::string_view payload) {
+  static bool Send(int fd, std::string_view payload) {
     const std::string f = simspark::EncodeFrame(payload);
     std::size_t sent = 0;
     while (sent < f.size()) {
@@ -241,11 +241,11 @@ class FakeKeepawayWorld {
         pollfd p{agent_listen_, POLLIN, 0};
         if (!first && ::poll(&p, 1, 0) <= 0) break;
         const int fd = Accept(agent_listen_, o_.wait_s);
-        if (fd < 0) {
-          if (first) problems_.push_back("no agent connection");
-          if (first) return;
-          break;
+        if (fd < 0 && first) {
+          problems_.push_back("no agent connection");
+          return;
         }
+        if (fd < 0) break;
         auto a = std::make_unique<Agent>();
         a->fd = fd;
         std::string scene;
@@ -407,6 +407,7 @@ class FakeKeepawayWorld {
     }
   }
 
+  // A full frame; its header's play mode is always PlayOn (the trainer reads the agents' GS, not it).
   std::string MonitorFrame() const {
     std::vector<Vec2> keepers, takers;
     // the robots in unum order, as Frame numbers them (the run makes them in that order)
