@@ -217,7 +217,11 @@ class FakeKeepawayWorld {
         problems_.push_back("an oversized frame");
         return false;
       }
-      if (!WaitReadable(fd, o_.wait_s) || !ReadSome(fd, in)) {
+      if (!WaitReadable(fd, o_.wait_s)) {
+        if (!stop_) problems_.push_back("nothing came within the wait");
+        return false;
+      }
+      if (!ReadSome(fd, in)) {
         // what was read before the close may still hold a message
         if (in->Next(&v) == simspark::FrameResult::kFrame) {
           msg->assign(v);
@@ -264,7 +268,7 @@ class FakeKeepawayWorld {
       // lock step: every agent answers this cycle before the next one
       for (auto& a : agents_) {
         std::string reply;
-        if (!NextMessage(a->fd, &a->in, &reply)) return;  // the run is over (or stuck: the wait ran out)
+        if (!NextMessage(a->fd, &a->in, &reply)) return;  // the run is over (or stuck: a problem)
         TakeReply(*a, reply);
       }
       if (clock_stopped_)
