@@ -24,15 +24,15 @@ namespace {
 
 using testing::FakeEpisodeScript;
 using testing::FakeKeepawayWorld;
-using End = FakeEpisodeScript::End;
+using FakeEnd = FakeEpisodeScript::End;
 
-constexpr std::uint64_t kSeed = 5;
+constexpr std::uint64_t kFakeSeed = 5;
 // s of game time the referee's start and end may each lag the world's frame:
 // the monitor's frame of a cycle may be read after the agents' messages of
 // the next (as the real server's monitor stream lags)
-constexpr double kLagS = 2 * 0.02 + 1e-6;
+constexpr double kFakeLagS = 2 * 0.02 + 1e-6;
 
-std::string TempDir(const std::string& name) {
+std::string FakeWorldTempDir(const std::string& name) {
   const auto p = std::filesystem::temp_directory_path() / ("ka_kwf_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::remove_all(p);
   return p.string();
@@ -51,7 +51,7 @@ SimsparkKeepawayOptions FakeRun(const FakeKeepawayWorld& w, int episodes, const 
   o.server.sync = true;
   o.server.timeout_s = 20;  // s: only a broken run waits this long (CI's sanitizer runs under load are slow)
   o.episodes = episodes;
-  o.seed = kSeed;
+  o.seed = kFakeSeed;
   o.behaviors = {"always-hold"};
   o.trackers = {"naive"};
   o.progress_path = progress;
@@ -61,7 +61,7 @@ SimsparkKeepawayOptions FakeRun(const FakeKeepawayWorld& w, int episodes, const 
 // The placement the world was sent is the embedded start of `episode`.
 void ExpectPlacedAt(const testing::FakeEpisodeSeen& seen, const Config& config, int episode) {
   SCOPED_TRACE("episode " + std::to_string(episode));
-  const keepaway::EpisodeStart start = KeepawayStart(config, kSeed, episode);
+  const keepaway::EpisodeStart start = KeepawayStart(config, kFakeSeed, episode);
   constexpr double kM = 0.01, kRad = 0.01;  // the commands' 4 decimals and the angle's 3 in degrees
   ASSERT_EQ(seen.keepers.size(), start.keepers.size());
   ASSERT_EQ(seen.takers.size(), start.takers.size());
@@ -87,7 +87,7 @@ void ExpectWorldContent(const FakeKeepawayWorld& w) {
 // the taker put onto the ball after 0.8 s. The run reports both, each placed
 // where the embedded task starts it, with the world's durations and reasons.
 TEST(SimsparkKeepawayFake, TwoEpisodesEndAsTheWorldEndsThem) {
-  FakeKeepawayWorld w({{End::kKickOut, 0.6, 6}, {End::kTakerOnBall, 0.8}});
+  FakeKeepawayWorld w({{FakeEnd::kKickOut, 0.6, 6}, {FakeEnd::kTakerOnBall, 0.8}});
   ASSERT_TRUE(w.ok());
   w.Start();
   const Config config = FakeConfig();
@@ -117,9 +117,9 @@ TEST(SimsparkKeepawayFake, TwoEpisodesEndAsTheWorldEndsThem) {
     ASSERT_GE(world.placed_s, 0.0);
     ASSERT_GT(world.ended_s, world.placed_s);
     // the referee's episode is the world's, give or take the monitor's lag at either end
-    EXPECT_NEAR(ep.outcome.duration_s, world.ended_s - world.placed_s, 2 * kLagS);
-    EXPECT_NEAR(ep.outcome.start_s, world.placed_s, kLagS);
-    EXPECT_NEAR(ep.outcome.end_s, world.ended_s, kLagS);
+    EXPECT_NEAR(ep.outcome.duration_s, world.ended_s - world.placed_s, 2 * kFakeLagS);
+    EXPECT_NEAR(ep.outcome.start_s, world.placed_s, kFakeLagS);
+    EXPECT_NEAR(ep.outcome.end_s, world.ended_s, kFakeLagS);
   }
   // the kick at 0.6 s: the ball needs some cycles to the region's edge (it starts within it)
   EXPECT_EQ(r->episodes[0].outcome.reason, keepaway::EndReason::kOut);
@@ -128,7 +128,7 @@ TEST(SimsparkKeepawayFake, TwoEpisodesEndAsTheWorldEndsThem) {
   // the touch: the episode ends on the frame that shows it
   EXPECT_EQ(r->episodes[1].outcome.reason, keepaway::EndReason::kTaken);
   EXPECT_NEAR(w.episodes()[1].ended_s - w.episodes()[1].placed_s, 0.8, 1e-6);
-  EXPECT_NEAR(r->episodes[1].outcome.duration_s, 0.8, 2 * kLagS);
+  EXPECT_NEAR(r->episodes[1].outcome.duration_s, 0.8, 2 * kFakeLagS);
 
   // before each placement the trainer set the clock back, and each placement ends with play on
   const std::vector<std::string>& cmds = w.monitor_commands();
@@ -155,9 +155,9 @@ TEST(SimsparkKeepawayFake, TwoEpisodesEndAsTheWorldEndsThem) {
 // with the trainer's stall error once the monitor's clock stood still for
 // --timeout s, and the first episode is kept in the progress file.
 TEST(SimsparkKeepawayFake, AStalledClockFailsTheRunAndKeepsTheFinishedEpisode) {
-  const std::string dir = TempDir("stall");
+  const std::string dir = FakeWorldTempDir("stall");
   const std::string path = dir + "/progress.jsonl";
-  FakeKeepawayWorld w({{End::kTakerOnBall, 0.5}, {End::kClockStops, 0.4}});
+  FakeKeepawayWorld w({{FakeEnd::kTakerOnBall, 0.5}, {FakeEnd::kClockStops, 0.4}});
   ASSERT_TRUE(w.ok());
   w.Start();
   SimsparkKeepawayOptions o = FakeRun(w, 2, path);
@@ -189,7 +189,7 @@ TEST(SimsparkKeepawayFake, AStalledClockFailsTheRunAndKeepsTheFinishedEpisode) {
   ASSERT_TRUE(e.ok()) << e.status().message();
   EXPECT_EQ(e->outcome.episode, 0);
   EXPECT_EQ(e->outcome.reason, keepaway::EndReason::kTaken);
-  EXPECT_NEAR(e->outcome.duration_s, 0.5, 2 * kLagS);
+  EXPECT_NEAR(e->outcome.duration_s, 0.5, 2 * kFakeLagS);
   std::filesystem::remove_all(dir);
 }
 
@@ -197,11 +197,11 @@ TEST(SimsparkKeepawayFake, AStalledClockFailsTheRunAndKeepsTheFinishedEpisode) {
 // the second plays only episode 1 (the world sees one placement, episode
 // 1's start) and reports both.
 TEST(SimsparkKeepawayFake, AResumedRunPlaysOnlyTheEpisodesItLacks) {
-  const std::string dir = TempDir("resume");
+  const std::string dir = FakeWorldTempDir("resume");
   const std::string path = dir + "/progress.jsonl";
   const Config config = FakeConfig();
   {
-    FakeKeepawayWorld w({{End::kTakerOnBall, 0.5}});
+    FakeKeepawayWorld w({{FakeEnd::kTakerOnBall, 0.5}});
     ASSERT_TRUE(w.ok());
     w.Start();
     auto r = RunSimsparkKeepaway(config, FakeRun(w, 1, path), KeeperPolicySource{}, nullptr);
@@ -211,7 +211,7 @@ TEST(SimsparkKeepawayFake, AResumedRunPlaysOnlyTheEpisodesItLacks) {
     ASSERT_EQ(w.episodes().size(), 1u);
     ExpectPlacedAt(w.episodes()[0], config, 0);
   }
-  FakeKeepawayWorld w({{End::kKickOut, 0.5, 4}});
+  FakeKeepawayWorld w({{FakeEnd::kKickOut, 0.5, 4}});
   ASSERT_TRUE(w.ok());
   w.Start();
   auto r = RunSimsparkKeepaway(config, FakeRun(w, 2, path), KeeperPolicySource{}, nullptr);
@@ -226,7 +226,7 @@ TEST(SimsparkKeepawayFake, AResumedRunPlaysOnlyTheEpisodesItLacks) {
   EXPECT_EQ(r->episodes[1].outcome.reason, keepaway::EndReason::kOut);
   ASSERT_EQ(w.episodes().size(), 1u);
   ExpectPlacedAt(w.episodes()[0], config, 1);
-  EXPECT_NEAR(r->episodes[1].outcome.duration_s, w.episodes()[0].ended_s - w.episodes()[0].placed_s, 2 * kLagS);
+  EXPECT_NEAR(r->episodes[1].outcome.duration_s, w.episodes()[0].ended_s - w.episodes()[0].placed_s, 2 * kFakeLagS);
   const CellResult* cell = r->table.Find("always-hold", "naive");
   ASSERT_NE(cell, nullptr);
   EXPECT_EQ(cell->duration.n, 2);
