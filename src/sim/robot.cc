@@ -64,19 +64,19 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("collision_fall_probability", &p.collision_fall_probability, "1", "chance each robot topples when such a contact starts", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): no flat part, see robot.collision_fall_per_mps; was 0.25", unit);
   r.Add("collision_fall_per_mps", &p.collision_fall_per_mps, "1/(m/s)", "added to robot.collision_fall_probability per m/s of closing speed (the chance at most 1)", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the robots that fell over their closing speeds, 28 robots meeting at 0.45-0.93 m/s; was 0 (a flat chance)", {0, 100});
   r.Add("push_fall_rate_per_s", &p.push_fall_rate_per_s, "1/s", "fall rate of each robot while a push goes on",
-        "ours, not measurable on the real server: robots that met fell or parted within a second (docs/calibration.md); always-hold runs 16 / 31 / 92 s at 0.3 / 1 / 3 (docs/keepaway.md)", {0, 1000});
+        "ours at first, then measured on rcssserver3d 0.7.2, type 0, in simspark keepaway's always-hold: 629 push falls in 630 robot-s of pushing (1.00 per s) against 0.97 per s embedded at this value, by the same contact meter (docs/calibration.md), so kept; always-hold runs 16 / 31 / 92 s at 0.3 / 1 / 3 (docs/keepaway.md)", {0, 1000});
   r.Add("walk_fall_rate_per_s", &p.walk_fall_rate_per_s, "1/s",
         "falls per second of walking at full effort (forward, sideways or turning speed over its limit), in proportion to the effort",
-        "ours: none, the default; the real robot's rate while playing is in docs/calibration.md", {0, 100});
-  r.Add("fall_shift_sd_m", &p.fall_shift_sd_m, "m", "sd in x and in y of the shift a fall and its get-up give the body, unknown to odometry",
-        "ours: 0, off by default; the real robot's is in docs/calibration.md", {0, 10});
-  r.Add("fall_turn_sd_rad", &p.fall_turn_sd_rad, "rad", "sd of the turn a fall and its get-up give the body, unknown to odometry",
-        "ours: 0, off by default; the real robot's is in docs/calibration.md", {0, 3.1416});
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer: 68 falls in 4994 s of play, 0.0136 per s, which the embedded soccer runs show at this rate (docs/calibration.md); was 0", {0, 100});
+  r.Add("fall_shift_sd_m", &p.fall_shift_sd_m, "m", "sd in x and in y of the shift a fall's get-up gives the body when it ends, unknown to odometry",
+        "ours: 0, off; measured 0.09 m for back falls (docs/calibration.md), but moving the body at the get-up's end makes contacts with an impact that the real robots do not show in keepaway (impact falls per contact 0.24-0.45 against 0.10-0.14 live)", {0, 10});
+  r.Add("fall_turn_sd_rad", &p.fall_turn_sd_rad, "rad", "sd of the turn a fall's get-up gives the body, unknown to odometry",
+        "measured on rcssserver3d 0.7.2, type 0, by simspark getup --trials 20 --trace: rms 10.9 deg backwards, 0.6 deg forwards, weighted by robot.back_fall_share (docs/calibration.md); was 0", {0, 3.1416});
   r.Add("back_fall_shift_m", &p.back_fall_shift_m, "m",
         "mean shift backwards along the heading that a fall backwards and its get-up give the body (besides robot.fall_shift_sd_m), unknown to odometry",
-        "ours: 0, off by default; measured 0.13 m (20 back falls, docs/calibration.md)", {0, 10});
+        "ours: 0, off; measured 0.13 m (20 back falls, docs/calibration.md), but off as robot.fall_shift_sd_m", {0, 10});
   r.Add("back_fall_share", &p.back_fall_share, "1", "share of the falls that go backwards (drawn only when robot.back_fall_shift_m > 0)",
-        "ours: not measured in play", unit);
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer: 37 of 42 falls began their get-up on the back (falls_back, seeds 2-5, docs/calibration.md); was 0.5", unit);
   r.Add("beam_noise_xy_m", &p.beam_noise_xy_m, "m", "a beam lands uniformly within +- this of the commanded x and y",
         "simspark-measured.md: +-0.05 m", {0, 1});
   r.Add("beam_noise_rad", &p.beam_noise_rad, "rad", "a beam lands uniformly within +- this of the commanded heading",
