@@ -13,7 +13,6 @@ namespace {
 constexpr std::uint64_t kStreamStart = 21;
 constexpr std::uint64_t kStreamWorld = 22;
 constexpr std::uint64_t kStreamPolicy = 23;
-constexpr double kUnseenS = 0.07;           // s, more than one camera period (60 ms) without a sighting
 
 Rng EpisodeRoot(std::uint64_t seed, int episode) { return Rng(seed).Split(static_cast<std::uint64_t>(episode)); }
 
@@ -154,7 +153,7 @@ void KeepawayEpisode::EndPlayer(const sim::Command& cmd) {
   if (player_ < nk && wm.ball_known()) {
     err_sum_ += Distance(wm.ball(), XY(sim_.truth().ball.pos));
     ++err_n_;
-    unseen_n_ += wm.time_since_ball_seen() > kUnseenS;
+    unseen_n_ += wm.time_since_ball_seen() > kBallUnseenS;
   }
   ++player_;
 }

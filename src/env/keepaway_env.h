@@ -46,6 +46,11 @@ struct KeepawaySetup {
   agent::WorldModel::Config world_model;
 };
 
+// A player whose last sighting of the ball is older than this has it unseen: more than one
+// camera period (60 ms, every third 20 ms cycle) without a sighting. The keepers' unseen
+// share (both worlds) and the replays' "seen" use it.
+inline constexpr double kBallUnseenS = 0.07;  // s
+
 struct KeepawayEpisodeOutcome {
   int episode = 0;
   double start_s = 0, end_s = 0, duration_s = 0;

@@ -6,13 +6,13 @@
 
 #include "core/gzip.h"
 #include "core/version.h"
+#include "env/keepaway_env.h"
 #include "simspark/effectors.h"
 
 namespace ka::exp {
 
 namespace {
 constexpr int kCyclesPerFrame = 2;          // the monitor step, 0.04 s (rcssserver3d, RoboViz)
-constexpr double kFreshSightingS = 0.07;    // s, a ball seen this recently counts as seen (one camera period and a bit)
 std::string Fixed4(double v) { return simspark::FormatNumber(v, 4); }
 }  // namespace
 
@@ -53,7 +53,7 @@ void EpisodeRecording::Cycle(const sim::WorldTruth& truth, std::span<const Recor
     if (i < agents.size() && agents[i].wm) {
       const agent::WorldModel& wm = *agents[i].wm;
       b.self = wm.self();
-      b.seen = wm.time_since_ball_seen() < kFreshSightingS;
+      b.seen = wm.time_since_ball_seen() < env::kBallUnseenS;
       b.role = agents[i].role;
       b.target = agents[i].target;
       for (int k = 0; k < wm.num_trackers(); ++k) {

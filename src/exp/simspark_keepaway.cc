@@ -30,8 +30,6 @@ using live::LiveSession;
 using live::WallNow;
 using simspark::Side;
 
-// s, a ball belief older than this counts as unseen (one camera period and a cycle, as embedded)
-constexpr double kUnseenS = 0.07;
 constexpr int kProgressVersion = 1;
 
 // Counts the keepers' decisions of an episode; `on_pass` (may be empty) hears of each pass decision.
@@ -489,7 +487,7 @@ Result<SimsparkKeepawayResult> RunSimsparkKeepaway(const Config& config, const S
         if (i >= nk || !wm.ball_known()) continue;
         err_sum += Distance(wm.ball(), ball);
         ++err_n;
-        unseen_n += wm.time_since_ball_seen() > kUnseenS;
+        unseen_n += wm.time_since_ball_seen() > env::kBallUnseenS;
       }
     };
 

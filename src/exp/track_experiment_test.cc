@@ -113,8 +113,12 @@ TEST(TrackExperiment, StandingCyclesJustAfterAPlacementAreNotScored) {
 }
 
 TEST(TrackExperiment, TheEkfBeatsNaiveOnAWalkingRobot) {
-  // the paper's effect on a small sample: odometry between camera frames
+  // the paper's effect on a small sample: odometry between camera frames, on a robot
+  // that does not fall (a fall's turn, which odometry does not report, takes most of the
+  // EKF's gain on 75 runs, docs/calibration.md; 4 runs would be a coin toss)
   Config c;
+  c.sim.robot.walk_fall_rate_per_s = 0;
+  c.sim.robot.fall_turn_sd_rad = 0;
   TrackOptions o = SmallTrack(2);
   o.runs = 4;
   auto r = RunTrackExperiment(c, o);

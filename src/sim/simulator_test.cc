@@ -16,6 +16,8 @@ SimParams Quiet() {
   p.robot.kick_fall_probability = 0;
   p.robot.kick_distance_sd = 0;
   p.robot.kick_direction_sd_rad = 0;
+  p.robot.walk_fall_rate_per_s = 0;  // no fall unless a test asks for one
+  p.robot.fall_turn_sd_rad = 0;
   p.vision.noise = false;
   return p;
 }
