@@ -165,6 +165,14 @@ PYBIND11_MODULE(_keepaway3d, m) {
       .def_property_readonly("tracker", &env::KeepawayGame::tracker)
       .def_property_readonly("max_episode_s", [](const env::KeepawayGame& g) { return g.setup().keepaway.max_episode_s; });
 
+  // The pending decision in one crossing of the binding (the AEC env's step reads it all):
+  // (keeper, reward_s, observation, time_s, first), None once the episode has ended.
+  auto decision_tuple = [](const env::KeepawayEpisode& e) -> py::object {
+    if (e.done()) return py::none();
+    const auto& d = e.decision();
+    return py::make_tuple(d.keeper, d.reward_s, StateArray(d.state), d.time_s, d.first);
+  };
+
   py::class_<env::KeepawayEpisode>(m, "Episode")
       .def(py::init([](const env::KeepawayGame& g, int episode) { return Take(env::KeepawayEpisode::Create(g, episode)); }),
            py::arg("game"), py::arg("episode") = 0)
@@ -180,6 +188,15 @@ PYBIND11_MODULE(_keepaway3d, m) {
       .def("act",
            [](env::KeepawayEpisode& e, int a) { Check(e.Act(a)); },
            py::arg("action"), "takes the pending decision's action and plays on to the next decision or the end")
+      .def("pending", decision_tuple,
+           "the pending decision as (keeper, reward_s, observation, time_s, first); None at the end")
+      .def(
+          "decide",
+          [decision_tuple](env::KeepawayEpisode& e, int a) {
+            Check(e.Act(a));
+            return decision_tuple(e);
+          },
+          py::arg("action"), "act(action), then pending(): one crossing for both")
       .def("hold_to_end",
            [](env::KeepawayEpisode& e) {
              while (!e.done()) Check(e.Act(0));

@@ -90,6 +90,7 @@ class KeepawayAECEnv(_Keepaway, _AECBase):
         self._setup(seed, tracker, taker_tracker, sets, episode)
         self.possible_agents = [f"keeper_{k}" for k in range(self._game.keepers)]
         self.agents = []
+        self._live = False  # an episode under way with a keeper to decide
         self.render_mode = None
 
     def observation_space(self, agent):
@@ -116,22 +117,24 @@ class KeepawayAECEnv(_Keepaway, _AECBase):
         self.infos = {a: {} for a in self.agents}
         self._obs = {a: np.zeros(self._obs_space.shape, np.float32) for a in self.agents}
         self._rewarded = None
-        self._sync()
+        self._sync(self._episode.pending())
 
-    def _sync(self):
-        """Reads the C++ episode after it moved on."""
+    def _sync(self, d):
+        """Reads the C++ episode after it moved on: `d` its pending decision, None at the end."""
         e = self._episode
         if self._rewarded is not None:  # only one keeper had a reward since the last step
             self.rewards[self._rewarded] = 0.0
-        if not e.done:
-            a = self.possible_agents[e.keeper]
-            r = e.reward_s
-            self._obs[a] = e.observation()
+        if d is not None:
+            keeper, r, obs, t, first = d
+            a = self.possible_agents[keeper]
+            self._obs[a] = obs
             self.rewards[a] = r
             self._cumulative_rewards[a] += r
-            self.infos[a] = {"time_s": e.decision_time_s, "first": e.first}
+            self.infos[a] = {"time_s": t, "first": first}
             self.agent_selection = self._rewarded = a
+            self._live = True
             return
+        self._live = False
         self._rewarded = None
         outcome = e.outcome()
         truncated = outcome["reason"] == "time"
@@ -154,6 +157,12 @@ class KeepawayAECEnv(_Keepaway, _AECBase):
                 self.truncations[a], self.infos[a])
 
     def step(self, action):
+        if self._live:  # a keeper decides: the fast path
+            if type(action) is not int or not 0 <= action < self._act_space.n:
+                action = _check_action(action, self._act_space.n)
+            self._cumulative_rewards[self.agent_selection] = 0.0
+            self._sync(self._episode.decide(action))
+            return
         if self._episode is None:
             raise ValueError("step before reset(): reset() starts an episode")
         if not self.agents:
@@ -170,8 +179,7 @@ class KeepawayAECEnv(_Keepaway, _AECBase):
             return
         action = _check_action(action, self._act_space.n)
         self._cumulative_rewards[a] = 0.0
-        self._episode.act(action)
-        self._sync()
+        self._sync(self._episode.decide(action))
 
     def agent_iter(self, max_iter=2 ** 63):
         i = 0
@@ -221,11 +229,11 @@ class KeepawayEnv(_Keepaway, _GymBase):
             raise ValueError("step after the end: the episode has ended; reset() starts the next one")
         action = _check_action(action, self._act_space.n)
         e = self._episode
-        e.act(action)
-        if not e.done:
-            t = e.decision_time_s
+        d = e.decide(action)
+        if d is not None:
+            keeper, _, obs, t, _ = d
             reward, self._t = t - self._t, t
-            return e.observation(), reward, False, False, {"keeper": e.keeper, "time_s": t}
+            return obs, reward, False, False, {"keeper": keeper, "time_s": t}
         outcome = e.outcome()
         self._ended = True
         reward = outcome["end_s"] - self._t

@@ -132,6 +132,17 @@ def test_a_copied_episode_goes_on_as_the_original():
     assert e.outcome() == c1.outcome() == c2.outcome()
 
 
+def test_decide_reads_the_next_decision_as_the_properties_do():
+    e = k3.Episode(k3.Game(seed=2), 1)
+    d = e.pending()
+    while d is not None:
+        keeper, reward, obs, t, first = d
+        assert (keeper, reward, t, first) == (e.keeper, e.reward_s, e.decision_time_s, e.first)
+        assert np.array_equal(obs, e.observation()) and obs.dtype == np.float32
+        d = e.decide(0)
+    assert e.done and e.pending() is None
+
+
 def test_bad_arguments_raise_value_error():
     env = k3.KeepawayAECEnv(seed=1)
     with pytest.raises(ValueError, match="before reset"):
@@ -143,6 +154,8 @@ def test_bad_arguments_raise_value_error():
         env.step(-1)
     with pytest.raises(ValueError, match="integer"):
         env.step(0.5)
+    with pytest.raises(ValueError, match="integer"):
+        env.step(True)
     e = k3.Episode(k3.Game(seed=1), 0)
     with pytest.raises(ValueError, match="out of range"):
         e.act(7)
