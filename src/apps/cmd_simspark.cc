@@ -22,6 +22,15 @@ namespace {
 
 void PrintWarnings(const exp::SimsparkLiveResult& r) {
   for (const std::string& w : exp::LiveWarnings(r)) std::fprintf(stderr, "keepaway3d: %s\n", w.c_str());
+  if (r.draw)
+    std::fprintf(stderr, "keepaway3d: draw: %lld frames in %lld datagrams to RoboViz at %s, %lld dropped\n", r.draw->frames,
+                 r.draw->datagrams, r.draw->peer.c_str(), r.draw->dropped);
+}
+
+void AddDrawOption(CLI::App* cmd, exp::LiveDrawOptions* d) {
+  cmd->add_option("--draw", d->target,
+                  "HOST[:PORT]: draw each agent's beliefs (balls per tracker, vision cone, pose) live in RoboViz "
+                  "(UDP, port 32769 by default)");
 }
 
 void AddServerOptions(CLI::App* cmd, live::ServerOptions* s) {
@@ -108,6 +117,7 @@ void RegisterAgent(CLI::App* parent, Context& ctx) {
   cmd->add_option("--beam", beam, "x y rot: beam pose in the own team's frame (m, m, deg)")
       ->expected(3)->delimiter(',')->capture_default_str();
   cmd->add_option("--seconds", ao.seconds, "simulated seconds to run")->capture_default_str()->check(CLI::Range(0.02, 1e6));
+  AddDrawOption(cmd, &ao.draw);
   cmd->callback([&ctx] {
     auto all = LoadConfig(opts);
     if (!all.ok()) {
@@ -152,6 +162,7 @@ void RunLiveSoccer(const exp::Config& config, const std::vector<std::string>& ov
                    const CommonOptions& opts, Context& ctx, exp::SimsparkSoccerOptions so) {
   so.server = to.server;
   so.seed = to.seed;
+  so.draw = to.draw;
   std::vector<exp::SimsparkSoccerRun> runs;
   auto r = exp::RunSimsparkSoccer(config, so, &runs);
   if (!r.ok()) {
@@ -203,6 +214,7 @@ void RegisterLiveTrack(CLI::App* parent, Context& ctx) {
   cmd->add_option("--agents", to.agents, "standing agents")->capture_default_str()->check(CLI::Range(1, 11));
   cmd->add_option("--seed", to.seed, "seed of the ball positions, directions and speeds")->capture_default_str();
   cmd->add_option("--seconds", seconds, "game seconds to run (default: standing.duration_s)")->check(CLI::Range(0.1, 1e6));
+  AddDrawOption(cmd, &to.draw);
   cmd->callback([&ctx] {
     auto all = LoadConfig(opts);
     if (!all.ok()) {

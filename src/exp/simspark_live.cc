@@ -12,7 +12,9 @@
 #include "live/session.h"
 #include "motion/body.h"
 #include "simspark/effectors.h"
+#include "simspark/rvdraw_sender.h"
 #include "motion/walk.h"
+#include "sim/io/camera.h"
 
 namespace ka::exp {
 
@@ -55,7 +57,74 @@ SimsparkLiveResult Collect(LiveSession& s, double wall0, const std::string& scen
   return r;
 }
 
+// --draw: the sender, and each agent's cycle of its last frame. Drawing is
+// a few kB of UDP per frame on a non-blocking socket, so it costs the loop
+// next to nothing and a missing viewer only shows in `dropped`.
+class LiveDraw {
+ public:
+  static Result<std::optional<LiveDraw>> Open(const LiveDrawOptions& o, const Config& config) {
+    if (o.target.empty()) return std::optional<LiveDraw>();
+    if (o.every_cycles < 1) return Status::Error("--draw: every_cycles must be at least 1");
+    auto s = simspark::RvDrawSender::Open(o.target);
+    if (!s.ok()) return s.status();
+    LiveDraw d;
+    d.sender_ = std::move(s).value();
+    d.every_ = o.every_cycles;
+    d.cone_half_rad_ = config.sim.vision.cone_horizontal_deg * kDegToRad / 2;
+    return std::optional<LiveDraw>(std::move(d));
+  }
+
+  // After each Pump: a frame for every running agent `every_` cycles after its last one.
+  void Step(LiveSession& s) {
+    drawn_at_.resize(s.agents().size(), -1);
+    for (std::size_t i = 0; i < s.agents().size(); ++i) {
+      const AgentLink& l = *s.agents()[i];
+      if (l.stage < 3 || l.replies == 0) continue;
+      if (drawn_at_[i] >= 0 && l.replies - drawn_at_[i] < every_) continue;
+      drawn_at_[i] = l.replies;
+      const simspark::Side side = l.agent->side() != simspark::Side::kNone ? l.agent->side() : l.side;
+      const int unum = l.agent->unum() > 0 ? l.agent->unum() : l.unum;
+      const std::string name = std::string(side == simspark::Side::kRight ? "R" : "L") + std::to_string(unum);
+      sender_.Send(simspark::RvDrawBeliefs(LiveBeliefs(*l.agent, name, cone_half_rad_)));
+      ++frames_;
+    }
+  }
+
+  LiveDrawCounts counts() const { return {sender_.peer(), frames_, sender_.sent(), sender_.dropped()}; }
+
+ private:
+  simspark::RvDrawSender sender_;
+  int every_ = 3;
+  double cone_half_rad_ = 0;
+  std::vector<long long> drawn_at_;
+  long long frames_ = 0;
+};
+
 }  // namespace
+
+simspark::RvBeliefs LiveBeliefs(const live::NaoAgent& agent, const std::string& name, double cone_half_rad) {
+  // one colour per tracker, in the order of tracker_names (the replay page's order)
+  static constexpr simspark::RvColor kTrackerColors[] = {
+      {0, 220, 255, 255}, {255, 140, 0, 255}, {120, 255, 80, 255}, {255, 60, 200, 255}, {255, 255, 255, 255}};
+  const agent::WorldModel& wm = agent.world();
+  const sim::Percepts& p = agent.percepts();
+  simspark::RvBeliefs b;
+  b.agent = name;
+  b.self = wm.self();
+  // the camera where the agent believes it is: its pose belief, its torso
+  // estimate and the neck joints it feels, as the world model places percepts
+  const sim::CameraPose cam =
+      sim::ToField(sim::ComputeCameraPose(wm.config().camera, p.torso, p.neck_yaw_rad, p.neck_pitch_rad), b.self);
+  b.head_m = cam.origin;
+  b.cone_yaw_rad = std::atan2(cam.fwd.y, cam.fwd.x);
+  b.cone_half_rad = cone_half_rad;
+  for (int k = 0; k < wm.num_trackers(); ++k) {
+    if (!wm.tracker(k).Estimate().valid) continue;
+    b.balls.push_back({std::string(wm.tracker(k).name()), wm.ball_global(k),
+                       kTrackerColors[std::min<std::size_t>(k, std::size(kTrackerColors) - 1)]});
+  }
+  return b;
+}
 
 std::optional<TrackResult> ScoreLiveAgents(const std::vector<const live::NaoAgent*>& agents, const TruthTimeline& truth,
                                            const std::string& scenario, std::uint64_t seed,
@@ -79,6 +148,9 @@ std::optional<TrackResult> ScoreLiveAgents(const std::vector<const live::NaoAgen
 
 Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const SimsparkAgentOptions& opt) {
   if (!(opt.seconds > 0)) return Status::Error("--seconds must be positive");
+  // a bad --draw is bad input: refused before anything connects
+  auto draw = LiveDraw::Open(opt.draw, config);
+  if (!draw.ok()) return draw.status();
   KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
   const double wall0 = WallNow();
   LiveSession s(opt.server);
@@ -94,6 +166,7 @@ Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const Simspark
   bool kicked_off = false;
   for (;;) {
     KA_RETURN_IF_ERROR(s.Pump());
+    if (*draw) (*draw)->Step(s);
     const double now = a.agent->last().now_s.value_or(0);
     // with a monitor: once the robot stands where it was beamed, start the
     // game clock (without it nothing can be placed in time and scored)
@@ -104,6 +177,7 @@ Result<SimsparkLiveResult> RunSimsparkAgent(const Config& config, const Simspark
   if (const auto& gs = a.agent->last().game_state) s.CatchUpMonitor(gs->game_time_s, 2.0);
   SimsparkLiveResult r = Collect(s, wall0, "simspark-agent", 0, EvaluationOptions{});
   r.kicked_off = kicked_off;
+  if (*draw) r.draw = (*draw)->counts();
   return r;
 }
 
@@ -111,6 +185,8 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const Simspark
   if (opt.agents < 1 || opt.agents > 11) return Status::Error("--agents must be 1..11");
   if (opt.server.monitor_port == 0) return Status::Error("simspark track needs the monitor port for the trainer and the truth");
   KA_RETURN_IF_ERROR(config.Validate());
+  auto draw = LiveDraw::Open(opt.draw, config);
+  if (!draw.ok()) return draw.status();
   KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
   const StandingScenarioParams& st = config.standing;
   const double wall0 = WallNow();
@@ -176,6 +252,7 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const Simspark
   });
   for (;;) {
     KA_RETURN_IF_ERROR(s.Pump());
+    if (*draw) (*draw)->Step(s);
     // the next robot, once the last one stands where it was beamed
     if (static_cast<int>(s.agents().size()) < opt.agents && s.LastAgentSettled(kSettleCyclesPerAgent)) {
       KA_RETURN_IF_ERROR(add(static_cast<int>(s.agents().size())));
@@ -187,6 +264,7 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const Simspark
   SimsparkLiveResult r = Collect(s, wall0, "simspark-standing", opt.seed, eval);
   r.balls_rolled = rolled;
   r.kicked_off = kicked_off;
+  if (*draw) r.draw = (*draw)->counts();
   if (!r.tracking) return Status::Error("the monitor gave no ground truth while the game clock ran");
   return r;
 }
@@ -198,6 +276,8 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
   KA_RETURN_IF_ERROR(config.Validate());
   auto model = motion::NaoModel::ForType(opt.robot_type);
   if (!model.ok()) return model.status();
+  auto draw = LiveDraw::Open(opt.draw, config);
+  if (!draw.ok()) return draw.status();
   KA_RETURN_IF_ERROR(PrepareRecordDir(opt.server));
   const SoccerScenarioParams& sc = config.soccer;
   const double hx = config.sim.field.length_m / 2, hy = config.sim.field.width_m / 2, r = config.sim.ball.radius_m;
@@ -332,6 +412,7 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
   const double wall_limit = 3 * opt.runs * sc.max_time_s + 60;
   while (stage != Stage::kDone) {
     KA_RETURN_IF_ERROR(s.Pump());
+    if (*draw) (*draw)->Step(s);
     KA_RETURN_IF_ERROR(KickOffWhenSettled(s, agent, &kicked_off));
     if (WallNow() - wall0 > wall_limit) return Status::Error("the server did not advance the game clock in time");
   }
@@ -343,6 +424,7 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
   res.monitor_errors = s.monitor_errors();
   res.full_state_requests = s.full_state_requests();
   res.kicked_off = kicked_off;
+  if (*draw) res.draw = (*draw)->counts();
   TrackResult tr;
   tr.options.scenario = "simspark-soccer";
   tr.options.seed = opt.seed;
@@ -577,6 +659,9 @@ nlohmann::json LiveSessionJson(const SimsparkLiveResult& r) {
   j["kicked_off"] = r.kicked_off;
   j["scored"] = r.tracking.has_value();
   if (!r.tracking) j["not_scored_because"] = r.not_scored_because;
+  if (r.draw)
+    j["draw"] = {{"to", r.draw->peer}, {"frames", r.draw->frames}, {"datagrams", r.draw->datagrams},
+                 {"dropped", r.draw->dropped}};
   return j;
 }
 

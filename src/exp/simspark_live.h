@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,22 @@
 #include "motion/body.h"
 #include "motion/walk.h"
 #include "simspark/monitor.h"
+#include "simspark/rvdraw.h"
 
 namespace ka::exp {
+
+// `--draw HOST[:PORT]`: every agent's beliefs drawn live in RoboViz
+// (simspark/rvdraw.h) over UDP, from the agent's own perception only.
+struct LiveDrawOptions {
+  std::string target;        // HOST[:PORT] of RoboViz (port 32769 by default); empty: no drawing
+  int every_cycles = 3;      // one frame per agent this many of its cycles (3: each camera frame, 60 ms)
+};
+struct LiveDrawCounts {
+  std::string peer;          // the resolved address drawn to
+  long long frames = 0;      // RvDrawBeliefs frames, all agents
+  long long datagrams = 0;   // sent
+  long long dropped = 0;     // not sent (no viewer, a full socket buffer): never an error
+};
 
 struct SimsparkAgentOptions {
   live::ServerOptions server;
@@ -36,6 +51,7 @@ struct SimsparkAgentOptions {
   double beam_y_m = 0.0;
   double beam_rot_deg = 0.0;
   double seconds = 30.0;      // simulated seconds from the first message
+  LiveDrawOptions draw;
 };
 
 struct SimsparkTrackOptions {
@@ -44,6 +60,7 @@ struct SimsparkTrackOptions {
   double spacing_m = 2.0;     // agents beamed along y from (standing.robot_x_m, standing.robot_y_m)
   std::uint64_t seed = 1;
   double settle_s = 1.0;      // s, wait after the beams before kick-off
+  LiveDrawOptions draw;
 };
 
 struct SimsparkLiveResult {
@@ -59,7 +76,15 @@ struct SimsparkLiveResult {
   double sim_seconds = 0, wall_seconds = 0;  // simulated seconds of the one world, not per agent
   std::optional<TrackResult> tracking;   // with ground truth: one run per agent
   std::string not_scored_because;        // when tracking is empty
+  std::optional<LiveDrawCounts> draw;    // with --draw
 };
+
+// What `agent` believes now, for RoboViz: its self-localisation, each
+// tracker's ball that has an estimate (field frame, placed with the believed
+// pose), and its camera's cone from the believed pose, the IMU's torso
+// estimate and the neck joints. `name` is the agent's set ("L1");
+// `cone_half_rad` half the horizontal field of view. Never ground truth.
+simspark::RvBeliefs LiveBeliefs(const live::NaoAgent& agent, const std::string& name, double cone_half_rad);
 
 // The agents' errors against the monitor's truth, one run per agent, the
 // cycles after each placement left out; the result's simulated time is the
@@ -86,6 +111,7 @@ struct SimsparkSoccerOptions {
   int robot_type = 0;
   std::uint64_t seed = 1;
   bool trace = false;         // one line a cycle on stderr: the command, the motion, the monitor's torso
+  LiveDrawOptions draw;
 };
 struct SimsparkSoccerRun {
   bool goal = false;
