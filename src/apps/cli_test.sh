@@ -45,6 +45,19 @@ expect_bad "unknown live scenario" simspark track --scenario moon --port 1 --out
 expect_bad "unknown robot type" simspark agent --behavior soccer --type 9 --port 1 --out "$tmp/r11"
 expect_bad "unknown robot type in soccer" simspark track --scenario soccer --type 9 --port 1 --out "$tmp/r12"
 expect_bad "no server" simspark agent --behavior soccer --port 1 --monitor-port 0 --out "$tmp/r13"
+# --draw: a bad viewer address is named and refused before any server is asked (port 1: none)
+expect_draw_bad() {
+  local name="$1" says="$2"; shift 2
+  expect_bad "$name" "$@"
+  if ! grep -qF -- "$says" "$tmp/err"; then
+    fail=$((fail + 1))
+    echo "FAIL $name: stderr does not say '$says': $(head -c 300 "$tmp/err")"
+  fi
+}
+expect_draw_bad "draw: bad port" "--draw: bad port 'x'" simspark agent --draw 127.0.0.1:x --port 1 --out "$tmp/d1"
+expect_draw_bad "draw: bad host" "--draw: bad host" simspark track --draw :32769 --port 1 --out "$tmp/d2"
+expect_draw_bad "draw: soccer" "--draw: bad port '0'" simspark track --scenario soccer --draw 127.0.0.1:0 --port 1 --out "$tmp/d3"
+expect_draw_bad "draw: good, no server" "no server listening" simspark agent --draw 127.0.0.1 --port 1 --monitor-port 0 --out "$tmp/d4"
 # sweep plans: bad input is refused before anything is written
 sweep_plan() { printf 'command = "track"\nseeds = [1]\n[options]\nruns = 1\n%b\n' "$1" >"$tmp/$2.toml"; }
 sweep_plan '[grid]\n"ekf.measurement_noise" = [0.001]' good_sweep

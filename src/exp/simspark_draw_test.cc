@@ -179,6 +179,7 @@ TEST(SimsparkDraw, TheAgentDrawsItsOwnBeliefsInRoboViz) {
   EXPECT_EQ(j["draw"]["datagrams"], r->draw->datagrams);
   EXPECT_EQ(j["draw"]["dropped"], 0);
   EXPECT_EQ(j["draw"]["to"], viewer.address());
+  EXPECT_EQ(SimsparkAgentSummary(*r, o, {})["draw"]["frames"], r->draw->frames);  // summary.json
 }
 
 TEST(SimsparkDraw, WithoutAViewerTheAgentRunsOn) {
