@@ -182,6 +182,41 @@ TEST(SimsparkDraw, TheAgentDrawsItsOwnBeliefsInRoboViz) {
   EXPECT_EQ(SimsparkAgentSummary(*r, o, {})["draw"]["frames"], r->draw->frames);  // summary.json
 }
 
+TEST(SimsparkDraw, TrackDrawsTheStandingAgent) {
+  Fixture f;
+  FakeServer agent_srv, monitor_srv;
+  UdpViewer viewer;
+  ASSERT_TRUE(agent_srv.ok() && monitor_srv.ok() && viewer.ok());
+  agent_srv.Serve(Chunks(f.agent_lines, 14), 20000);
+  monitor_srv.Serve(Chunks(f.monitor_lines, 15), 20000);
+  Config config;
+  config.standing.duration_s = 2.0;
+  SimsparkTrackOptions t;
+  t.server.agent_port = agent_srv.port();
+  t.server.monitor_port = monitor_srv.port();
+  t.server.timeout_s = 2.0;
+  t.server.team = "Alpha";
+  t.draw.target = viewer.address();
+  Collector collector(&viewer);
+  auto r = RunSimsparkTrack(config, t);
+  const std::vector<std::string> got = collector.Stop();
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_TRUE(r->draw);
+  EXPECT_GE(r->draw->frames, 1);
+  EXPECT_EQ(static_cast<long long>(got.size()), r->draw->datagrams);
+  long long swaps = 0;
+  for (const std::string& d : got) {
+    bool ok = false;
+    for (const RvCommand& c : DecodeRvDatagram(d, &ok)) {
+      EXPECT_EQ(c.set.rfind("keepaway3d.L1", 0), 0u) << c.set;
+      swaps += c.type == 0 && c.set == "keepaway3d.L1";
+    }
+    ASSERT_TRUE(ok);
+  }
+  EXPECT_EQ(swaps, r->draw->frames);
+  EXPECT_EQ(LiveSessionJson(*r)["draw"]["datagrams"], r->draw->datagrams);
+}
+
 TEST(SimsparkDraw, WithoutAViewerTheAgentRunsOn) {
   int port = 0;
   {
