@@ -103,7 +103,7 @@ class LiveDraw {
 }  // namespace
 
 simspark::RvBeliefs LiveBeliefs(const live::NaoAgent& agent, const std::string& name, double cone_half_rad) {
-  // one colour per tracker, in the order of tracker_names (the replay page's order)
+  // one colour per tracker, in the order of tracker_names, so a tracker keeps its colour
   static constexpr simspark::RvColor kTrackerColors[] = {
       {0, 220, 255, 255}, {255, 140, 0, 255}, {120, 255, 80, 255}, {255, 60, 200, 255}, {255, 255, 255, 255}};
   const agent::WorldModel& wm = agent.world();
