@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/rng.h"
+#include "exp/live_fixture_for_test.h"
 #include "exp/simspark_live.h"
 #include "simspark/fake_server_for_test.h"
 #include "simspark/fixtures_for_test.h"
@@ -25,32 +25,12 @@
 namespace ka::exp::draw_test {
 namespace {
 
+using exp::testing::Chunks;
+using exp::testing::Fixture;
 using simspark::testing::DecodeRvDatagram;
 using simspark::testing::FakeServer;
-using simspark::testing::ReadFixture;
 using simspark::testing::RvCommand;
 using simspark::testing::UdpViewer;
-
-// As in simspark_live_test.cc: the recorded messages framed and split at seeded points.
-std::vector<std::string> Chunks(const std::vector<std::string_view>& msgs, std::uint64_t seed) {
-  std::string bytes;
-  for (auto m : msgs) simspark::AppendFrame(m, &bytes);
-  Rng rng(seed);
-  std::vector<std::string> out;
-  for (std::size_t pos = 0; pos < bytes.size();) {
-    const std::size_t len = std::min<std::size_t>(bytes.size() - pos, 1 + rng.UniformInt(4000));
-    out.push_back(bytes.substr(pos, len));
-    pos += len;
-  }
-  return out;
-}
-
-struct Fixture {
-  std::string agent_text = ReadFixture("pair_alpha.txt");
-  std::string monitor_text = ReadFixture("pair_monitor.txt");
-  std::vector<std::string_view> agent_lines = simspark::TranscriptLines(agent_text);
-  std::vector<std::string_view> monitor_lines = simspark::TranscriptLines(monitor_text);
-};
 
 SimsparkAgentOptions AgentOptions(int port, int monitor_port) {
   SimsparkAgentOptions o;

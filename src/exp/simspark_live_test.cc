@@ -25,30 +25,18 @@
 #include "simspark/framing.h"
 #include "simspark/monitor.h"
 #include "simspark/transcript.h"
+#include "exp/live_fixture_for_test.h"
 #include "exp/real_server_for_test.h"
 
 namespace ka::exp {
 namespace {
 
+using exp::testing::Chunks;
+using exp::testing::Fixture;
 using simspark::testing::FakeServer;
 using exp::testing::RealServer;
 using exp::testing::RealServerOptions;
 using simspark::testing::ReadFixture;
-
-std::vector<std::string> Chunks(const std::vector<std::string_view>& msgs, std::uint64_t seed, std::string tail = {}) {
-  std::string bytes;
-  for (auto m : msgs) simspark::AppendFrame(m, &bytes);
-  bytes += tail;
-  Rng rng(seed);
-  std::vector<std::string> out;
-  std::size_t pos = 0;
-  while (pos < bytes.size()) {
-    const std::size_t len = std::min<std::size_t>(bytes.size() - pos, 1 + rng.UniformInt(4000));
-    out.push_back(bytes.substr(pos, len));
-    pos += len;
-  }
-  return out;
-}
 
 std::vector<std::string> Frames(const std::string& bytes) {
   simspark::FrameDecoder d;
@@ -64,13 +52,6 @@ std::string LiveTempDir(const std::string& name) {
   std::filesystem::remove_all(p);
   return p.string();
 }
-
-struct Fixture {
-  std::string agent_text = ReadFixture("pair_alpha.txt");
-  std::string monitor_text = ReadFixture("pair_monitor.txt");
-  std::vector<std::string_view> agent_lines = simspark::TranscriptLines(agent_text);
-  std::vector<std::string_view> monitor_lines = simspark::TranscriptLines(monitor_text);
-};
 
 SimsparkAgentOptions AgentOptions(int port, int monitor_port) {
   SimsparkAgentOptions o;
