@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace ka::agent {
 
 Status LocalizerParams::Validate() const {
   if (!(fall_sd_xy_m >= 0 && fall_sd_theta_rad >= 0)) return Status::Error("localizer.fall_sd_* must not be negative");
+  if (!(relocalize_min_separation_m > 0 && relocalize_after_gated_frames >= 1 && relocalize_sd_xy_m > 0 &&
+        relocalize_sd_theta_rad > 0))
+    return Status::Error("localizer.relocalize_* must be positive");
   return Status::Ok();
 }
 
@@ -24,6 +28,12 @@ void Describe(LocalizerParams& p, ParamRegistry& r) {
   r.Add("fall_sd_xy_m", &p.fall_sd_xy_m, "m", "after a fall the position sd is raised to at least this (0: off; the live agent: simspark.fall_sd_xy_m)", "ours", {0, 10});
   r.Add("fall_sd_theta_rad", &p.fall_sd_theta_rad, "rad", "after a fall the heading sd is raised to at least this (0: off; the live agent: simspark.fall_sd_theta_rad)", "ours", {0, 4});
   r.Add("landmarks_while_fallen", &p.landmarks_while_fallen, "correct the pose with landmarks seen while fallen (the live agent: simspark.landmarks_while_fallen)", "ours");
+  r.Add("relocalize", &p.relocalize, "after a fall or a run of gated frames, the pose is solved anew from two landmarks of one frame (the live agent: simspark.relocalize)", "ours");
+  r.Add("relocalize_min_separation_m", &p.relocalize_min_separation_m, "m", "re-localisation: the landmark pair observed at least this far apart", "ours", {0.1, 100});
+  r.Add("relocalize_after_gated_frames", &p.relocalize_after_gated_frames, "frames", "re-localisation after this many frames in a row with every landmark gated out", "ours", {1, 1000});
+  r.Add("relocalize_sd_xy_m", &p.relocalize_sd_xy_m, "m", "re-localisation: the solved pose's position sd", "ours", {0.001, 10});
+  r.Add("relocalize_sd_theta_rad", &p.relocalize_sd_theta_rad, "rad", "re-localisation: the solved pose's heading sd", "ours", {0.001, 4});
+  r.Add("landmarks_while_busy", &p.landmarks_while_busy, "correct the pose with landmarks seen while a kick or a get-up runs (the live agent: simspark.landmarks_while_busy)", "ours");
 }
 
 FieldKnowledge MakeFieldKnowledge(double length_m, double width_m, double goal_width_m, double goal_height_m) {
@@ -44,6 +54,7 @@ void Localizer::Reset(const Pose2& pose, double sd_xy, double sd_th) {
 }
 
 void Localizer::Inflate(double sd_xy, double sd_th) {
+  relocalize_due_ = p_.relocalize;
   const double vxy = sd_xy * sd_xy, vth = sd_th * sd_th;
   const double v[3] = {std::max(P_[0][0], vxy), std::max(P_[1][1], vxy), std::max(P_[2][2], vth)};
   for (int i = 0; i < 3; ++i)
@@ -84,7 +95,7 @@ void Localizer::Predict(const sim::Odometry& odo) {
     for (int j = 0; j < 3; ++j) P_[i][j] = 0.5 * (N[i][j] + N[j][i]);
 }
 
-void Localizer::CorrectOne(Vec2 z, Vec2 L, double sd_range, double sd_cross) {
+bool Localizer::CorrectOne(Vec2 z, Vec2 L, double sd_range, double sd_cross) {
   // h(pose) = R(-theta) (L - p)
   double s, c;
   SinCos(pose_.theta, &s, &c);
@@ -107,12 +118,12 @@ void Localizer::CorrectOne(Vec2 z, Vec2 L, double sd_range, double sd_cross) {
   S[0][1] += cb * sb * (vr - vc);
   S[1][0] += cb * sb * (vr - vc);
   const double det = S[0][0] * S[1][1] - S[0][1] * S[1][0];
-  if (!(det > 0)) return;
+  if (!(det > 0)) return false;
   const double Si[2][2] = {{S[1][1] / det, -S[0][1] / det}, {-S[1][0] / det, S[0][0] / det}};
   const Vec2 innov = z - h;
   // gate on the Mahalanobis distance
   const double m2 = innov.x * (Si[0][0] * innov.x + Si[0][1] * innov.y) + innov.y * (Si[1][0] * innov.x + Si[1][1] * innov.y);
-  if (m2 > p_.gate_sigma * p_.gate_sigma) return;
+  if (m2 > p_.gate_sigma * p_.gate_sigma) return false;
   double K[3][2];
   for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 2; ++k) K[i][k] = PHt[i][0] * Si[0][k] + PHt[i][1] * Si[1][k];
@@ -130,9 +141,47 @@ void Localizer::CorrectOne(Vec2 z, Vec2 L, double sd_range, double sd_cross) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) P_[i][j] = 0.5 * (N[i][j] + N[j][i]);
   ++corrections_;
+  return true;
+}
+
+std::optional<Pose2> Localizer::SolveFromFrame(const sim::VisionFrame& frame, const sim::CameraPose& camera) const {
+  struct Obs {
+    Vec2 z, L;
+  };
+  std::vector<Obs> obs;
+  for (const auto& lm : frame.landmarks) {
+    if (lm.polar.distance_m > p_.max_landmark_distance_m) continue;
+    const Vec3 w = sim::CameraToWalk(camera, sim::ToSpherical(lm.polar));
+    const Vec3 L = field_.landmarks[static_cast<int>(lm.id)];
+    obs.push_back({{w.x, w.y}, {L.x, L.y}});
+  }
+  // the pair farthest apart fixes the heading best
+  double best = p_.relocalize_min_separation_m;
+  std::optional<Pose2> out;
+  for (std::size_t i = 0; i < obs.size(); ++i)
+    for (std::size_t j = i + 1; j < obs.size(); ++j) {
+      const Vec2 dz = obs[j].z - obs[i].z, dl = obs[j].L - obs[i].L;
+      const double sep = Norm(dz);
+      if (sep < best) continue;
+      best = sep;
+      // the rotation taking the observed pair onto the field's, then the translation (both ends averaged)
+      const double theta = NormalizeAngle(Heading(dl) - Heading(dz));
+      const Vec2 mid_z = 0.5 * (obs[i].z + obs[j].z), mid_l = 0.5 * (obs[i].L + obs[j].L);
+      out = Pose2{mid_l - Rotate(mid_z, theta), theta};
+    }
+  return out;
 }
 
 void Localizer::Correct(const sim::VisionFrame& frame, const sim::CameraPose& camera) {
+  if (relocalize_due_) {
+    if (auto pose = SolveFromFrame(frame, camera)) {
+      Reset(*pose, p_.relocalize_sd_xy_m, p_.relocalize_sd_theta_rad);
+      relocalize_due_ = false;
+      gated_frames_ = 0;
+      ++relocalizations_;
+    }
+  }
+  int seen = 0, used = 0;
   for (const auto& lm : frame.landmarks) {
     if (lm.polar.distance_m > p_.max_landmark_distance_m) continue;
     const Vec3 w = sim::CameraToWalk(camera, sim::ToSpherical(lm.polar));
@@ -140,7 +189,14 @@ void Localizer::Correct(const sim::VisionFrame& frame, const sim::CameraPose& ca
     const double d = Norm(z);
     const double bearing_sd = walking_ ? p_.meas_sd_bearing_walking_rad : p_.meas_sd_bearing_standing_rad;
     const Vec3 L = field_.landmarks[static_cast<int>(lm.id)];
-    CorrectOne(z, {L.x, L.y}, p_.meas_sd_abs_m + p_.meas_sd_range_rel * d, p_.meas_sd_abs_m + bearing_sd * d);
+    ++seen;
+    used += CorrectOne(z, {L.x, L.y}, p_.meas_sd_abs_m + p_.meas_sd_range_rel * d, p_.meas_sd_abs_m + bearing_sd * d);
+  }
+  // a belief that rejects every landmark it sees, frame after frame, is lost
+  if (seen >= 2 && used == 0) {
+    if (++gated_frames_ >= p_.relocalize_after_gated_frames && p_.relocalize) relocalize_due_ = true;
+  } else if (used > 0) {
+    gated_frames_ = 0;
   }
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 
 #include "core/params.h"
 #include "geometry/geometry.h"
@@ -32,6 +33,18 @@ struct LocalizerParams {
   // landmarks taken while fallen: the embedded robot's camera stays where an upright one's would,
   // a real lying robot's does not (its torso estimate is not made for lying); ours
   bool landmarks_while_fallen = true;
+  // landmarks taken while a kick or a get-up runs: the embedded robot's torso estimate is as good
+  // then as when it walks; a real one's, after a get-up's swings, is not yet; ours
+  bool landmarks_while_busy = true;
+  // Re-localisation: the pose solved from one frame's two landmarks farthest apart replaces the
+  // belief after a fall (when fall_sd_* inflate it) and after `relocalize_after_gated_frames`
+  // frames in a row whose landmarks were all gated out (a belief confidently wrong). Off: the
+  // embedded robot, whose belief a fall does not lose; ours
+  bool relocalize = false;
+  double relocalize_min_separation_m = 4.0;  // m, the pair's observed separation at least this; ours
+  int relocalize_after_gated_frames = 5;     // frames (every third cycle: 0.3 s); ours
+  double relocalize_sd_xy_m = 0.3;           // m, the solved pose's position sd; ours
+  double relocalize_sd_theta_rad = 0.15;     // rad, its heading sd; ours
   Status Validate() const;
 };
 void Describe(LocalizerParams& p, ParamRegistry& r);
@@ -50,15 +63,25 @@ class Localizer {
   void Predict(const sim::Odometry& odo);
   // The pose's sd raised to at least these (the covariance's variances; correlations dropped).
   void Inflate(double sd_xy_m, double sd_theta_rad);
-  // Corrects with every landmark in the frame, given the agent's own camera pose estimate.
+  // Corrects with every landmark in the frame, given the agent's own camera pose estimate
+  // (after re-localising from it, when one is due and the frame allows).
   void Correct(const sim::VisionFrame& frame, const sim::CameraPose& camera);
+  // The pose that puts the frame's two landmarks farthest apart (within max_landmark_distance_m,
+  // observed at least relocalize_min_separation_m apart) where the field has them; nullopt if
+  // the frame has no such pair.
+  std::optional<Pose2> SolveFromFrame(const sim::VisionFrame& frame, const sim::CameraPose& camera) const;
+  long long relocalizations() const { return relocalizations_; }
   const Pose2& pose() const { return pose_; }
   double var_theta() const { return P_[2][2]; }
   long long corrections() const { return corrections_; }
 
  private:
-  void CorrectOne(Vec2 local_obs, Vec2 landmark, double sd_range, double sd_cross);
+  // false: gated out
+  bool CorrectOne(Vec2 local_obs, Vec2 landmark, double sd_range, double sd_cross);
   bool walking_ = false;
+  bool relocalize_due_ = false;  // a fall or a run of gated frames asks for it
+  int gated_frames_ = 0;         // frames in a row with landmarks, every one gated out
+  long long relocalizations_ = 0;
   LocalizerParams p_;
   FieldKnowledge field_;
   Pose2 pose_;

@@ -87,7 +87,8 @@ void WorldModel::Update(const sim::Percepts& p) {
     if (was_fallen_ && !p.fallen && (lp.fall_sd_xy_m > 0 || lp.fall_sd_theta_rad > 0))
       localizer_.Inflate(lp.fall_sd_xy_m, lp.fall_sd_theta_rad);
     localizer_.Predict(p.odometry);
-    if (p.has_vision && (lp.landmarks_while_fallen || !p.fallen)) localizer_.Correct(p.vision, camera_);
+    if (p.has_vision && (lp.landmarks_while_fallen || !p.fallen) && (lp.landmarks_while_busy || !p.motion_busy))
+      localizer_.Correct(p.vision, camera_);
   }
   was_fallen_ = p.fallen;
   self_frame_ = Frame2(localizer_.pose());

@@ -33,6 +33,8 @@ Result<std::unique_ptr<live::NaoAgent>> MakeNaoAgent(const Config& config, live:
   s.world.localizer.fall_sd_xy_m = sf.fall_sd_xy_m;
   s.world.localizer.fall_sd_theta_rad = sf.fall_sd_theta_rad;
   s.world.localizer.landmarks_while_fallen = sf.landmarks_while_fallen;
+  s.world.localizer.landmarks_while_busy = sf.landmarks_while_busy;
+  s.world.localizer.relocalize = sf.relocalize;
   s.skills = config.skill;
   // on the real server the agent lines up for the real kick: its zone (kick.*), not the embedded robot's
   s.skills.kick_behind_m = config.kick.ball_x_m;

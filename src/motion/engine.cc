@@ -3,11 +3,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/geometry.h"
+
 namespace ka::motion {
 
 Status EngineParams::Validate() const {
   if (!(blend_s >= 0 && max_lying_wait_s >= 0 && settle_s >= 0))
     return Status::Error("motion.blend_s, motion.max_lying_wait_s and motion.settle_s must not be negative");
+  if (!(upright_tilt_rad > 0 && upright_tilt_rad < 1.5)) return Status::Error("motion.upright_tilt_rad must be in (0, 1.5)");
   return Status::Ok();
 }
 
@@ -17,6 +20,13 @@ void Describe(EngineParams& p, ParamRegistry& r) {
   r.Add("max_lying_wait_s", &p.max_lying_wait_s, "s", "the get-up starts after this lying even if never at rest", "ours", {0, 30});
   r.Add("settle_s", &p.settle_s, "s", "after the start the body only eases into the stance; falls not acted on",
         "ours; a robot being made and beamed reads ACC 0-30 m/s^2 (measured, docs/motion.md)", {0, 10});
+  r.Add("skill_turn_odometry", &p.skill_turn_odometry,
+        "back in the walk after a fall or a skill, the odometry reports the turn the gyro saw meanwhile",
+        "ours; a get-up on rcssserver3d 0.7.2 can leave the body facing anywhere (docs/calibration.md)");
+  r.Add("level_after_get_up", &p.level_after_get_up, "when a get-up ends, the torso estimate's roll and pitch are taken from the filtered ACC",
+        "ours; after get-ups on rcssserver3d 0.7.2 the estimate's tilt put far landmarks metres off (docs/calibration.md)");
+  r.Add("upright_tilt_rad", &p.upright_tilt_rad, "rad", "the torso's heading is read only this close to upright", "ours",
+        {0.01, 1.5});
 }
 
 BodyPose StanceUpperBody() {
@@ -48,6 +58,7 @@ void MotionEngine::WalkPose() {
 }
 
 void MotionEngine::StartSkill(std::unique_ptr<Skill> s, const BodySensors& sensed) {
+  if (state_ == State::kWalk && !away_heading_) away_heading_ = walk_heading_;
   skill_ = std::move(s);
   skill_->Start(sensed, targets_);
   state_ = State::kSkill;
@@ -61,6 +72,8 @@ void MotionEngine::Restart() {
   fall_.Reset();
   fallen_ = false;
   lying_s_ = 0;
+  walk_heading_.reset();
+  away_heading_.reset();
   started_ = false;  // the next Step eases into the stance from the sensed pose
 }
 
@@ -91,6 +104,7 @@ void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request,
   // a fall ends whatever runs, except a get-up (which starts lying)
   const bool getting_up = state_ == State::kSkill && skill_is_get_up_;
   if (fallen_ && state_ != State::kLying && !getting_up) {
+    if (state_ == State::kWalk && !away_heading_) away_heading_ = walk_heading_;
     skill_.reset();
     state_ = State::kLying;
     lying_s_ = 0;
@@ -120,6 +134,7 @@ void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request,
     case State::kSkill: {
       if (!skill_->Step(sensed, &targets_)) {
         // the skill ended: back to the walk's stance from its last pose
+        if (skill_is_get_up_ && p_.level_after_get_up) torso_.LevelFromAcc(fall_.filtered_acc());
         skill_.reset();
         skill_is_get_up_ = false;
         state_ = State::kWalk;
@@ -141,6 +156,14 @@ void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request,
       }
       walk_.Step(request.walk, &sensed);
       odo_ = walk_.odometry();
+      // the heading of the torso's forward axis on the ground, meaningful only near upright
+      if (torso_.up().z() > std::cos(p_.upright_tilt_rad)) {
+        const Eigen::Vector3d fwd = torso_.rotation() * Eigen::Vector3d::UnitX();
+        const double heading = std::atan2(fwd.y(), fwd.x());
+        if (away_heading_ && p_.skill_turn_odometry) odo_.dtheta_rad += NormalizeAngle(heading - *away_heading_);
+        away_heading_.reset();
+        walk_heading_ = heading;
+      }
       blend_left_s_ = std::max(0.0, blend_left_s_ - dt);
       WalkPose();
       break;

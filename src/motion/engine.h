@@ -39,6 +39,13 @@ struct EngineParams {
   double max_lying_wait_s = 2.0; // s, the get-up starts after this even if never at rest (fall.rest_*); ours
   double settle_s = 0.6;         // s, after the start the body only eases into the stance, falls not acted on; ours
                                  // (a new robot drops onto its feet and is beamed: ACC jumps 0-30 m/s^2 meanwhile, measured)
+  // true: back in the walk after a fall or a skill, the odometry reports the turn the gyro saw
+  // since the walk stopped (a get-up can leave the body facing anywhere, measured; ours)
+  bool skill_turn_odometry = true;
+  double upright_tilt_rad = 0.5236;  // rad, the torso's heading is read only this close to upright (30 deg); ours
+  // true: when a get-up ends, the torso estimate's roll and pitch are taken from the filtered ACC
+  // (the get-up's swings leave the gyro's integral tilted); ours
+  bool level_after_get_up = true;
   Status Validate() const;
 };
 void Describe(EngineParams& p, ParamRegistry& r);  // keys "motion.<field>"
@@ -66,7 +73,9 @@ class MotionEngine {
   void Restart();
 
   const BodyPose& targets() const { return targets_; }
-  const WalkOdometry& odometry() const { return odo_; }  // this cycle's, zero unless walking
+  // this cycle's: the walk's while walking, zero during a fall or a skill, and on the first
+  // upright walking cycle after them the turn the gyro saw meanwhile (skill_turn_odometry)
+  const WalkOdometry& odometry() const { return odo_; }
   const TorsoEstimator& torso() const { return torso_; }
   const FallDetector& fall() const { return fall_; }
   State state() const { return state_; }
@@ -99,6 +108,9 @@ class MotionEngine {
   bool started_ = false;
   bool fallen_ = false, skill_is_get_up_ = false;
   bool first_get_up_ = false;  // the fall being lain has not had its get-up yet
+  // rad, the gyro's heading at the last upright walking cycle, and (while a fall or a skill
+  // keeps the body from walking) the one it had when the walk stopped
+  std::optional<double> walk_heading_, away_heading_;
   long long falls_ = 0, kicks_ = 0, get_ups_ = 0, get_ups_back_ = 0, falls_back_ = 0;
 };
 

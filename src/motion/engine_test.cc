@@ -183,5 +183,64 @@ TEST(MotionEngine, WithoutSkillsAKickIsIgnored) {
   EXPECT_EQ(e.kicks(), 0);
 }
 
+// While a skill runs the walk's odometry is zero; back in the walk, the first cycle reports the
+// turn the gyro saw meanwhile (a kick or a get-up can leave the body turned), once.
+TEST(MotionEngine, TheTurnDuringASkillComesBackAsOdometry) {
+  for (bool report : {true, false}) {
+    int kicks = 0, get_ups = 0;
+    EngineParams p = NoSettling();
+    p.skill_turn_odometry = report;
+    MotionEngine e = Engine(&kicks, &get_ups, p);
+    for (int i = 0; i < 20; ++i) e.Step(Upright(), {}, 0.02);
+    MotionRequest kick;
+    kick.kick = KickRequest{};
+    BodySensors turning = Upright();
+    turning.gyro_rps = {0, 0, 0.5};  // rad/s about the torso's (upright: the world's) vertical
+    double odo = 0;
+    int turned = 0;
+    e.Step(turning, kick, 0.02);  // starts the kick: this cycle's turn is the skill's
+    ++turned;
+    while (e.busy()) {
+      odo += e.odometry().dtheta_rad;
+      e.Step(turning, kick, 0.02);
+      ++turned;
+    }
+    // the walk's first cycle: still, and the turn reported
+    odo += e.odometry().dtheta_rad;
+    for (int i = 0; i < 10; ++i) {
+      e.Step(Upright(), {}, 0.02);
+      odo += e.odometry().dtheta_rad;
+    }
+    EXPECT_EQ(kicks, 1);
+    // the last busy cycle's gyro turn ends the skill in the same cycle: every turned cycle counts
+    EXPECT_NEAR(odo, report ? 0.5 * 0.02 * turned : 0.0, 1e-9) << report;
+  }
+}
+
+// A get-up's swings leave the gyro's tilt estimate off; when it ends the estimate is levelled
+// from the filtered ACC.
+TEST(MotionEngine, AGetUpEndsWithTheTorsoEstimateLevelled) {
+  for (bool level : {true, false}) {
+    int kicks = 0, get_ups = 0;
+    EngineParams p = NoSettling();
+    p.level_after_get_up = level;
+    MotionEngine e = Engine(&kicks, &get_ups, p);
+    // a get-up that ends standing still for long enough to settle the filtered ACC
+    e.set_get_up([&get_ups] { return std::unique_ptr<Skill>(std::make_unique<CountingSkill>(60, &get_ups)); });
+    for (int i = 0; i < 10; ++i) e.Step(Upright(), {}, 0.02);
+    for (int i = 0; i < 20; ++i) e.Step(LyingOnTheBack(), {}, 0.02);
+    ASSERT_EQ(e.state(), MotionEngine::State::kSkill);
+    // standing again, the gyro rolls the estimate while ACC reads more than g (not gravity alone)
+    BodySensors rising = Upright();
+    rising.acc_mps2 = {0, 0, 14};
+    rising.gyro_rps = {2.0, 0, 0};
+    while (e.state() == MotionEngine::State::kSkill) e.Step(rising, {}, 0.02);
+    const TorsoAttitude a = e.torso().attitude();
+    const double tilt = std::hypot(a.roll_rad, a.pitch_rad);
+    if (level) EXPECT_LT(tilt, 0.05);
+    else EXPECT_GT(tilt, 0.3);
+  }
+}
+
 }  // namespace
 }  // namespace ka::motion

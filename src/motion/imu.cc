@@ -23,6 +23,17 @@ void TorsoEstimator::ResetFromAcc(const Eigen::Vector3d& a) {
   q_ = a.norm() > 0 ? Eigen::Quaterniond::FromTwoVectors(a.normalized(), Eigen::Vector3d::UnitZ()) : Eigen::Quaterniond::Identity();
 }
 
+void TorsoEstimator::LevelFromAcc(const Eigen::Vector3d& a) {
+  if (!(a.norm() > 0)) return;
+  auto heading = [](const Eigen::Quaterniond& q) {
+    const Eigen::Vector3d f = q * Eigen::Vector3d::UnitX();
+    return std::atan2(f.y(), f.x());
+  };
+  const Eigen::Quaterniond level = Eigen::Quaterniond::FromTwoVectors(a.normalized(), Eigen::Vector3d::UnitZ());
+  q_ = Eigen::Quaterniond(Eigen::AngleAxisd(heading(q_) - heading(level), Eigen::Vector3d::UnitZ())) * level;
+  q_.normalize();
+}
+
 void TorsoEstimator::UpdateOurFrame(const Eigen::Vector3d& w, const Eigen::Vector3d& a, double dt) {
   // the gyro: rotate by the body rate over the cycle
   const double angle = w.norm() * dt;

@@ -37,6 +37,9 @@ class TorsoEstimator {
   void Reset(double yaw_rad = 0);
   // At rest, from ACC alone: roll and pitch from gravity's direction, yaw 0.
   void ResetFromAcc(const Eigen::Vector3d& acc_mps2);
+  // Roll and pitch from gravity's direction as ACC reads it, the heading of the torso's forward
+  // axis kept (for a body standing again after motions that left the estimate tilted).
+  void LevelFromAcc(const Eigen::Vector3d& acc_mps2);
   // One cycle: GYR (deg/s) and ACC (m/s^2) as the server sends them, over dt.
   void Update(const Eigen::Vector3d& gyr_dps_server, const Eigen::Vector3d& acc_server, double dt);
   // The same in our frame and units: GYR in rad/s and ACC in m/s^2, as BodySensors holds them.

@@ -65,6 +65,21 @@ TEST(Imu, AResetFromAccTakesGravitysTilt) {
   EXPECT_NEAR(e.attitude().pitch_rad, 0, 1e-12);
 }
 
+// Levelled from ACC, a tilt the gyro left in the estimate goes and the heading stays.
+TEST(Imu, LevellingFromAccKeepsTheHeading) {
+  for (const Eigen::Vector3d axis : {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()}) {
+    TorsoEstimator e;
+    e.Reset(0.7);
+    // a wrong 0.4 rad tilt from the gyro alone (ACC far from g is not taken for gravity)
+    for (int k = 0; k < 20; ++k) e.UpdateOurFrame(axis, {0, 0, 30}, 0.02);
+    ASSERT_GT(std::abs(e.attitude().roll_rad) + std::abs(e.attitude().pitch_rad), 0.3);
+    e.LevelFromAcc({0, 0, 9.81});
+    EXPECT_NEAR(e.attitude().roll_rad, 0, 1e-9);
+    EXPECT_NEAR(e.attitude().pitch_rad, 0, 1e-9);
+    EXPECT_NEAR(e.attitude().yaw_rad, 0.7, 1e-9);
+  }
+}
+
 TEST(Imu, FallsForwardAndBackward) {
   for (double pitch : {1.4, -1.4}) {
     TorsoEstimator e;

@@ -39,6 +39,10 @@ void Describe(PerceptOptions& p, ParamRegistry& r) {
         "ours, after live soccer runs on rcssserver3d 0.7.2 (docs/simspark.md)", {0, 4});
   r.Add("landmarks_while_fallen", &p.landmarks_while_fallen, "the live agent corrects its pose with landmarks seen while fallen",
         "ours: off, a lying robot's camera is not where its torso estimate puts it");
+  r.Add("relocalize", &p.relocalize, "the live agent solves its pose anew from two landmarks after a fall or a run of gated frames",
+        "ours, after live soccer runs on rcssserver3d 0.7.2: get-ups left beliefs 1-2 m and up to 180 deg off (docs/calibration.md)");
+  r.Add("landmarks_while_busy", &p.landmarks_while_busy, "the live agent corrects its pose with landmarks seen while a kick or a get-up runs",
+        "ours, after live soccer runs on rcssserver3d 0.7.2: off, landmarks taken during the get-up moved the belief 1 m off (docs/calibration.md)");
 }
 
 sim::TorsoOrientation TiltFromAccelerometer(Vec3 a) {

@@ -42,6 +42,12 @@ struct PerceptOptions {
   // the live agent's localizer.landmarks_while_fallen: off, a lying robot's camera is not where
   // its torso estimate puts it; ours
   bool landmarks_while_fallen = false;
+  // the live agent's localizer.landmarks_while_busy: off, during a get-up (and until the walk
+  // resumes) the torso estimate is still off from the get-up's swings; ours (docs/calibration.md)
+  bool landmarks_while_busy = false;
+  // the live agent's localizer.relocalize: on, a get-up can leave the body anywhere within a
+  // metre and facing anywhere, past what the belief's filter can correct; ours (docs/calibration.md)
+  bool relocalize = true;
   Status Validate() const;
 };
 void Describe(PerceptOptions& p, ParamRegistry& r);  // keys "simspark.<field>"
