@@ -1,6 +1,6 @@
-#include "exp/scenarios.h"
+#include "env/scenarios.h"
 
-namespace ka::exp {
+namespace ka::env {
 
 Status SoccerScenarioParams::Validate() const {
   if (robot_x_min_m > robot_x_max_m || ball_x_min_m > ball_x_max_m)
@@ -45,4 +45,4 @@ void Describe(StandingScenarioParams& p, ParamRegistry& r) {
         "ours: the jump's latency (<= 0.04 s) + a monitor period (0.04 s) + a camera period (0.06 s), with room", {0, 10});
 }
 
-}  // namespace ka::exp
+}  // namespace ka::env
