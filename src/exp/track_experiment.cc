@@ -2,35 +2,16 @@
 
 #include <chrono>
 #include <cmath>
-#include <memory>
+#include <utility>
 
-#include "agent/skills.h"
-#include "agent/soccer_agent.h"
 #include "agent/world_model.h"
 #include "core/io.h"
-#include "core/rng.h"
 #include "exp/parallel.h"
-#include "sim/simulator.h"
 #include "track/factory.h"
 
 namespace ka::exp {
 
 namespace {
-
-// Random streams of a run, fixed numbers (see docs/design.md).
-constexpr std::uint64_t kStreamScenario = 11;
-constexpr std::uint64_t kStreamWorld = 12;
-
-Result<std::vector<std::unique_ptr<track::BallTracker>>> MakeTrackers(const Config& c,
-                                                                     const std::vector<std::string>& names) {
-  std::vector<std::unique_ptr<track::BallTracker>> out;
-  for (const auto& n : names) {
-    auto t = track::MakeTracker(n, c.track);
-    if (!t.ok()) return t.status();
-    out.push_back(std::move(t).value());
-  }
-  return out;
-}
 
 // One log row, in TrackLogHeader's column order.
 void LogRow(CsvBuilder& csv, int run, const sim::Percepts& per, Vec3 ball, const Pose2& truth_pose,
@@ -89,121 +70,52 @@ void Score(RunOutcome& out, const agent::WorldModel& wm, Vec3 ball, const Pose2&
   out.self_loc_abs_y += std::abs(wm.self().p.y - truth_pose.p.y);
 }
 
-struct RunSetup {
-  Pose2 robot;
-  Vec3 ball;
+// Hands every cycle of a run to a monitor recording.
+class RecordingListener final : public env::SoccerListener {
+ public:
+  RecordingListener(EpisodeRecording* recording, std::string role) : recording_(recording), role_(std::move(role)) {}
+  void OnCycle(const env::SoccerEpisode& e) override {
+    const RecordedAgent agent{&e.world_model(), role_, -1};
+    recording_->Cycle(e.truth(), {&agent, 1});
+  }
+
+ private:
+  EpisodeRecording* recording_;
+  std::string role_;
 };
 
-Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::string>& names, int control, int index,
-              RunOutcome* out, EpisodeRecording* recording) {
-  // run r of seed s: the stream of root seed o.seed + s, split by r
-  const int run = index % o.runs;
-  const Rng root = Rng(o.seed + static_cast<std::uint64_t>(index / o.runs)).Split(static_cast<std::uint64_t>(run));
-  Rng scen = root.Split(kStreamScenario);
-  sim::Simulator sim(c.sim, root.Split(kStreamWorld).NextU64());
-  const bool soccer = o.scenario == "soccer";
-  const double r = c.sim.ball.radius_m, z0 = c.sim.ball.rest_height_m;
-  const double hx = c.sim.field.length_m / 2, hy = c.sim.field.width_m / 2;
-
-  // start: the robot in its half, the ball near the centre (soccer); or a standing robot (standing)
-  Pose2 start;
-  if (soccer) {
-    const auto& s = c.soccer;
-    start = {{scen.Uniform(s.robot_x_min_m, s.robot_x_max_m), scen.Uniform(-s.robot_y_abs_m, s.robot_y_abs_m)},
-             scen.Uniform(-kPi / 2, kPi / 2)};
-    sim.PlaceBall({scen.Uniform(s.ball_x_min_m, s.ball_x_max_m), scen.Uniform(-s.ball_y_abs_m, s.ball_y_abs_m), z0});
-  } else {
-    start = {{c.standing.robot_x_m, c.standing.robot_y_m}, 0};
-  }
-  // the soccer robot is beamed as SimSpark beams, with noise its belief does
-  // not know; the standing one is scored, as on the real server, where the
-  // monitor's true pose places its estimates, so it stands exactly at its beam
-  if (soccer) sim.BeamRobot(sim::Team::kLeft, 1, start);
-  else sim.AddRobot(sim::Team::kLeft, 1, start);
-
-  auto trackers = MakeTrackers(c, names);
-  if (!trackers.ok()) return trackers.status();
-  // the standing robot knows its beam pose, as in the real-server measurement
-  agent::WorldModel::Config wmc = MakeWorldModelConfig(c);
-  wmc.localize = soccer;
-  agent::WorldModel wm(wmc, std::move(trackers).value(), control);
-  wm.Reset(start, 0);
-  agent::SoccerAgent soccer_agent(c.skill, {hx, 0}, c.soccer.kick_distance_m);
-
-  const int nt = static_cast<int>(names.size());
+// Run `index` (seed-major) played to its end on the environment, scored cycle by cycle.
+Status RunOne(const env::SoccerGame& game, const TrackOptions& o, int index, RunOutcome* out,
+              EpisodeRecording* recording) {
+  // run r of seed s: the game of root seed o.seed + s, its run r
+  RecordingListener listener(recording, o.scenario);
+  auto made = env::SoccerEpisode::Create(game, index % o.runs, recording ? &listener : nullptr);
+  if (!made.ok()) return made.status();
+  env::SoccerEpisode& e = made.value();
+  const agent::WorldModel& wm = e.world_model();
+  const int nt = static_cast<int>(game.trackers().size());
   out->errors.assign(static_cast<std::size_t>(nt), {});
   out->series.est_x.assign(static_cast<std::size_t>(nt), {});
   out->series.est_y.assign(static_cast<std::size_t>(nt), {});
   CsvBuilder log;
-  sim::Percepts per;
-  bool in_view = false, scoring = false, placed = false;
-  std::int64_t last_frame_cycle = 0;
-  const double dt = c.sim.timing.cycle_s;
-  const double end_s = soccer ? c.soccer.max_time_s : c.standing.duration_s;
-  double next_ball_s = 0, placed_at_s = -1e9;
-  while (true) {
-    // the standing setup: the trainer puts the ball 1-5 m away and rolls it, every few seconds
-    if (!soccer && sim.truth().time_s >= next_ball_s - 1e-9) {
-      const auto& s = c.standing;
-      const double d = scen.Uniform(s.min_distance_m, s.max_distance_m),
-                   a = scen.Uniform(-s.max_bearing_rad, s.max_bearing_rad);
-      const Vec2 p = ToGlobal(start, FromPolar(d, a));
-      const Vec2 v = FromPolar(scen.Uniform(s.min_speed_mps, s.max_speed_mps), scen.Uniform(-kPi, kPi));
-      sim.PlaceBall({p.x, p.y, z0}, {v.x, v.y, 0});
-      placed_at_s = sim.truth().time_s;
-      next_ball_s += s.interval_s;
-      // the new ball is in view only once a camera frame has seen it
-      in_view = false;
-      placed = true;
-    }
-    sim.Sense(0, &per);
-    wm.Update(per);
-    // in view: the latest camera frame, at most one frame period old, saw the ball
+  while (!e.done()) {
+    KA_RETURN_IF_ERROR(e.Step());
+    const sim::Percepts& per = e.percepts();
     if (per.has_vision) {
       ++out->frames;
-      in_view = per.vision.ball.has_value();
-      placed = false;
-      last_frame_cycle = per.cycle;
-      if (in_view) ++out->frames_with_ball;
-    } else if (placed || per.cycle - last_frame_cycle > c.sim.vision.interval_cycles) {
-      in_view = false;
+      if (e.in_view()) ++out->frames_with_ball;
     }
     if (wm.heard()) ++out->heard_used;
-    // score from the first sighting on: before it no tracker has anything to say
-    if (wm.measurement()) scoring = true;
-    const auto& truth = sim.truth();
-    // a placement is not a thing a tracker meets in a game: its first cycles are not scored
-    const bool settling = !soccer && truth.time_s < placed_at_s + c.standing.exclude_after_placement_s - 1e-9;
-    if (scoring && !settling) {
-      Score(*out, wm, truth.ball.pos, truth.robots[0].state.pose, in_view, index == 0, per.time_s);
+    if (e.scored()) {
+      Score(*out, wm, e.true_ball(), e.true_pose(), e.in_view(), index == 0, per.time_s);
       ++out->cycles;
     }
-    if (o.keep_log) LogRow(log, index, per, truth.ball.pos, truth.robots[0].state.pose, wm, in_view);
-    // act
-    sim::Command cmd;
-    if (soccer) cmd = soccer_agent.Decide(wm, per);
-    else agent::TrackBallWithHead(wm, c.skill, per, &cmd);
-    sim.Act(0, cmd);
-    if (recording) {
-      const RecordedAgent agent{&wm, o.scenario, -1};
-      recording->Cycle(sim.truth(), {&agent, 1});
-    }
-    sim.Step();
-    // referee: a goal ends the run; a ball out of the field is put back in
-    const Vec3 b = sim.truth().ball.pos;
-    if (soccer && b.x > hx + r && std::abs(b.y) < c.sim.field.goal_width_m / 2 && b.z < c.sim.field.goal_height_m) {
-      out->goal = true;
-      break;
-    }
-    if (soccer && (std::abs(b.x) > hx + r || std::abs(b.y) > hy + r)) {
-      const double in = c.soccer.out_inset_m;
-      sim.PlaceBall({std::clamp(b.x, -hx + in, hx - in), std::clamp(b.y, -hy + in, hy - in), z0});
-    }
-    if (sim.truth().time_s >= end_s - 1e-9) break;
+    if (o.keep_log) LogRow(log, index, per, e.true_ball(), e.true_pose(), wm, e.in_view());
   }
-  out->sim_seconds = static_cast<double>(sim.truth().cycle) * dt;
-  out->kicks = sim.truth().kicks;
-  out->falls = sim.truth().falls;
+  out->goal = e.end() == env::SoccerEnd::kGoal;
+  out->sim_seconds = static_cast<double>(e.truth().cycle) * game.setup().sim.timing.cycle_s;
+  out->kicks = e.truth().kicks;
+  out->falls = e.truth().falls;
   for (int k = 0; k < nt; ++k) {
     const auto& st = wm.tracker(k).stats();
     out->resets.push_back(st.divergence_resets);
@@ -215,6 +127,10 @@ Status RunOne(const Config& c, const TrackOptions& o, const std::vector<std::str
 }
 
 }  // namespace
+
+env::SoccerSetup MakeSoccerSetup(const Config& c) {
+  return {c.sim, c.skill, c.track, MakeWorldModelConfig(c), c.soccer, c.standing};
+}
 
 void ScoreEstimate(ErrorSums& e, const Frame2& self, Vec2 local, Vec2 truth, const Frame2& truth_pose, bool in_view) {
   const Vec2 est = self.ToGlobal(local);
@@ -308,16 +224,20 @@ Result<TrackResult> RunTrackExperiment(const Config& c, const TrackOptions& o) {
   if (o.runs < 1) return Status::Error("--runs must be at least 1");
   if (o.seeds < 1) return Status::Error("--seeds must be at least 1");
   if (o.threads < 1) return Status::Error("--threads must be at least 1");
-  if (o.scenario != "soccer" && o.scenario != "standing")
-    return Status::Error("unknown scenario '" + o.scenario + "' (soccer, standing)");
+  auto scenario = env::ParseSoccerScenario(o.scenario);
+  if (!scenario.ok()) return scenario.status();
   TrackResult res;
   res.options = o;
   res.trackers = track::TrackerNames();
-  int control = -1;
-  for (int k = 0; k < static_cast<int>(res.trackers.size()); ++k)
-    if (res.trackers[k] == o.control_tracker) control = k;
-  if (control < 0) return Status::Error("unknown control tracker '" + o.control_tracker + "'");
   KA_RETURN_IF_ERROR(c.Validate());
+  // one game per root seed (it checks the control tracker)
+  const env::SoccerSetup setup = MakeSoccerSetup(c);
+  std::vector<env::SoccerGame> games;
+  for (int sd = 0; sd < o.seeds; ++sd) {
+    auto g = env::SoccerGame::Create(setup, *scenario, o.seed + static_cast<std::uint64_t>(sd), o.control_tracker);
+    if (!g.ok()) return g.status();
+    games.push_back(std::move(g).value());
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   const int total = o.runs * o.seeds;
@@ -335,7 +255,7 @@ Result<TrackResult> RunTrackExperiment(const Config& c, const TrackOptions& o) {
   res.runs.resize(static_cast<std::size_t>(total));
   std::vector<Status> status(static_cast<std::size_t>(total));
   ParallelFor(total, o.threads,
-              [&](int i) { status[i] = RunOne(c, o, res.trackers, control, i, &res.runs[i], recording[i]); });
+              [&](int i) { status[i] = RunOne(games[i / o.runs], o, i, &res.runs[i], recording[i]); });
   for (const auto& s : status) KA_RETURN_IF_ERROR(s);
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Summarize(res);

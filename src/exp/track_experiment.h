@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/status.h"
+#include "env/soccer_env.h"
 #include "exp/config.h"
 #include "exp/monitor_recording.h"
 
@@ -84,6 +85,10 @@ struct TrackResult {
   std::string replayed_from;           // set by replay
   std::vector<EpisodeRecording> recordings;  // options.runs_to_log, in order
 };
+
+// The environment's setup from a configuration (RunTrackExperiment plays its
+// runs on env::SoccerEpisode: run r of seed s is run r of the game of root seed s).
+env::SoccerSetup MakeSoccerSetup(const Config& c);
 
 // Column header of the `--log` CSV.
 std::string TrackLogHeader(const std::vector<std::string>& trackers);

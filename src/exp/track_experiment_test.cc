@@ -137,6 +137,56 @@ TEST(TrackExperiment, TheEkfBeatsNaiveOnAWalkingRobot) {
   EXPECT_GT(get("naive").mae_x_m, 0.01);
 }
 
+// RunTrackExperiment plays its runs on env::SoccerEpisode: run r of seed s,
+// stepped by hand and scored with ScoreEstimate, gives the run's errors bit for bit.
+TEST(TrackExperiment, AnEpisodeSteppedByHandGivesTheRunsErrors) {
+  for (const char* scenario : {"soccer", "standing"}) {
+    Config c;
+    c.soccer.max_time_s = 60;
+    c.standing.duration_s = 30;
+    TrackOptions o = SmallTrack(2);
+    o.runs = 2;
+    o.seeds = 2;
+    o.scenario = scenario;
+    auto r = RunTrackExperiment(c, o);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    // the last run: run 1 of root seed 8
+    auto game = env::SoccerGame::Create(MakeSoccerSetup(c), env::ParseSoccerScenario(scenario).value(), 8, "ekf");
+    ASSERT_TRUE(game.ok()) << game.status().message();
+    ASSERT_EQ(game->trackers(), r->trackers);
+    auto e = env::SoccerEpisode::Create(*game, 1);
+    ASSERT_TRUE(e.ok());
+    std::vector<ErrorSums> errors(game->trackers().size());
+    long long cycles = 0, frames = 0;
+    while (!e->done()) {
+      ASSERT_TRUE(e->Step().ok());
+      frames += e->percepts().has_vision;
+      if (!e->scored()) continue;
+      ++cycles;
+      const agent::WorldModel& wm = e->world_model();
+      for (int k = 0; k < wm.num_trackers(); ++k) {
+        const auto est = wm.tracker(k).Estimate();
+        ScoreEstimate(errors[k], wm.self(), est.valid ? est.pos_m : Vec2{}, XY(e->true_ball()), e->true_pose(),
+                      e->in_view());
+      }
+    }
+    const RunOutcome& run = r->runs.back();
+    EXPECT_EQ(run.cycles, cycles) << scenario;
+    EXPECT_EQ(run.frames, frames) << scenario;
+    EXPECT_EQ(run.goal, e->end() == env::SoccerEnd::kGoal) << scenario;
+    EXPECT_EQ(run.sim_seconds, static_cast<double>(e->truth().cycle) * c.sim.timing.cycle_s) << scenario;
+    for (std::size_t k = 0; k < errors.size(); ++k) {
+      EXPECT_EQ(run.errors[k].abs_x, errors[k].abs_x) << scenario << " " << r->trackers[k];
+      EXPECT_EQ(run.errors[k].abs_y, errors[k].abs_y) << scenario << " " << r->trackers[k];
+      EXPECT_EQ(run.errors[k].sq, errors[k].sq) << scenario << " " << r->trackers[k];
+      EXPECT_EQ(run.errors[k].in_n, errors[k].in_n) << scenario << " " << r->trackers[k];
+      EXPECT_EQ(run.errors[k].ego_abs_x, errors[k].ego_abs_x) << scenario << " " << r->trackers[k];
+      EXPECT_EQ(run.resets[k], e->world_model().tracker(static_cast<int>(k)).stats().divergence_resets);
+    }
+    EXPECT_GT(cycles, 0) << scenario;
+  }
+}
+
 // A small golden run: the numbers every tracker gives on seed 7, bit for bit.
 TEST(TrackExperiment, GoldenSmallRun) {
   Config c;
