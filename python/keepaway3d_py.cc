@@ -1,4 +1,4 @@
-// The `_keepaway3d` extension: the keepaway environment (env/), the ball
+// The `_keepaway3d` extension: the keepaway and soccer environments (env/), the ball
 // trackers (track/) and the experiments (exp/) for Python. The Python
 // package keepaway3d wraps it in Gymnasium's and PettingZoo's shapes.
 //
@@ -15,6 +15,7 @@
 
 #include "agent/world_model.h"
 #include "env/keepaway_env.h"
+#include "env/soccer_env.h"
 #include "exp/baselines.h"
 #include "exp/config.h"
 #include "exp/keepaway_episode.h"
@@ -90,6 +91,40 @@ py::dict OutcomeDict(const env::KeepawayEpisodeOutcome& o) {
   return d;
 }
 
+// One cycle of a soccer episode as a dict (python/keepaway3d/envs.py's SoccerEnv.step).
+py::dict SoccerCycleDict(const env::SoccerEpisode& e) {
+  const sim::Percepts& p = e.percepts();
+  const agent::WorldModel& wm = e.world_model();
+  py::dict d;
+  d["cycle"] = p.cycle;
+  d["time_s"] = p.time_s;
+  d["has_vision"] = p.has_vision;
+  // the camera's ball, as the trackers were given it (torso frame)
+  const auto& z = wm.measurement();
+  d["seen"] = z && !z->from_teammate ? py::object(py::make_tuple(z->pos_m.x, z->pos_m.y)) : py::object(py::none());
+  d["odometry"] = py::make_tuple(p.odometry.dx_m, p.odometry.dy_m, p.odometry.dtheta_rad);
+  const Vec3 b = e.true_ball();
+  const Pose2& t = e.true_pose();
+  const Pose2& self = wm.self();
+  d["ball"] = py::make_tuple(b.x, b.y, b.z);
+  d["pose"] = py::make_tuple(t.p.x, t.p.y, t.theta);
+  d["self"] = py::make_tuple(self.p.x, self.p.y, self.theta);
+  d["in_view"] = e.in_view();
+  d["scored"] = e.scored();
+  // every tracker's estimate in the field frame (through the self-localization), None without one
+  py::dict est;
+  const auto& names = e.game().trackers();
+  for (int k = 0; k < wm.num_trackers(); ++k) {
+    const Vec2 g = wm.ball_global(k);
+    est[py::str(names[static_cast<std::size_t>(k)])] =
+        wm.tracker(k).Estimate().valid ? py::object(py::make_tuple(g.x, g.y)) : py::object(py::none());
+  }
+  d["estimates"] = est;
+  d["done"] = e.done();
+  d["end"] = std::string(env::SoccerEndName(e.end()));
+  return d;
+}
+
 // One tracker as the world model drives it: odometry every cycle, then a measurement when there is one.
 class PyTracker {
  public:
@@ -147,7 +182,7 @@ class PyTracker {
 PYBIND11_MODULE(_keepaway3d, m) {
   using namespace ka;
   using namespace ka::py_bindings;
-  m.doc() = "keepaway3d's C++ core: the keepaway environment, the ball trackers and the experiments";
+  m.doc() = "keepaway3d's C++ core: the keepaway and soccer environments, the ball trackers and the experiments";
 
   py::class_<env::KeepawayGame>(m, "Game")
       .def(py::init([](std::uint64_t seed, const std::string& tracker, const std::string& taker_tracker,
@@ -208,6 +243,40 @@ PYBIND11_MODULE(_keepaway3d, m) {
       .def("copy", [](const env::KeepawayEpisode& e) { return env::KeepawayEpisode(e); })
       .def("__copy__", [](const env::KeepawayEpisode& e) { return env::KeepawayEpisode(e); })
       .def("__deepcopy__", [](const env::KeepawayEpisode& e, py::dict) { return env::KeepawayEpisode(e); });
+
+  py::class_<env::SoccerGame>(m, "SoccerGame")
+      .def(py::init([](const std::string& scenario, std::uint64_t seed, const std::string& control,
+                       const std::vector<std::string>& sets) {
+             const exp::Config c = MakeConfig("", sets);
+             return Take(env::SoccerGame::Create(exp::MakeSoccerSetup(c), Take(env::ParseSoccerScenario(scenario)), seed,
+                                                 control));
+           }),
+           py::arg("scenario") = "soccer", py::arg("seed") = 1, py::arg("control") = "ekf",
+           py::arg("sets") = std::vector<std::string>{})
+      .def_property_readonly("scenario", [](const env::SoccerGame& g) { return std::string(env::SoccerScenarioName(g.scenario())); })
+      .def_property_readonly("seed", &env::SoccerGame::seed)
+      .def_property_readonly("trackers", &env::SoccerGame::trackers)
+      .def_property_readonly("control", [](const env::SoccerGame& g) { return g.trackers()[static_cast<std::size_t>(g.control())]; })
+      .def_property_readonly("max_time_s", &env::SoccerGame::max_time_s)
+      .def_property_readonly("cycle_s", [](const env::SoccerGame& g) { return g.setup().sim.timing.cycle_s; });
+
+  py::class_<env::SoccerEpisode>(m, "SoccerEpisode")
+      .def(py::init([](const env::SoccerGame& g, int run) { return Take(env::SoccerEpisode::Create(g, run)); }),
+           py::arg("game"), py::arg("run") = 0)
+      .def("step",
+           [](env::SoccerEpisode& e) {
+             Check(e.Step());
+             return SoccerCycleDict(e);
+           },
+           "plays one cycle; what it was (a step after the end raises ValueError)")
+      .def_property_readonly("done", &env::SoccerEpisode::done)
+      .def_property_readonly("end", [](const env::SoccerEpisode& e) { return std::string(env::SoccerEndName(e.end())); })
+      .def_property_readonly("run", &env::SoccerEpisode::run)
+      .def_property_readonly("cycles", &env::SoccerEpisode::cycles)
+      .def_property_readonly("time_s", &env::SoccerEpisode::time_s)
+      .def("copy", [](const env::SoccerEpisode& e) { return env::SoccerEpisode(e); })
+      .def("__copy__", [](const env::SoccerEpisode& e) { return env::SoccerEpisode(e); })
+      .def("__deepcopy__", [](const env::SoccerEpisode& e, py::dict) { return env::SoccerEpisode(e); });
 
   // exp's RunKeepawayEpisode with a baseline behaviour for every keeper: the reference a Python loop is checked against
   m.def(

@@ -1,6 +1,6 @@
-"""The keepaway environments.
+"""The keepaway environments, and the soccer scenario of Table I.
 
-Both play the embedded simulator's keepaway (C++): a step runs the
+The keepaway ones play the embedded simulator's keepaway (C++): a step runs the
 simulation to the next keeper in possession that must decide. Observations
 are that keeper's own state variables (its world model's beliefs, never the
 true state) as float32; actions are Discrete(keepers): 0 holds the ball, k
@@ -10,6 +10,10 @@ Episode i of root seed s is the C++ episode i of seed s: the same start and
 noise streams as `keepaway3d baselines --seed s`. reset(seed=s) starts a
 new game with root seed s at episode 0; reset() goes on with the next
 episode index.
+
+SoccerEnv plays `keepaway3d track`'s runs (env/soccer_env.h) cycle by
+cycle: the percept stream and every tracker's estimate, with the truth they
+are scored against.
 """
 import numpy as np
 
@@ -243,6 +247,70 @@ class KeepawayEnv(_Keepaway, _GymBase):
 
     def render(self):
         return None
+
+    def close(self):
+        pass
+
+
+def _param_sets(params):
+    """Keyword parameters as configuration overrides: "__" for "." (soccer__max_time_s: soccer.max_time_s)."""
+    return [f"{key.replace('__', '.')}={value}" for key, value in params.items()]
+
+
+class SoccerEnv:
+    """The soccer scenario of Table I, one 20 ms cycle per step.
+
+    One agent plays the default soccer behaviour until a goal or
+    soccer.max_time_s ("soccer"), or stands and watches the balls a trainer
+    rolls past it for standing.duration_s ("standing"); every tracker
+    (`trackers`) sees the identical percept stream and the agent's skills
+    act on `control`'s. Run r of root seed s is run r of seed s of
+    `keepaway3d track --seed s`: the same start, trainer balls and noise.
+
+    step() plays a cycle and returns what it was: time_s, cycle,
+    has_vision (a camera frame came), seen (the camera's ball in the torso
+    frame, or None), odometry (dx_m, dy_m, dtheta_rad), ball (the true ball,
+    x, y, z) and pose (the true torso pose, x, y, theta) when the agent
+    sensed, self (its own pose estimate), in_view, scored (the cycle counts
+    in track's errors), estimates (tracker -> (x, y) in the field frame, or
+    None without an estimate), done and end ("goal", "time" or "none").
+    Parameters are configuration keys with "__" for "."
+    (SoccerEnv(soccer__max_time_s=60)), or "key=value" strings in `sets`.
+    """
+
+    def __init__(self, scenario="soccer", seed=1, control="ekf", sets=(), **params):
+        self._scenario, self._control = scenario, control
+        self._sets = list(sets) + _param_sets(params)
+        self._game = _core.SoccerGame(scenario, int(seed), control, self._sets)
+        self._episode = None
+
+    @property
+    def game(self):
+        return self._game
+
+    @property
+    def trackers(self):
+        """The trackers' names, in the order of track's summary."""
+        return list(self._game.trackers)
+
+    @property
+    def episode(self):
+        """The C++ episode (copyable: episode.copy())."""
+        return self._episode
+
+    def reset(self, seed=None, run=0):
+        """Starts run `run` of root seed `seed` (None: the current one), before its first cycle."""
+        if seed is not None:
+            self._game = _core.SoccerGame(self._scenario, int(seed), self._control, self._sets)
+        self._episode = _core.SoccerEpisode(self._game, int(run))
+        return {"seed": self._game.seed, "run": int(run), "time_s": 0.0}
+
+    def step(self):
+        if self._episode is None:
+            raise ValueError("step before reset(): reset() starts a run")
+        if self._episode.done:
+            raise ValueError("step after the end: the run has ended; reset() starts another")
+        return self._episode.step()
 
     def close(self):
         pass
