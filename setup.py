@@ -2,6 +2,7 @@
 Debian packages of scripts/setup.sh) and installs the keepaway3d package."""
 import os
 import pathlib
+import re
 import subprocess
 import sys
 
@@ -36,7 +37,8 @@ class CMakeBuild(build_ext):
 
 setup(
     name="keepaway3d",
-    version="0.1.0",
+    # the project's version, kept in one place (src/core/version.h)
+    version=re.search(r'kVersion = "([^"]+)"', (ROOT / "src" / "core" / "version.h").read_text()).group(1),
     description="RoboCup 3D keepaway with EKF ball tracking: steppable environments and trackers",
     package_dir={"": "python"},
     packages=["keepaway3d"],

@@ -336,11 +336,12 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
       const Pose2 self = agent.world().self();
       std::fprintf(stderr,
                    "t %.2f run %d stage %d walk %.2f %.2f %.2f kick %d motion %d fallen %d est_roll %.1f est_pitch %.1f z %.3f up %.2f %.2f %.2f"
-                   " self %.2f %.2f %.2f true %.2f %.2f %.2f\n",
+                   " self %.2f %.2f %.2f true %.2f %.2f %.2f odo %.5f %.5f %.5f\n",
                    t, run, static_cast<int>(stage), c.walk.vx_mps, c.walk.vy_mps, c.walk.omega_rps, c.kick ? 1 : 0,
                    static_cast<int>(agent.motion().state()), agent.motion().fallen() ? 1 : 0, att.roll_rad / kDegToRad,
                    att.pitch_rad / kDegToRad, robot.torso_m.z, robot.up.x, robot.up.y, robot.up.z, self.p.x, self.p.y, self.theta,
-                   robot.pose.p.x, robot.pose.p.y, robot.pose.theta);
+                   robot.pose.p.x, robot.pose.p.y, robot.pose.theta, agent.percepts().odometry.dx_m,
+                   agent.percepts().odometry.dy_m, agent.percepts().odometry.dtheta_rad);
     }
     switch (stage) {
       case Stage::kPause: {
