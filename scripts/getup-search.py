@@ -18,13 +18,18 @@ over the first get-up attempt after the push (m): 2 min(z) + mean(z) over the wi
 before the motion's end to 0.5 s after it, plus 0.3 max(z) during it; the evaluation's fitness is
 their mean plus the share of falls the probe counts as stood. --from-params FILE starts from a
 best_params.json of an earlier search (the start file still gives the steps and bounds). DIR gets
-best_params.json, best_motion.json (the `--motion` format) and log.txt. All choices here are ours."""
+best_params.json, best_motion.json (the `--motion` format) and log.txt. --balance-kp K (and
+--balance-hip-kp H) balance the squat and the stand as the built-in back get-up's balance does
+(getup.balance_kp, getup.balance_hip_kp). --score within4s counts only the falls stood within 4 s
+in that share. All choices here are ours."""
 import argparse, json, os, random, subprocess, sys, tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def motion(x):
+def motion(x, balance=None):
+    """The key frames of parameters x; with balance (kp, hip_kp) the last searched frame (the squat)
+    and the stand are balanced by the ankles (and hips), as the built-in back get-up's are."""
     frames = []
     for i in range(1, 10):
         p = f'f{i}_'
@@ -33,16 +38,21 @@ def motion(x):
         arm = {'shoulder_pitch': x[p + 'sp'], 'shoulder_roll': x[p + 'sr'], 'elbow_yaw': x.get(p + 'ey', 0), 'elbow_roll': x.get(p + 'er', 0)}
         leg = {'hip_yaw_pitch': x[p + 'hyp'], 'hip_roll': x.get(p + 'hr', 0), 'hip_pitch': x[p + 'hp'], 'knee': x[p + 'kn'], 'ankle_pitch': x[p + 'ap']}
         frames.append({'pose': {'arms': arm, 'legs': leg}, 'move_s': x[p + 'move'], 'hold_s': x[p + 'hold']})
+    if balance:
+        frames[-1]['balance'] = True
     # the stand every get-up ends in (motion::StandPose)
     frames.append({'pose': {'arms': {'shoulder_pitch': -90, 'shoulder_roll': 8}, 'legs': {'hip_pitch': 20, 'knee': -40, 'ankle_pitch': 20}},
-                   'move_s': x.get('stand_move', 0.6), 'hold_s': 0.3})
-    return {'name': 'search', 'frames': frames}
+                   'move_s': x.get('stand_move', 0.6), 'hold_s': 0.3, 'balance': bool(balance)})
+    m = {'name': 'search', 'frames': frames}
+    if balance:
+        m['balance'] = {'kp': balance[0], 'hip_kp': balance[1]}
+    return m
 
 
 def evaluate(x, args, workdir):
     d = tempfile.mkdtemp(prefix='cand', dir=workdir)
     with open(d + '/m.json', 'w') as f:
-        json.dump(motion(x), f)
+        json.dump(motion(x, args.balance), f)
     script = f'''set -e; cd "{ROOT}"; read pid ap mp < <(scripts/rcssserver3d.sh start --sync --home "{d}/home")
       "{args.binary}" simspark getup --sync --port $ap --monitor-port $mp --from {args.side} --trials {args.falls} \\
         --type {args.type} --motion "{d}/m.json" --trace --trial-timeout {args.trial_timeout} --out "{d}/out" \\
@@ -74,11 +84,14 @@ def evaluate(x, args, workdir):
     fits = fits[:args.falls]
     try:
         with open(d + '/out/summary.json') as f:
-            stood = json.load(f)['stood']
+            summary = json.load(f)
+        stood = summary['stood']
+        quick = round(summary['within_4s_rate'] * summary['falls'])
     except (OSError, ValueError, KeyError):
-        stood = 0
+        stood = quick = 0
     subprocess.run(['rm', '-rf', d])
-    return sum(fits) / args.falls + stood / args.falls, stood
+    counted = quick if args.score == 'within4s' else stood
+    return sum(fits) / args.falls + counted / args.falls, counted
 
 
 def main():
@@ -92,8 +105,13 @@ def main():
     ap.add_argument('--trial-timeout', type=float, default=6.0, help='s after a fall without standing: a failed fall')
     ap.add_argument('--from-params', help='best_params.json of an earlier search to start from')
     ap.add_argument('--binary', default=os.path.join(ROOT, 'build/src/apps/keepaway3d'))
+    ap.add_argument('--score', choices=['stood', 'within4s'], default='stood',
+                    help='what the share added to the fitness counts: falls stood, or stood within 4 s')
+    ap.add_argument('--balance-kp', type=float, default=0, help='the ankle balance of the squat and the stand (0: none)')
+    ap.add_argument('--balance-hip-kp', type=float, default=0, help='and its hip strategy')
     ap.add_argument('--out', required=True)
     args = ap.parse_args()
+    args.balance = (args.balance_kp, args.balance_hip_kp) if args.balance_kp or args.balance_hip_kp else None
     with open(args.start) as f:
         spec = json.load(f)
     os.makedirs(args.out, exist_ok=True)
@@ -118,7 +136,7 @@ def main():
             with open(os.path.join(args.out, 'best_params.json'), 'w') as f:
                 json.dump(x, f, indent=1)
             with open(os.path.join(args.out, 'best_motion.json'), 'w') as f:
-                json.dump(motion(x), f, indent=1)
+                json.dump(motion(x, args.balance), f, indent=1)
         else:
             scale = max(0.3, scale * 0.95)
         print(f'{it} fitness {fit:.3f} stood {stood} best {best:.3f} scale {scale:.2f}', file=log, flush=True)

@@ -528,6 +528,7 @@ Result<motion::KeyframeMotion> KeyframeMotionFromJson(const std::string& text) {
       k.move_s = f.value("move_s", k.move_s);
       k.hold_s = f.value("hold_s", k.hold_s);
       k.wait_stable_max_s = f.value("wait_stable_max_s", k.wait_stable_max_s);
+      k.balance = f.value("balance", false);
       if (!(k.move_s >= 0 && k.hold_s >= 0 && k.wait_stable_max_s >= 0)) return Status::Error("frame times must be non-negative");
       m.frames.push_back(k);
     }
@@ -535,6 +536,18 @@ Result<motion::KeyframeMotion> KeyframeMotionFromJson(const std::string& text) {
     return Status::Error(std::string("key-frame motion: ") + e.what());
   }
   if (m.frames.empty()) return Status::Error("a key-frame motion needs at least one frame");
+  // the balance of the frames marked "balance" (AnkleBalance; none without it)
+  if (j.contains("balance")) {
+    const nlohmann::json& b = j["balance"];
+    if (!b.is_object()) return Status::Error("a key-frame motion's \"balance\" must be an object (kp, kd_s, max_deg, hip_kp)");
+    try {
+      m.balance = {.kp = b.value("kp", 0.0), .kd_s = b.value("kd_s", 0.0), .max_deg = b.value("max_deg", 25.0),
+                   .hip_kp = b.value("hip_kp", 0.0)};
+    } catch (const nlohmann::json::exception& e) {
+      return Status::Error(std::string("key-frame motion's balance: ") + e.what());
+    }
+    if (!(m.balance.max_deg >= 0)) return Status::Error("a key-frame motion's balance max_deg must not be negative");
+  }
   return m;
 }
 
@@ -544,9 +557,13 @@ nlohmann::json KeyframeMotionJson(const motion::KeyframeMotion& m) {
     const motion::PoseDeg& p = f.pose;
     frames.push_back({{"pose", {{"neck_yaw", p.neck_yaw}, {"neck_pitch", p.neck_pitch}, {"left_arm", ArmJson(p.left_arm)},
                                 {"right_arm", ArmJson(p.right_arm)}, {"left_leg", LegJson(p.left_leg)}, {"right_leg", LegJson(p.right_leg)}}},
-                      {"move_s", f.move_s}, {"hold_s", f.hold_s}, {"wait_stable_max_s", f.wait_stable_max_s}});
+                      {"move_s", f.move_s}, {"hold_s", f.hold_s}, {"wait_stable_max_s", f.wait_stable_max_s},
+                      {"balance", f.balance}});
   }
-  return {{"name", m.name}, {"source", m.source}, {"frames", frames}};
+  return {{"name", m.name},
+          {"source", m.source},
+          {"frames", frames},
+          {"balance", {{"kp", m.balance.kp}, {"kd_s", m.balance.kd_s}, {"max_deg", m.balance.max_deg}, {"hip_kp", m.balance.hip_kp}}}};
 }
 
 }  // namespace ka::exp

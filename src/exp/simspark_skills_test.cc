@@ -41,6 +41,31 @@ struct PrivateServer {
   bool missing() const { return WIFEXITED(status) && WEXITSTATUS(status) == 2; }
 };
 
+// A motion written as JSON (the --motion files, scripts/getup-search.py) and read back keeps its
+// frames, which frames balance, and the balance's gains; a balance of the wrong form is refused.
+TEST(SimsparkSkills, AKeyFrameMotionRoundTripsThroughJson) {
+  motion::GetUpParams p;
+  p.balance_hip_kp = 0.7;
+  const motion::KeyframeMotion m = motion::GetUpBackMotion(p);
+  auto back = KeyframeMotionFromJson(KeyframeMotionJson(m).dump());
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  ASSERT_EQ(back->frames.size(), m.frames.size());
+  int balanced = 0;
+  for (std::size_t i = 0; i < m.frames.size(); ++i) {
+    EXPECT_EQ(back->frames[i].balance, m.frames[i].balance) << i;
+    EXPECT_DOUBLE_EQ(back->frames[i].move_s, m.frames[i].move_s) << i;
+    EXPECT_DOUBLE_EQ(back->frames[i].pose.left_leg.knee, m.frames[i].pose.left_leg.knee) << i;
+    balanced += m.frames[i].balance;
+  }
+  EXPECT_GT(balanced, 0);
+  EXPECT_DOUBLE_EQ(back->balance.kp, p.balance_kp);
+  EXPECT_DOUBLE_EQ(back->balance.hip_kp, 0.7);
+  EXPECT_DOUBLE_EQ(back->balance.max_deg, p.balance_max_deg);
+  auto bad = KeyframeMotionFromJson(R"({"frames": [{"pose": {}}], "balance": 3})");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("balance"), std::string::npos);
+}
+
 // One honest fall forwards: the detector notices and the robot stands again
 // within the 4 s target (the server's rule: torso >= 0.25 m for 0.5 s;
 // measured 20 of 20 in 3.2-3.3 s, docs/motion.md).

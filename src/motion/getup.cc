@@ -16,6 +16,8 @@ void Describe(GetUpParams& p, ParamRegistry& r) {
   r.Add("balance_kd_s", &p.balance_kd_s, "s", "back get-up, squat and rise: ankle pitch (deg) per deg/s of the feet's pitch rate",
         "ours, after trials on rcssserver3d 0.7.2 (0.02 to 0.1 stood at most 55 % within 4 s; docs/motion.md)", {-2, 2});
   r.Add("balance_squat", &p.balance_squat, "back get-up: the squat is balanced as well as the rise", "ours");
+  r.Add("balance_hip_kp", &p.balance_hip_kp, "deg/deg",
+        "back get-up, squat and rise: hip pitch taken off per degree of the feet's pitch forward (a hip strategy; 0: none)", "ours", {-5, 5});
   r.Add("balance_max_deg", &p.balance_max_deg, "deg", "back get-up: the largest ankle correction of the balance", "ours", {0, 60});
 }
 
@@ -82,7 +84,7 @@ KeyframeMotion GetUpBackMotion(const GetUpParams& p) {
   KeyFrame squat = Frame(Symmetric({.shoulder_pitch = -79, .shoulder_roll = 7}, {.hip_pitch = 68, .knee = -130, .ankle_pitch = 73}), 0.45, 0.02, p);
   m.frames.push_back(p.balance_squat ? Balanced(squat) : squat);
   m.frames.push_back(Balanced(Frame(StandPose(), 0.65, 0.3, p)));
-  m.balance = {.kp = p.balance_kp, .kd_s = p.balance_kd_s, .max_deg = p.balance_max_deg};
+  m.balance = {.kp = p.balance_kp, .kd_s = p.balance_kd_s, .max_deg = p.balance_max_deg, .hip_kp = p.balance_hip_kp};
   return m;
 }
 

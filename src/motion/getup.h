@@ -25,6 +25,7 @@ struct GetUpParams {
   double balance_kd_s = 0;     // deg of ankle per deg/s of the feet's pitch rate
   bool balance_squat = true;   // the squat balanced too, not only the rise
   double balance_max_deg = 25; // deg, the largest ankle correction
+  double balance_hip_kp = 0;   // deg of hip pitch (less flexion) per deg of the feet's pitch forward; 0: none
   Status Validate() const;
 };
 void Describe(GetUpParams& p, ParamRegistry& r);  // keys "getup.<field>"

@@ -78,7 +78,7 @@ KeyframePlayer::KeyframePlayer(const NaoModel& model, KeyframeMotion motion, dou
     poses_.push_back(ClampToRanges(ToBodyPose(f.pose), model_));
     balances_ = balances_ || f.balance;
   }
-  balances_ = balances_ && (motion_.balance.kp != 0 || motion_.balance.kd_s != 0);
+  balances_ = balances_ && (motion_.balance.kp != 0 || motion_.balance.kd_s != 0 || motion_.balance.hip_kp != 0);
 }
 
 void KeyframePlayer::Start(const BodySensors& sensed, const BodyPose& /*last_targets*/) {
@@ -136,7 +136,12 @@ bool KeyframePlayer::Step(const BodySensors& sensed, BodyPose* targets) {
     balance_chain_ = chain;
     const double limit = b.max_deg * kDegToRad;
     const double d = std::clamp(b.kp * feet_pitch + b.kd_s * feet_rate, -limit, limit);
-    for (Side s : {Side::kLeft, Side::kRight}) targets->leg(s, kAnklePitch) += d;
+    // the hip strategy: a body tipping forward over its toes straightens its torso back
+    const double h = std::clamp(b.hip_kp * std::max(0.0, feet_pitch), 0.0, limit);
+    for (Side s : {Side::kLeft, Side::kRight}) {
+      targets->leg(s, kAnklePitch) += d;
+      targets->leg(s, kHipPitch) -= h;
+    }
     *targets = ClampToRanges(*targets, model_);
   } else {
     balance_chain_.reset();

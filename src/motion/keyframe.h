@@ -70,6 +70,9 @@ struct AnkleBalance {
   double kp = 0;        // deg of ankle pitch per deg of the feet's pitch
   double kd_s = 0;      // deg of ankle pitch per deg/s of the feet's pitch rate
   double max_deg = 25;  // deg, the largest correction
+  // deg of hip pitch taken off (the torso straightened back over the feet) per deg of the feet's
+  // pitch forward; at most max_deg. 0: none
+  double hip_kp = 0;
 };
 
 struct KeyframeMotion {
