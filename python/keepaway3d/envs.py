@@ -219,6 +219,8 @@ class KeepawayEnv(_Keepaway, _GymBase):
         self._ended = True
 
     def reset(self, seed=None, options=None):
+        if _GymBase is not object:
+            super().reset(seed=seed)  # Gymnasium's own seeding of np_random
         e = self._new_episode(seed)
         while e.done:
             e = self._new_episode(None)
