@@ -21,7 +21,8 @@ best_params.json of an earlier search (the start file still gives the steps and 
 best_params.json, best_motion.json (the `--motion` format) and log.txt. --balance-kp K (and
 --balance-hip-kp H) balance the squat and the stand as the built-in back get-up's balance does
 (getup.balance_kp, getup.balance_hip_kp). --score within4s counts only the falls stood within 4 s
-in that share. All choices here are ours."""
+in that share. --push-jitter D varies each push (simspark getup --push-jitter D --seed SEED, the
+same falls for every candidate), so the falls of one evaluation differ. All choices here are ours."""
 import argparse, json, os, random, subprocess, sys, tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -55,7 +56,8 @@ def evaluate(x, args, workdir):
         json.dump(motion(x, args.balance), f)
     script = f'''set -e; cd "{ROOT}"; read pid ap mp < <(scripts/rcssserver3d.sh start --sync --home "{d}/home")
       "{args.binary}" simspark getup --sync --port $ap --monitor-port $mp --from {args.side} --trials {args.falls} \\
-        --type {args.type} --motion "{d}/m.json" --trace --trial-timeout {args.trial_timeout} --out "{d}/out" \\
+        --type {args.type} --motion "{d}/m.json" --trace --trial-timeout {args.trial_timeout} \\
+        --push-jitter {args.push_jitter} --seed {args.seed} --out "{d}/out" \\
         2>"{d}/trace.txt" >/dev/null || true
       scripts/rcssserver3d.sh stop $pid'''
     subprocess.run(['bash', '-c', script], check=False, capture_output=True)
@@ -105,6 +107,8 @@ def main():
     ap.add_argument('--trial-timeout', type=float, default=6.0, help='s after a fall without standing: a failed fall')
     ap.add_argument('--from-params', help='best_params.json of an earlier search to start from')
     ap.add_argument('--binary', default=os.path.join(ROOT, 'build/src/apps/keepaway3d'))
+    ap.add_argument('--push-jitter', type=float, default=0,
+                    help='deg: the probe varies each push by this much (the same draws for every candidate)')
     ap.add_argument('--score', choices=['stood', 'within4s'], default='stood',
                     help='what the share added to the fitness counts: falls stood, or stood within 4 s')
     ap.add_argument('--balance-kp', type=float, default=0, help='the ankle balance of the squat and the stand (0: none)')

@@ -363,6 +363,9 @@ void RegisterGetUp(CLI::App* parent, Context& ctx) {
       ->check(CLI::Range(1.0, 600.0));
   cmd->add_option("--motion", motion_file, "key frames (JSON) to run instead of the built-in get-up");
   cmd->add_flag("--trace", go.trace, "one line a cycle on stderr: phase, the monitor's torso height, ACC");
+  cmd->add_option("--push-jitter", go.push_jitter_deg, "deg: each push's hip and ankle pitch drawn within +-this (0: alike)")
+      ->capture_default_str();
+  cmd->add_option("--seed", go.seed, "seed of the push jitter")->capture_default_str();
   cmd->callback([&ctx] {
     auto all = LoadConfig(opts);
     if (!all.ok()) {

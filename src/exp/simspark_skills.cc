@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/rng.h"
 #include "exp/stats.h"
 #include "exp/track_output.h"
 #include "geometry/geometry.h"
@@ -111,7 +112,24 @@ Result<GetUpProbeResult> RunGetUpProbe(const Config& config, const GetUpProbeOpt
   motion::FallDetector fall(config.fall, config.walk.cycle_s);
   Recovery recovery(*model, config, opt.motion);
   const motion::BodyPose stand = motion::ToBodyPose(motion::StandPose());
-  const motion::BodyPose push = motion::ToBodyPose(PushPose(opt.from));
+  if (!(opt.push_jitter_deg >= 0 && opt.push_jitter_deg <= 20)) return Status::Error("--push-jitter must be 0 to 20 deg");
+  Rng jitter(opt.seed);
+  // this trial's push: the pose, drawn anew per trial when jittered
+  auto draw_push = [&] {
+    motion::PoseDeg p = PushPose(opt.from);
+    if (opt.push_jitter_deg > 0) {
+      const double d = opt.push_jitter_deg;
+      const double hip = jitter.Uniform(-d, d), ankle = jitter.Uniform(-d, d), roll = jitter.Uniform(-d / 2, d / 2);
+      for (motion::LegDeg* leg : {&p.left_leg, &p.right_leg}) {
+        leg->hip_pitch += hip;
+        leg->ankle_pitch += ankle;
+      }
+      p.left_leg.hip_roll += roll;
+      p.right_leg.hip_roll -= roll;
+    }
+    return motion::ToBodyPose(p);
+  };
+  motion::BodyPose push = draw_push();
   enum class Phase { kSettle, kPush, kDown, kCheck } phase = Phase::kSettle;
   GetUpProbeResult res;
   GetUpTrial trial;
@@ -134,7 +152,8 @@ Result<GetUpProbeResult> RunGetUpProbe(const Config& config, const GetUpProbeOpt
     trial = {};
     recovery.ResetAttempts();
     t_down = up_since = detected_t = -1;
-    settle_s = 1.0;
+    settle_s = 1.0 + (opt.push_jitter_deg > 0 ? jitter.Uniform(0, 0.5) : 0.0);
+    push = draw_push();
     next(Phase::kSettle, now);
   };
   const double budget = opt.trials * (opt.timeout_s + opt.stand_check_s + 8) + 5;

@@ -5,6 +5,7 @@
 // trainer, the ball put at rest in the kick zone.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,11 @@ struct GetUpProbeOptions {
   double stand_check_s = 1.5;  // s the robot must stay up after the get-up ends
   std::optional<motion::KeyframeMotion> motion;  // replaces the get-up's key frames (tuning)
   bool trace = false;          // one line a cycle on stderr: phase, the monitor's torso, ACC
+  // deg; > 0: each push's hip and ankle pitch moved by a uniform draw in +-jitter, its hip roll by
+  // +-jitter/2, and the stand before it lengthened by up to 0.5 s, so that falls differ (a fresh
+  // server repeats the same pushes' falls); 0: every push alike
+  double push_jitter_deg = 0;
+  std::uint64_t seed = 1;      // of the jitter
 };
 struct GetUpTrial {
   bool fell = false;            // the push tipped it over (monitor)

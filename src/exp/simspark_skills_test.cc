@@ -66,6 +66,16 @@ TEST(SimsparkSkills, AKeyFrameMotionRoundTripsThroughJson) {
   EXPECT_NE(bad.status().message().find("balance"), std::string::npos);
 }
 
+// A push jitter out of its range is refused before any connection is tried.
+TEST(SimsparkSkills, AGetUpProbeRefusesAPushJitterOutOfRange) {
+  GetUpProbeOptions o;
+  o.server.agent_port = 1;  // nothing listens: the check must come first
+  o.push_jitter_deg = 45;
+  auto r = RunGetUpProbe(Config{}, o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("--push-jitter"), std::string::npos) << r.status().message();
+}
+
 // One honest fall forwards: the detector notices and the robot stands again
 // within the 4 s target (the server's rule: torso >= 0.25 m for 0.5 s;
 // measured 20 of 20 in 3.2-3.3 s, docs/motion.md).
