@@ -109,9 +109,20 @@ RunOutcome Evaluate(const live::NaoAgent& agent, const TruthTimeline& truth, con
   for (std::size_t i = first; i < end; ++i) {
     const CycleRecord& c = all[i];
     // only cycles with a running game clock can be placed on the monitor's time line
-    if (!c.scoring || !(c.game_time_s > 0)) continue;
+    if (!(c.game_time_s > 0)) continue;
     if (InPlacementWindow(opt.placements_s, opt.exclude_after_placement_s, c.game_time_s)) continue;
     const double t = c.game_time_s + opt.truth_time_offset_s;
+    // the landmarks the localiser could take, against the field's seen from the monitor's pose
+    if (!c.landmarks_m.empty()) {
+      if (const auto pose = truth.RobotAt(agent.side(), agent.unum(), t)) {
+        const Frame2 f(*pose);
+        for (const auto& [id, z] : c.landmarks_m) {
+          const Vec3 L = agent.world().field().landmarks[id];
+          out.landmarks.Add(z, f.ToLocal({L.x, L.y}));
+        }
+      }
+    }
+    if (!c.scoring) continue;
     const auto ball = truth.BallAt(t);
     const auto pose = truth.RobotAt(agent.side(), agent.unum(), t);
     if (!ball || !pose) continue;

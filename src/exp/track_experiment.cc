@@ -104,6 +104,14 @@ Status RunOne(const env::SoccerGame& game, const TrackOptions& o, int index, Run
     if (per.has_vision) {
       ++out->frames;
       if (e.in_view()) ++out->frames_with_ball;
+      if (!per.fallen && !per.motion_busy) {
+        const Frame2 truth(e.true_pose());
+        for (const sim::LandmarkPercept& lm : per.vision.landmarks) {
+          const Vec3 w = sim::CameraToWalk(wm.camera(), sim::ToSpherical(lm.polar));
+          const Vec3 L = wm.config().field.landmarks[static_cast<int>(lm.id)];
+          out->landmarks.Add({w.x, w.y}, truth.ToLocal({L.x, L.y}));
+        }
+      }
     }
     if (wm.heard()) ++out->heard_used;
     if (e.scored()) {
@@ -148,6 +156,30 @@ void ScoreEstimate(ErrorSums& e, const Frame2& self, Vec2 local, Vec2 truth, con
   }
   e.ego_abs_x += std::abs(local.x - ego_truth.x);
   e.ego_abs_y += std::abs(local.y - ego_truth.y);
+}
+
+void LandmarkErrorSums::Add(Vec2 z, Vec2 truth) {
+  const double d = Norm(truth);
+  if (!(d > 0)) return;
+  int b = 0;
+  while (b < kBins - 1 && d > kBinEdgesM[b]) ++b;
+  const Vec2 u = truth * (1.0 / d), e = z - truth;
+  const double along = e.x * u.x + e.y * u.y, across = u.x * e.y - u.y * e.x;  // across: > 0 to the left
+  ++n[b];
+  abs_range[b] += std::abs(along);
+  abs_cross[b] += std::abs(across);
+  range[b] += along;
+  cross[b] += across;
+}
+
+void LandmarkErrorSums::Add(const LandmarkErrorSums& o) {
+  for (int b = 0; b < kBins; ++b) {
+    n[b] += o.n[b];
+    abs_range[b] += o.abs_range[b];
+    abs_cross[b] += o.abs_cross[b];
+    range[b] += o.range[b];
+    cross[b] += o.cross[b];
+  }
 }
 
 void ErrorSums::Add(const ErrorSums& o) {

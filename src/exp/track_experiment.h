@@ -44,6 +44,19 @@ inline void ScoreEstimate(ErrorSums& e, const Pose2& self, Vec2 local, Vec2 trut
   ScoreEstimate(e, Frame2(self), local, truth, Frame2(truth_pose), in_view);
 }
 
+// The errors of the landmarks an agent saw, placed with the camera pose it believed, against where
+// the field has them seen from the true pose: along the line of sight (range) and across it, by
+// the landmark's true distance. What the self-localisation is corrected with.
+struct LandmarkErrorSums {
+  static constexpr double kBinEdgesM[] = {5, 10, 15, 25};  // m, upper edges; farther: the last bin
+  static constexpr int kBins = 4;
+  long long n[kBins] = {};
+  double abs_range[kBins] = {}, abs_cross[kBins] = {}, range[kBins] = {}, cross[kBins] = {};
+  // z: the landmark placed by the agent (torso frame); truth: where it lies in the true torso frame
+  void Add(Vec2 z, Vec2 truth);
+  void Add(const LandmarkErrorSums& o);
+};
+
 struct TrackerSummary {
   std::string name;
   long long cycles = 0, inview_cycles = 0;  // scored; 0: the errors below mean nothing (null in summary.json)
@@ -68,6 +81,7 @@ struct RunOutcome {
   bool goal = false;
   long long kicks = 0, falls = 0, frames = 0, frames_with_ball = 0, heard_used = 0;
   double self_loc_abs_x = 0, self_loc_abs_y = 0;  // sums over cycles
+  LandmarkErrorSums landmarks;         // every frame the localiser may take, scored or not
   std::vector<ErrorSums> errors;       // per tracker
   std::vector<long long> resets, jumps, rejected;
   std::string log_csv;                 // rows without header, if kept

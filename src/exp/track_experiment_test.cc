@@ -187,6 +187,24 @@ TEST(TrackExperiment, AnEpisodeSteppedByHandGivesTheRunsErrors) {
   }
 }
 
+// A landmark's error splits into along and across its true line of sight, binned by its true
+// distance: seen 10 cm short and 20 cm to the left of where it lies 10 m ahead.
+TEST(TrackExperiment, LandmarkErrorsSplitAlongAndAcrossTheLineOfSight) {
+  LandmarkErrorSums s;
+  s.Add({9.9, 0.2}, {10, 0});   // (5, 10] m
+  s.Add({0.2, 3.1}, {0, 3});    // 3 m to the left, seen 0.1 m long and 0.2 m to its right
+  s.Add({30, 0}, {30, 0});      // beyond the last edge: the last bin
+  EXPECT_EQ(s.n[1], 1);
+  EXPECT_NEAR(s.range[1], -0.1, 1e-12);
+  EXPECT_NEAR(s.cross[1], 0.2, 1e-12);
+  EXPECT_EQ(s.n[0], 1);
+  EXPECT_NEAR(s.range[0], 0.1, 1e-12);
+  EXPECT_NEAR(s.cross[0], -0.2, 1e-12);
+  EXPECT_NEAR(s.abs_cross[0], 0.2, 1e-12);
+  EXPECT_EQ(s.n[LandmarkErrorSums::kBins - 1], 1);
+  EXPECT_DOUBLE_EQ(s.abs_range[LandmarkErrorSums::kBins - 1], 0.0);
+}
+
 // A small golden run: the numbers every tracker gives on seed 7, bit for bit.
 TEST(TrackExperiment, GoldenSmallRun) {
   Config c;

@@ -150,6 +150,25 @@ nlohmann::json TrackSummaryJson(const TrackResult& r, const std::vector<std::str
                    {"heard_balls_used", heard},
                    {"self_localization_mae_x_m", OrNull(cycles > 0, sl_x / std::max<double>(1, static_cast<double>(cycles)))},
                    {"self_localization_mae_y_m", OrNull(cycles > 0, sl_y / std::max<double>(1, static_cast<double>(cycles)))}};
+  // the landmarks the localiser could take: their errors by true distance
+  LandmarkErrorSums lm;
+  for (const auto& run : r.runs) lm.Add(run.landmarks);
+  nlohmann::json bins = nlohmann::json::array();
+  for (int b = 0; b < LandmarkErrorSums::kBins; ++b) {
+    const double n = std::max<double>(1, static_cast<double>(lm.n[b]));
+    const bool any = lm.n[b] > 0;
+    bins.push_back({{"distance_from_m", b == 0 ? 0.0 : LandmarkErrorSums::kBinEdgesM[b - 1]},
+                    {"distance_to_m", b == LandmarkErrorSums::kBins - 1 ? nlohmann::json(nullptr) : nlohmann::json(LandmarkErrorSums::kBinEdgesM[b])},
+                    {"n", lm.n[b]},
+                    {"range_mae_m", OrNull(any, lm.abs_range[b] / n)},
+                    {"cross_mae_m", OrNull(any, lm.abs_cross[b] / n)},
+                    {"range_bias_m", OrNull(any, lm.range[b] / n)},
+                    {"cross_bias_m", OrNull(any, lm.cross[b] / n)}});
+  }
+  j["episodes"]["landmark_errors"] = {
+      {"definition", "landmarks placed with the camera pose the agent believed, against the field's seen from the true pose; "
+                     "along (range) and across the line of sight, by true distance; frames upright with no kick or get-up"},
+      {"bins", bins}};
   return j;
 }
 

@@ -178,6 +178,11 @@ Status NaoAgent::OnMessage(std::string_view message) {
     rec.est_m.push_back(e.valid ? e.pos_m : Vec2{});
   }
   if (walks) rec.self = wm_.self();
+  if (percepts_.has_vision && !percepts_.fallen && !percepts_.motion_busy)
+    for (const sim::LandmarkPercept& lm : percepts_.vision.landmarks) {
+      const Vec3 w = sim::CameraToWalk(wm_.camera(), sim::ToSpherical(lm.polar));
+      rec.landmarks_m.emplace_back(static_cast<int>(lm.id), Vec2{w.x, w.y});
+    }
   cycles_.push_back(std::move(rec));
 
   // decide and act

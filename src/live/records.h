@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "geometry/geometry.h"
@@ -20,6 +21,10 @@ struct CycleRecord {
   Vec2 meas_m;             // the measurement, torso frame (when seen)
   std::vector<Vec2> est_m; // per tracker, torso frame (0,0 while invalid)
   std::optional<Pose2> self;  // the agent's own belief of its pose (field frame), when it localises
+  // the landmarks of this cycle's camera frame, placed in the torso frame with the camera pose the
+  // agent believed (sim::Landmark ids); only upright, with no kick or get-up running, when the
+  // localiser may take them
+  std::vector<std::pair<int, Vec2>> landmarks_m;
 };
 
 // Counts of what the server sent.
