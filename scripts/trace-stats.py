@@ -1,0 +1,171 @@
+#!/usr/bin/env python3
+"""Statistics of the real robot's self-localisation from `keepaway3d simspark track --scenario soccer
+--trace` (one line a cycle on stderr: the agent's pose belief beside the monitor's pose, the motion,
+the odometry), as docs/calibration.md reports them.
+
+  scripts/trace-stats.py selfloc TRACE...    the belief's error along and across the true heading,
+                                             split by what the robot does (walking, a skill, lying)
+  scripts/trace-stats.py speed TRACE...      the belief's lead along the heading, by the true speed
+  scripts/trace-stats.py odometry TRACE...   the true motion against the odometry's over windows of
+                                             walking (--window cycles, 50 by default)
+  scripts/trace-stats.py skills TRACE...     where a kick (a skill begun upright, ended without a
+                                             fall) leaves the torso, and its largest lateral offset
+  scripts/trace-stats.py sway TRACE...       the torso's position about its own 0.5 s mean
+
+Only the cycles of play count (stage 2: the run placed, the game on)."""
+import argparse
+import collections
+import math
+import statistics as st
+import sys
+
+
+def rows(paths):
+    """The trace's cycles of play, in order, each a dict."""
+    out = []
+    for path in paths:
+        with open(path) as f:
+            for line in f:
+                w = line.split()
+                if not line.startswith('t ') or len(w) < 34 or w[5] != '2':
+                    continue
+                r = {'t': float(w[1]), 'run': (path, int(w[3])), 'motion': int(w[13]), 'fallen': int(w[15]),
+                     'self': (float(w[27]), float(w[28]), float(w[29])), 'true': (float(w[31]), float(w[32]), float(w[33]))}
+                if len(w) >= 38 and w[34] == 'odo':
+                    r['odo'] = (float(w[35]), float(w[36]), float(w[37]))
+                out.append(r)
+    return out
+
+
+def wrap(a):
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def along_across(r):
+    """The belief's position error in the true heading's frame."""
+    (sx, sy, _), (tx, ty, th) = r['self'], r['true']
+    dx, dy = sx - tx, sy - ty
+    return dx * math.cos(th) + dy * math.sin(th), -dx * math.sin(th) + dy * math.cos(th)
+
+
+def selfloc(rs, _):
+    sums = collections.defaultdict(lambda: [0, 0.0, 0.0, 0.0])
+    for r in rs:
+        kind = 'lying' if r['fallen'] else ('a kick or a get-up' if r['motion'] else 'walking or standing')
+        a, c = along_across(r)
+        s = sums[kind]
+        s[0] += 1
+        s[1] += abs(a)
+        s[2] += abs(c)
+        s[3] += abs(wrap(r['self'][2] - r['true'][2]))
+    total = sum(s[0] for s in sums.values())
+    print('cycles | share | along (m) | across (m) | heading (rad)')
+    for kind, (n, a, c, h) in sums.items():
+        print(f'{kind} | {n / total:.2f} | {a / n:.3f} | {c / n:.3f} | {h / n:.3f}')
+
+
+def speed(rs, _):
+    sums = collections.defaultdict(lambda: [0, 0.0])
+    for i in range(10, len(rs)):
+        r, p = rs[i], rs[i - 10]
+        if p['run'] != r['run'] or r['fallen'] or r['motion']:
+            continue
+        v = math.hypot(r['true'][0] - p['true'][0], r['true'][1] - p['true'][1]) / max(1e-9, r['t'] - p['t'])
+        kind = 'still (< 0.05 m/s)' if v < 0.05 else 'slow (< 0.25 m/s)' if v < 0.25 else 'fast'
+        sums[kind][0] += 1
+        sums[kind][1] += along_across(r)[0]
+    for kind, (n, a) in sorted(sums.items()):
+        print(f'{kind}: {n} cycles, the belief ahead by {a / n:+.3f} m')
+
+
+def odometry(rs, args):
+    w = args.window
+    out, i = [], 0
+    while i + w < len(rs):
+        seg = rs[i:i + w + 1]
+        if any(r['run'] != seg[0]['run'] or r['motion'] or r['fallen'] or 'odo' not in r for r in seg):
+            i += 5
+            continue
+        x = y = th = 0.0
+        for r in seg[1:]:  # a cycle's odometry moves the body from the cycle before
+            ox, oy, ot = r['odo']
+            x += math.cos(th) * ox - math.sin(th) * oy
+            y += math.sin(th) * ox + math.cos(th) * oy
+            th += ot
+        a, b = seg[0]['true'], seg[-1]['true']
+        c, s = math.cos(a[2]), math.sin(a[2])
+        dx, dy = b[0] - a[0], b[1] - a[1]
+        out.append((x, y, th, c * dx + s * dy, -s * dx + c * dy, wrap(b[2] - a[2])))
+        i += w
+    forward = [o for o in out if o[0] > 0.2]
+    if not forward:
+        print('no window of walking')
+        return
+    print(f'{len(out)} windows of {w} cycles, {len(forward)} forward over 0.2 m')
+    print(f'true over planned forward distance: {sum(o[3] for o in forward) / sum(o[0] for o in forward):.3f}')
+    print(f'sideways, true less planned: sd {st.pstdev([o[4] - o[1] for o in forward]):.3f} m')
+    print(f'turn, true less planned: mean {st.mean([o[5] - o[2] for o in out]):+.3f} sd {st.pstdev([o[5] - o[2] for o in out]):.3f} rad')
+
+
+def skills(rs, _):
+    found, i = [], 1
+    while i < len(rs):
+        if rs[i]['motion'] and not rs[i - 1]['motion'] and not rs[i]['fallen']:
+            a, j, fell, mid = rs[i - 1], i, False, []
+            while j < len(rs) and rs[j]['motion'] and rs[j]['run'] == a['run']:
+                fell |= bool(rs[j]['fallen'])
+                mid.append(rs[j])
+                j += 1
+            if j < len(rs) and not fell and rs[j]['run'] == a['run']:
+                (ax, ay, ath), (bx, by, bth) = a['true'], rs[j]['true']
+                c, s = math.cos(ath), math.sin(ath)
+                lateral = max((-(m['true'][0] - ax) * s + (m['true'][1] - ay) * c for m in mid), key=abs)
+                found.append((c * (bx - ax) + s * (by - ay), -s * (bx - ax) + c * (by - ay), wrap(bth - ath), lateral, (j - i) * 0.02))
+            i = j
+        else:
+            i += 1
+    print(f'{len(found)} skills begun upright and ended without a fall')
+    if not found:
+        return
+    names = ['forward shift (m)', 'lateral shift (m)', 'turn (rad)', 'largest lateral offset during it (m)', 'duration (s)']
+    for k, name in enumerate(names):
+        v = [f[k] for f in found]
+        print(f'{name}: mean {st.mean(v):+.3f}, sd {st.pstdev(v):.3f}, median of the size {st.median([abs(x) for x in v]):.3f}')
+
+
+def sway(rs, _):
+    h, along, across, n = 12, 0.0, 0.0, 0  # a 0.5 s window
+    for i in range(h, len(rs) - h):
+        seg = rs[i - h:i + h + 1]
+        if any(r['run'] != rs[i]['run'] or r['motion'] or r['fallen'] for r in seg):
+            continue
+        mx = sum(r['true'][0] for r in seg) / len(seg)
+        my = sum(r['true'][1] for r in seg) / len(seg)
+        x, y, th = rs[i]['true']
+        along += abs((x - mx) * math.cos(th) + (y - my) * math.sin(th))
+        across += abs(-(x - mx) * math.sin(th) + (y - my) * math.cos(th))
+        n += 1
+    if n:
+        print(f'the torso about its 0.5 s mean: along {along / n:.4f} m, across {across / n:.4f} m ({n} cycles)')
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('what', choices=['selfloc', 'speed', 'odometry', 'skills', 'sway'])
+    ap.add_argument('traces', nargs='+')
+    ap.add_argument('--window', type=int, default=50, help='odometry: cycles per window')
+    args = ap.parse_args()
+    try:
+        rs = rows(args.traces)
+    except OSError as e:
+        print(f'trace-stats: {e}', file=sys.stderr)
+        return 2
+    if not rs:
+        print('trace-stats: no cycles of play in the traces (simspark track --scenario soccer --trace)', file=sys.stderr)
+        return 2
+    {'selfloc': selfloc, 'speed': speed, 'odometry': odometry, 'skills': skills, 'sway': sway}[args.what](rs, args)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
