@@ -141,7 +141,7 @@ Status SoccerEpisode::Step() {
   if (wm_.measurement()) scoring_ = true;
   const sim::WorldTruth& truth = sim_.truth();
   true_ball_ = truth.ball.pos;
-  true_pose_ = truth.robots[0].state.pose;
+  true_pose_ = sim::TorsoPose(truth.robots[0].state, s.sim.robot);
   // a placement is not a thing a tracker meets in a game: its first cycles are not scored
   const bool settling = !soccer && truth.time_s < placed_at_s_ + s.standing.exclude_after_placement_s - 1e-9;
   scored_ = scoring_ && !settling;

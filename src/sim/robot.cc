@@ -81,12 +81,34 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         "simspark-measured.md: +-0.05 m", {0, 1});
   r.Add("beam_noise_rad", &p.beam_noise_rad, "rad", "a beam lands uniformly within +- this of the commanded heading",
         "simspark-measured.md: +-10 deg", {0, 3.1416});
+  r.Add("lying_torso_offset_m", &p.lying_torso_offset_m, "m",
+        "lying, the torso this far back (a back fall, robot.back_fall_share) or ahead of where the robot stood; the camera and the truth's pose follow",
+        "ours: 0, off; measured 0.33 m by simspark track --scenario soccer --trace, 61 falls (docs/calibration.md)", {0, 2});
+  r.Add("lying_torso_side_sd_m", &p.lying_torso_side_sd_m, "m", "lying, the torso's sideways place, sd",
+        "ours: 0, off; measured 0.24 m rms, 61 falls (docs/calibration.md)", {0, 2});
+  r.Add("kick_torso_shift_m", &p.kick_torso_shift_m, "m", "kicking, the torso leant this far over the support foot at the kick's middle",
+        "ours: 0, off; measured 0.043 m by simspark track --scenario soccer --trace, 246 kicks (docs/calibration.md)", {0, 0.5});
   r.Add("getup_time_s", &p.getup_time_s, "s", "time lying plus getting up", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls; was 3.5", {0, 60});
   r.Add("contact_friction", &p.contact_friction, "1", "share of two touching robots' sliding past each other that the contact stops (1: they stick)",
         "SimSpark: every contact has friction mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)", unit);
 }
 
 bool MotionBusy(const RobotState& s) { return s.kick_timer >= 0 || s.fallen_timer >= 0; }
+
+Pose2 TorsoPose(const RobotState& s, const RobotParams& p) {
+  Vec2 offset;
+  if (s.fallen_timer >= 0 && p.getup_time_s > 0) {
+    // on the ground, then back over the feet during the last 40 % of the get-up
+    const double u = std::clamp((s.fallen_timer / p.getup_time_s - 0.6) / 0.4, 0.0, 1.0);
+    offset = s.lying_offset * (1.0 - u);
+  } else if (s.kick_timer >= 0 && p.kick_torso_shift_m > 0 && p.kick_duration_s > 0) {
+    // leant over the support foot, the other one's side from the kicking foot
+    const double side = s.kick.foot == Foot::kRight ? 1.0 : -1.0;
+    offset = {0, side * p.kick_torso_shift_m * std::sin(kPi * std::min(1.0, s.kick_timer / p.kick_duration_s))};
+  }
+  if (offset.x == 0 && offset.y == 0) return s.pose;
+  return {ToGlobal(s.pose, offset), s.pose.theta};
+}
 
 // Moves v towards target by at most max_step.
 static double Approach(double v, double target, double max_step) {

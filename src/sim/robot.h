@@ -79,6 +79,12 @@ struct RobotParams {
   double back_fall_share = 0.88;   // 1, share of the falls that go backwards (with robot.back_fall_shift_m > 0), was 0.5; measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer (37 of 42 falls, docs/calibration.md)
   double beam_noise_xy_m = 0.05;      // m, a beam lands uniformly within +-this of the commanded x and y (simspark-measured.md)
   double beam_noise_rad = 0.17453;    // rad, and within +-10 degrees of the commanded heading (simspark-measured.md)
+  // where the torso is, besides the walking frame: lying, this far back (a back fall) or ahead of
+  // where the robot stood, and a normal sideways; kicking, leant over the support foot. Moves the
+  // truth's torso pose and the camera, not the feet. 0: off (the torso stays over the feet)
+  double lying_torso_offset_m = 0.0;   // m, ours: off; measured 0.33 (61 falls, docs/calibration.md)
+  double lying_torso_side_sd_m = 0.0;  // m, ours: off; measured 0.24 rms
+  double kick_torso_shift_m = 0.0;     // m, at the kick's middle; ours: off; measured 0.043 (246 kicks)
   double getup_time_s = 3.35;  // s, was 3.5; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls
   // contact
   double contact_friction = 1.0;      // 1, share of two touching robots' sliding past each other that the contact stops (1: they stick), SimSpark contacts have mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)
@@ -107,11 +113,15 @@ struct RobotState {
   double fallen_timer = -1;        // >= 0 while lying / getting up
   Vec2 getup_shift;                // where the get-up will leave the body, field frame (drawn at the fall)
   double getup_turn = 0;           // and how far it turns it
+  Vec2 lying_offset;               // where the torso lies from the walking frame, body frame (drawn at the fall)
   // what the walk engine believes it moved over the last step
   Odometry odometry;
 };
 
 bool MotionBusy(const RobotState& s);
+// The torso's pose: the walking frame's, moved while lying (robot.lying_torso_*) and while kicking
+// (robot.kick_torso_shift_m). The camera and the truth's robot pose follow it; the feet do not.
+Pose2 TorsoPose(const RobotState& s, const RobotParams& p);
 
 // What a step derives from the parameters and the cycle length alone: the
 // decay a = exp(-dt / tau) and innovation scale sqrt(1 - a^2) of the

@@ -16,6 +16,36 @@ RobotParams Noiseless() {
   return p;
 }
 
+// The torso's pose leaves the walking frame's only where the form asks: lying (back or front of
+// where the robot stood, back over the feet by the get-up's end) and kicking (over the support foot).
+TEST(Robot, TheTorsoMovesOffTheFeetOnlyLyingAndKicking) {
+  RobotParams p;
+  RobotState s;
+  s.pose = {{1.0, 2.0}, kPi / 2};  // facing +y: its left is -x
+  EXPECT_EQ(TorsoPose(s, p).p.x, 1.0);
+  s.fallen_timer = 0.5;
+  s.lying_offset = {-0.33, 0.1};
+  // off by default: the offset drawn is 0, and a kick without the form does not move it
+  RobotState off = s;
+  off.lying_offset = {};
+  EXPECT_EQ(TorsoPose(off, p).p.x, 1.0);
+  EXPECT_EQ(TorsoPose(off, p).p.y, 2.0);
+  // lying: 0.33 m behind (-y here) and 0.1 m to the left (-x)
+  EXPECT_NEAR(TorsoPose(s, p).p.x, 0.9, 1e-12);
+  EXPECT_NEAR(TorsoPose(s, p).p.y, 1.67, 1e-12);
+  s.fallen_timer = p.getup_time_s;  // the get-up's end: over the feet again
+  EXPECT_NEAR(TorsoPose(s, p).p.y, 2.0, 1e-12);
+  s.fallen_timer = -1;
+  s.kick_timer = p.kick_duration_s / 2;
+  s.kick.foot = Foot::kRight;
+  EXPECT_EQ(TorsoPose(s, p).p.x, 1.0);  // the form off
+  p.kick_torso_shift_m = 0.043;
+  EXPECT_NEAR(TorsoPose(s, p).p.x, 1.0 - 0.043, 1e-12);  // a right-foot kick leans left
+  s.kick.foot = Foot::kLeft;
+  EXPECT_NEAR(TorsoPose(s, p).p.x, 1.0 + 0.043, 1e-12);
+  EXPECT_EQ(TorsoPose(s, p).theta, s.pose.theta);
+}
+
 TEST(Robot, WalkRespectsSpeedAndAccelerationLimits) {
   const RobotParams p = Noiseless();
   RobotState s;

@@ -105,7 +105,7 @@ void Simulator::PlaceRobot(int i, const Pose2& pose) {
 void Simulator::SenseVision(int i, VisionFrame* out) {
   const RobotTruth& me = world_.robots[i];
   const RobotState& s = me.state;
-  const CameraPose cam = ToField(ComputeCameraPose(params_.camera, s.sway, s.neck_yaw, s.neck_pitch), s.pose);
+  const CameraPose cam = ToField(ComputeCameraPose(params_.camera, s.sway, s.neck_yaw, s.neck_pitch), TorsoPose(s, params_.robot));
   Rng& rng = vision_rngs_[i];
   // the ball
   out->ball = Observe(params_.vision, cam, world_.ball.pos, me.calibration, rng);
@@ -237,6 +237,11 @@ void Simulator::Topple(RobotState& s) {
   if (p.back_fall_shift_m > 0 && physics_rng_.Bernoulli(p.back_fall_share))
     s.getup_shift -= FromPolar(p.back_fall_shift_m, s.pose.theta);
   if (p.fall_turn_sd_rad > 0) s.getup_turn = p.fall_turn_sd_rad * physics_rng_.Normal();
+  s.lying_offset = {};
+  if (p.lying_torso_offset_m > 0 || p.lying_torso_side_sd_m > 0) {
+    const bool back = physics_rng_.Bernoulli(p.back_fall_share);
+    s.lying_offset = {back ? -p.lying_torso_offset_m : p.lying_torso_offset_m, p.lying_torso_side_sd_m * physics_rng_.Normal()};
+  }
 }
 
 void Simulator::ResolveCollisions() {
