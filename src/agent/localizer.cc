@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace ka::agent {
 
@@ -144,30 +143,32 @@ bool Localizer::CorrectOne(Vec2 z, Vec2 L, double sd_range, double sd_cross) {
   return true;
 }
 
-std::optional<Pose2> Localizer::SolveFromFrame(const sim::VisionFrame& frame, const sim::CameraPose& camera) const {
-  struct Obs {
-    Vec2 z, L;
-  };
-  std::vector<Obs> obs;
+Localizer::Observations Localizer::Observe(const sim::VisionFrame& frame, const sim::CameraPose& camera) const {
+  Observations o;
   for (const auto& lm : frame.landmarks) {
-    if (lm.polar.distance_m > p_.max_landmark_distance_m) continue;
+    if (lm.polar.distance_m > p_.max_landmark_distance_m || o.n == sim::kNumLandmarks) continue;
     const Vec3 w = sim::CameraToWalk(camera, sim::ToSpherical(lm.polar));
     const Vec3 L = field_.landmarks[static_cast<int>(lm.id)];
-    obs.push_back({{w.x, w.y}, {L.x, L.y}});
+    o.at[static_cast<std::size_t>(o.n++)] = {{w.x, w.y}, {L.x, L.y}};
   }
+  return o;
+}
+
+std::optional<Pose2> Localizer::SolveFromFrame(const sim::VisionFrame& frame, const sim::CameraPose& camera) const {
+  const Observations o = Observe(frame, camera);
   // the pair farthest apart fixes the heading best
   double best = p_.relocalize_min_separation_m;
   std::optional<Pose2> out;
-  for (std::size_t i = 0; i < obs.size(); ++i)
-    for (std::size_t j = i + 1; j < obs.size(); ++j) {
-      const Vec2 dz = obs[j].z - obs[i].z, dl = obs[j].L - obs[i].L;
+  for (int i = 0; i < o.n; ++i)
+    for (int j = i + 1; j < o.n; ++j) {
+      const Observation &a = o.at[static_cast<std::size_t>(i)], &b = o.at[static_cast<std::size_t>(j)];
+      const Vec2 dz = b.z - a.z, dl = b.landmark - a.landmark;
       const double sep = Norm(dz);
       if (sep < best) continue;
       best = sep;
       // the rotation taking the observed pair onto the field's, then the translation (both ends averaged)
       const double theta = NormalizeAngle(Heading(dl) - Heading(dz));
-      const Vec2 mid_z = 0.5 * (obs[i].z + obs[j].z), mid_l = 0.5 * (obs[i].L + obs[j].L);
-      out = Pose2{mid_l - Rotate(mid_z, theta), theta};
+      out = Pose2{0.5 * (a.landmark + b.landmark) - Rotate(0.5 * (a.z + b.z), theta), theta};
     }
   return out;
 }
@@ -181,19 +182,16 @@ void Localizer::Correct(const sim::VisionFrame& frame, const sim::CameraPose& ca
       ++relocalizations_;
     }
   }
-  int seen = 0, used = 0;
-  for (const auto& lm : frame.landmarks) {
-    if (lm.polar.distance_m > p_.max_landmark_distance_m) continue;
-    const Vec3 w = sim::CameraToWalk(camera, sim::ToSpherical(lm.polar));
-    const Vec2 z{w.x, w.y};
-    const double d = Norm(z);
-    const double bearing_sd = walking_ ? p_.meas_sd_bearing_walking_rad : p_.meas_sd_bearing_standing_rad;
-    const Vec3 L = field_.landmarks[static_cast<int>(lm.id)];
-    ++seen;
-    used += CorrectOne(z, {L.x, L.y}, p_.meas_sd_abs_m + p_.meas_sd_range_rel * d, p_.meas_sd_abs_m + bearing_sd * d);
+  const Observations o = Observe(frame, camera);
+  const double bearing_sd = walking_ ? p_.meas_sd_bearing_walking_rad : p_.meas_sd_bearing_standing_rad;
+  int used = 0;
+  for (int i = 0; i < o.n; ++i) {
+    const Observation& ob = o.at[static_cast<std::size_t>(i)];
+    const double d = Norm(ob.z);
+    used += CorrectOne(ob.z, ob.landmark, p_.meas_sd_abs_m + p_.meas_sd_range_rel * d, p_.meas_sd_abs_m + bearing_sd * d);
   }
   // a belief that rejects every landmark it sees, frame after frame, is lost
-  if (seen >= 2 && used == 0) {
+  if (o.n >= 2 && used == 0) {
     if (++gated_frames_ >= p_.relocalize_after_gated_frames && p_.relocalize) relocalize_due_ = true;
   } else if (used > 0) {
     gated_frames_ = 0;

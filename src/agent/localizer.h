@@ -76,6 +76,16 @@ class Localizer {
   long long corrections() const { return corrections_; }
 
  private:
+  // The frame's landmarks within max_landmark_distance_m: where the camera puts each (torso
+  // frame) and where the field has it.
+  struct Observation {
+    Vec2 z, landmark;
+  };
+  struct Observations {
+    std::array<Observation, sim::kNumLandmarks> at{};
+    int n = 0;
+  };
+  Observations Observe(const sim::VisionFrame& frame, const sim::CameraPose& camera) const;
   // false: gated out
   bool CorrectOne(Vec2 local_obs, Vec2 landmark, double sd_range, double sd_cross);
   bool walking_ = false;

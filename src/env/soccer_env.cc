@@ -54,7 +54,7 @@ Result<SoccerGame> SoccerGame::Create(const SoccerSetup& setup, SoccerScenario s
   for (int k = 0; k < static_cast<int>(g.trackers_.size()); ++k)
     if (g.trackers_[k] == control_tracker) g.control_ = k;
   if (g.control_ < 0) return Status::Error("unknown control tracker '" + control_tracker + "'");
-  for (const auto& n : g.trackers_) KA_RETURN_IF_ERROR(track::MakeTracker(n, setup.track).status());
+  KA_RETURN_IF_ERROR(track::MakeTrackers(g.trackers_, setup.track).status());
   g.setup_ = std::make_shared<const SoccerSetup>(setup);
   g.scenario_ = scenario;
   g.seed_ = seed;
@@ -76,13 +76,9 @@ SoccerEpisode::SoccerEpisode(const SoccerGame& game, int run, std::vector<std::u
 Result<SoccerEpisode> SoccerEpisode::Create(const SoccerGame& game, int run, SoccerListener* listener) {
   if (run < 0) return Status::Error("a run index is at least 0 (got " + std::to_string(run) + ")");
   const SoccerSetup& s = game.setup();
-  std::vector<std::unique_ptr<track::BallTracker>> trackers;
-  for (const auto& n : game.trackers()) {
-    auto t = track::MakeTracker(n, s.track);
-    if (!t.ok()) return t.status();
-    trackers.push_back(std::move(t).value());
-  }
-  SoccerEpisode e(game, run, std::move(trackers));
+  auto trackers = track::MakeTrackers(game.trackers(), s.track);
+  if (!trackers.ok()) return trackers.status();
+  SoccerEpisode e(game, run, std::move(trackers).value());
   e.listener_ = listener;
   const bool soccer = game.scenario() == SoccerScenario::kSoccer;
   const double z0 = s.sim.ball.rest_height_m;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/rng.h"
+#include "exp/simspark_live.h"
 #include "simspark/fixtures_for_test.h"
 #include "simspark/framing.h"
 #include "simspark/transcript.h"
@@ -39,5 +40,26 @@ struct Fixture {
   std::vector<std::string_view> agent_lines = simspark::TranscriptLines(agent_text);
   std::vector<std::string_view> monitor_lines = simspark::TranscriptLines(monitor_text);
 };
+
+// The server options of a run against the fake servers: their ports, the session's team, and a
+// short silence timeout.
+inline live::ServerOptions FakeServerOptions(int port, int monitor_port) {
+  live::ServerOptions s;
+  s.agent_port = port;
+  s.monitor_port = monitor_port;
+  s.timeout_s = 2.0;
+  s.team = "Alpha";
+  return s;
+}
+
+// `simspark agent` against the fake servers for `seconds`, beamed where the session's agent was.
+inline SimsparkAgentOptions FakeAgentOptions(int port, int monitor_port, double seconds) {
+  SimsparkAgentOptions o;
+  o.server = FakeServerOptions(port, monitor_port);
+  o.seconds = seconds;
+  o.beam_x_m = -2;
+  o.beam_y_m = 0;
+  return o;
+}
 
 }  // namespace ka::exp::testing

@@ -32,17 +32,7 @@ using simspark::testing::FakeServer;
 using simspark::testing::RvCommand;
 using simspark::testing::UdpViewer;
 
-SimsparkAgentOptions AgentOptions(int port, int monitor_port) {
-  SimsparkAgentOptions o;
-  o.server.agent_port = port;
-  o.server.monitor_port = monitor_port;
-  o.server.timeout_s = 2.0;
-  o.server.team = "Alpha";
-  o.seconds = 3.0;
-  o.beam_x_m = -2;
-  o.beam_y_m = 0;
-  return o;
-}
+SimsparkAgentOptions AgentOptions(int port, int monitor_port) { return exp::testing::FakeAgentOptions(port, monitor_port, 3.0); }
 
 // Reads the viewer's socket in a thread while the agent runs, so that no
 // datagram waits in (or overflows) the socket buffer.
@@ -172,10 +162,7 @@ TEST(SimsparkDraw, TrackDrawsTheStandingAgent) {
   Config config;
   config.standing.duration_s = 2.0;
   SimsparkTrackOptions t;
-  t.server.agent_port = agent_srv.port();
-  t.server.monitor_port = monitor_srv.port();
-  t.server.timeout_s = 2.0;
-  t.server.team = "Alpha";
+  t.server = exp::testing::FakeServerOptions(agent_srv.port(), monitor_srv.port());
   t.draw.target = viewer.address();
   Collector collector(&viewer);
   auto r = RunSimsparkTrack(config, t);

@@ -53,17 +53,7 @@ std::string LiveTempDir(const std::string& name) {
   return p.string();
 }
 
-SimsparkAgentOptions AgentOptions(int port, int monitor_port) {
-  SimsparkAgentOptions o;
-  o.server.agent_port = port;
-  o.server.monitor_port = monitor_port;
-  o.server.timeout_s = 2.0;
-  o.server.team = "Alpha";
-  o.seconds = 8.0;
-  o.beam_x_m = -2;
-  o.beam_y_m = 0;
-  return o;
-}
+SimsparkAgentOptions AgentOptions(int port, int monitor_port) { return exp::testing::FakeAgentOptions(port, monitor_port, 8.0); }
 
 TEST(SimsparkLive, AgentRunsTheRecordedSession) {
   Fixture f;
@@ -266,10 +256,7 @@ TEST(SimsparkLive, TrackRollsBallsThroughTheMonitorAndScores) {
   config.standing.duration_s = 4.0;
   config.standing.interval_s = 1.0;
   SimsparkTrackOptions t;
-  t.server.agent_port = agent_srv.port();
-  t.server.monitor_port = monitor_srv.port();
-  t.server.timeout_s = 2.0;
-  t.server.team = "Alpha";
+  t.server = exp::testing::FakeServerOptions(agent_srv.port(), monitor_srv.port());
   t.seed = 5;
   auto r = RunSimsparkTrack(config, t);
   ASSERT_TRUE(r.ok()) << r.status().message();

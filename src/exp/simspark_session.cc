@@ -47,16 +47,12 @@ Result<std::unique_ptr<live::NaoAgent>> MakeNaoAgent(const Config& config, live:
   s.keepaway = config.keepaway;
   s.keepaway_index = keepaway_index;
   s.tracker_names = track::TrackerNames();
-  std::vector<std::unique_ptr<track::BallTracker>> trackers;
-  s.control_tracker = -1;
-  for (std::size_t k = 0; k < s.tracker_names.size(); ++k) {
-    auto t = track::MakeTracker(s.tracker_names[k], config.track);
-    if (!t.ok()) return t.status();
-    trackers.push_back(std::move(t).value());
-    if (s.tracker_names[k] == control_tracker) s.control_tracker = static_cast<int>(k);
-  }
-  if (s.control_tracker < 0) return Status::Error("unknown control tracker '" + control_tracker + "'");
-  return live::NaoAgent::Make(s, std::move(trackers));
+  auto trackers = track::MakeTrackers(s.tracker_names, config.track);
+  if (!trackers.ok()) return trackers.status();
+  const auto control = std::find(s.tracker_names.begin(), s.tracker_names.end(), control_tracker);
+  if (control == s.tracker_names.end()) return Status::Error("unknown control tracker '" + control_tracker + "'");
+  s.control_tracker = static_cast<int>(control - s.tracker_names.begin());
+  return live::NaoAgent::Make(s, std::move(trackers).value());
 }
 
 bool InPlacementWindow(const std::vector<double>& placements, double window_s, double t) {
@@ -112,20 +108,19 @@ RunOutcome Evaluate(const live::NaoAgent& agent, const TruthTimeline& truth, con
     if (!(c.game_time_s > 0)) continue;
     if (InPlacementWindow(opt.placements_s, opt.exclude_after_placement_s, c.game_time_s)) continue;
     const double t = c.game_time_s + opt.truth_time_offset_s;
+    const auto pose = truth.RobotAt(agent.side(), agent.unum(), t);
+    if (!pose) continue;
     // the landmarks the localiser could take, against the field's seen from the monitor's pose
     if (!c.landmarks_m.empty()) {
-      if (const auto pose = truth.RobotAt(agent.side(), agent.unum(), t)) {
-        const Frame2 f(*pose);
-        for (const auto& [id, z] : c.landmarks_m) {
-          const Vec3 L = agent.world().field().landmarks[id];
-          out.landmarks.Add(z, f.ToLocal({L.x, L.y}));
-        }
+      const Frame2 f(*pose);
+      for (const auto& [id, z] : c.landmarks_m) {
+        const Vec3 L = agent.world().field().landmarks[id];
+        out.landmarks.Add(z, f.ToLocal({L.x, L.y}));
       }
     }
     if (!c.scoring) continue;
     const auto ball = truth.BallAt(t);
-    const auto pose = truth.RobotAt(agent.side(), agent.unum(), t);
-    if (!ball || !pose) continue;
+    if (!ball) continue;
     ++out.cycles;
     const Vec2 b = XY(*ball);
     // the estimates placed with the agent's own pose when it localises (soccer), else with the true one

@@ -39,12 +39,9 @@ Result<TrackResult> ReplayTrackLog(const Config& c, const std::string& text, con
   res.trackers = track::TrackerNames();
   res.replayed_from = name;
   const int nt = static_cast<int>(res.trackers.size());
-  std::vector<std::unique_ptr<track::BallTracker>> trackers;
-  for (const auto& n : res.trackers) {
-    auto t = track::MakeTracker(n, c.track);
-    if (!t.ok()) return t.status();
-    trackers.push_back(std::move(t).value());
-  }
+  auto made = track::MakeTrackers(res.trackers, c.track);
+  if (!made.ok()) return made.status();
+  std::vector<std::unique_ptr<track::BallTracker>> trackers = std::move(made).value();
   const double dt = c.sim.timing.cycle_s;
   int current_run = -1;
   bool scoring = false;

@@ -156,10 +156,9 @@ void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request,
       }
       walk_.Step(request.walk, &sensed);
       odo_ = walk_.odometry();
-      // the heading of the torso's forward axis on the ground, meaningful only near upright
+      // the torso's heading, meaningful only near upright
       if (torso_.up().z() > std::cos(p_.upright_tilt_rad)) {
-        const Eigen::Vector3d fwd = torso_.rotation() * Eigen::Vector3d::UnitX();
-        const double heading = std::atan2(fwd.y(), fwd.x());
+        const double heading = torso_.heading();
         if (away_heading_ && p_.skill_turn_odometry) odo_.dtheta_rad += NormalizeAngle(heading - *away_heading_);
         away_heading_.reset();
         walk_heading_ = heading;

@@ -25,12 +25,8 @@ void TorsoEstimator::ResetFromAcc(const Eigen::Vector3d& a) {
 
 void TorsoEstimator::LevelFromAcc(const Eigen::Vector3d& a) {
   if (!(a.norm() > 0)) return;
-  auto heading = [](const Eigen::Quaterniond& q) {
-    const Eigen::Vector3d f = q * Eigen::Vector3d::UnitX();
-    return std::atan2(f.y(), f.x());
-  };
   const Eigen::Quaterniond level = Eigen::Quaterniond::FromTwoVectors(a.normalized(), Eigen::Vector3d::UnitZ());
-  q_ = Eigen::Quaterniond(Eigen::AngleAxisd(heading(q_) - heading(level), Eigen::Vector3d::UnitZ())) * level;
+  q_ = Eigen::Quaterniond(Eigen::AngleAxisd(Heading(q_) - Heading(level), Eigen::Vector3d::UnitZ())) * level;
   q_.normalize();
 }
 

@@ -9,6 +9,8 @@
 // filter); yaw is the gyro's alone.
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -48,6 +50,8 @@ class TorsoEstimator {
   // The torso's up axis, in the world frame.
   Eigen::Vector3d up() const { return q_ * Eigen::Vector3d::UnitZ(); }
   const Eigen::Quaterniond& rotation() const { return q_; }
+  // rad, the heading of the torso's forward axis on the ground (meaningful near upright)
+  double heading() const { return Heading(q_); }
 
   // Lying: the torso's up axis more than fallen_tilt_rad from vertical.
   bool fallen() const;
@@ -55,6 +59,10 @@ class TorsoEstimator {
   bool face_down() const { return (q_ * Eigen::Vector3d::UnitX()).z() < 0; }
 
  private:
+  static double Heading(const Eigen::Quaterniond& q) {
+    const Eigen::Vector3d f = q * Eigen::Vector3d::UnitX();
+    return std::atan2(f.y(), f.x());
+  }
   ImuParams p_;
   Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();  // torso to world
 };

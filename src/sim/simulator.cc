@@ -233,15 +233,15 @@ void Simulator::Topple(RobotState& s) {
   s.getup_shift = {};
   s.getup_turn = 0;
   if (p.fall_shift_sd_m > 0) s.getup_shift = Vec2{p.fall_shift_sd_m * physics_rng_.Normal(), p.fall_shift_sd_m * physics_rng_.Normal()};
+  // which way it falls, drawn once for the forms that need it
+  const bool lying_off_feet = p.lying_torso_offset_m > 0 || p.lying_torso_side_sd_m > 0;
+  const bool back = (p.back_fall_shift_m > 0 || lying_off_feet) && physics_rng_.Bernoulli(p.back_fall_share);
   // a fall backwards: the back get-up brings the feet in under the hips, behind where they stood
-  if (p.back_fall_shift_m > 0 && physics_rng_.Bernoulli(p.back_fall_share))
-    s.getup_shift -= FromPolar(p.back_fall_shift_m, s.pose.theta);
+  if (p.back_fall_shift_m > 0 && back) s.getup_shift -= FromPolar(p.back_fall_shift_m, s.pose.theta);
   if (p.fall_turn_sd_rad > 0) s.getup_turn = p.fall_turn_sd_rad * physics_rng_.Normal();
   s.lying_offset = {};
-  if (p.lying_torso_offset_m > 0 || p.lying_torso_side_sd_m > 0) {
-    const bool back = physics_rng_.Bernoulli(p.back_fall_share);
+  if (lying_off_feet)
     s.lying_offset = {back ? -p.lying_torso_offset_m : p.lying_torso_offset_m, p.lying_torso_side_sd_m * physics_rng_.Normal()};
-  }
 }
 
 void Simulator::ResolveCollisions() {

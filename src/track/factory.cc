@@ -27,4 +27,14 @@ Result<std::unique_ptr<BallTracker>> MakeTracker(std::string_view name, const Tr
   return Status::Error("unknown tracker '" + std::string(name) + "' (known: " + known + ")");
 }
 
+Result<std::vector<std::unique_ptr<BallTracker>>> MakeTrackers(const std::vector<std::string>& names, const TrackParams& params) {
+  std::vector<std::unique_ptr<BallTracker>> out;
+  for (const std::string& n : names) {
+    auto t = MakeTracker(n, params);
+    if (!t.ok()) return t.status();
+    out.push_back(std::move(t).value());
+  }
+  return out;
+}
+
 }  // namespace ka::track

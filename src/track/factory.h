@@ -19,5 +19,7 @@ std::vector<std::string> TrackerNames();
 // A fresh tracker by name; an unknown name or invalid parameters give an
 // error naming the problem.
 Result<std::unique_ptr<BallTracker>> MakeTracker(std::string_view name, const TrackParams& params);
+// One fresh tracker per name, in the names' order; the first error stops it.
+Result<std::vector<std::unique_ptr<BallTracker>>> MakeTrackers(const std::vector<std::string>& names, const TrackParams& params);
 
 }  // namespace ka::track
