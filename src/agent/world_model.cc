@@ -19,6 +19,7 @@ void Describe(PerceptionParams& p, ParamRegistry& r) {
   r.Add("walking_speed_mps", &p.walking_speed_mps, "m/s", "own speed above which the walking sd applies", "ours", {0, 10});
   r.Add("player_timeout_s", &p.player_timeout_s, "s", "a player unseen this long is forgotten", "ours", {0, 1e3});
   r.Add("say_max_age_s", &p.say_max_age_s, "s", "only balls seen this recently are broadcast", "ours", {0, 100});
+  r.Add("ball_while_fallen", &p.ball_while_fallen, "the trackers take the ball seen while lying (the live agent: simspark.ball_while_fallen)", "ours");
 }
 
 track::BallMeasurement MakeBallMeasurement(Vec2 pos, const sim::Odometry& odo, const PerceptionParams& pp,
@@ -98,7 +99,7 @@ void WorldModel::Update(const sim::Percepts& p) {
   for (auto& t : trackers_) t->Predict(motion, config_.cycle_s);
 
   // the ball percept, turned into the torso frame with the believed camera pose
-  if (p.has_vision && p.vision.ball) {
+  if (p.has_vision && p.vision.ball && (config_.perception.ball_while_fallen || !p.fallen)) {
     const Vec3 w = sim::CameraToWalk(camera_, sim::ToSpherical(*p.vision.ball));
     const track::BallMeasurement z = MakeBallMeasurement({w.x, w.y}, p.odometry, config_.perception, config_.cycle_s);
     measurement_ = z;

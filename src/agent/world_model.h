@@ -30,6 +30,9 @@ struct PerceptionParams {
   double walking_speed_mps = 0.05;    // m/s, believed own speed above which the walking sigma applies, ours
   double player_timeout_s = 4.0;      // s, a player not seen for this long is forgotten, ours
   double say_max_age_s = 0.5;         // s, only balls seen this recently are broadcast, ours
+  // the trackers take the ball seen while lying (the embedded robot sees nothing then; the live
+  // agent: simspark.ball_while_fallen), ours
+  bool ball_while_fallen = true;
   Status Validate() const;
 };
 void Describe(PerceptionParams& p, ParamRegistry& r);

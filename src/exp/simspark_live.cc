@@ -299,6 +299,7 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
   bool kicked_off = false;
   double stage_since = 0, run_t0 = 0;
   Vec3 placed_ball{0, 0, 0};
+  Pose2 placed_start;
   std::size_t run_first_cycle = 0;
   long long kicks0 = 0, falls0 = 0, get_ups0 = 0, back0 = 0, falls_back0 = 0;
   std::vector<RunOutcome> outcomes;
@@ -334,14 +335,20 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
       const simspark::RobotTruth robot = s.scene().Robot(simspark::Side::kLeft, 1).value_or(simspark::RobotTruth{});
       const motion::TorsoAttitude att = agent.motion().torso().attitude();
       const Pose2 self = agent.world().self();
+      // the monitor's ball, and the first tracker's estimate (naive) in the field through the belief
+      const Vec3 ball = s.scene().Ball().value_or(Vec3{});
+      const Vec2 est = agent.cycles().empty() || agent.cycles().back().est_m.empty()
+                           ? Vec2{}
+                           : ToGlobal(self, agent.cycles().back().est_m[0]);
       std::fprintf(stderr,
                    "t %.2f run %d stage %d walk %.2f %.2f %.2f kick %d motion %d fallen %d est_roll %.1f est_pitch %.1f z %.3f up %.2f %.2f %.2f"
-                   " self %.2f %.2f %.2f true %.2f %.2f %.2f odo %.5f %.5f %.5f\n",
+                   " self %.2f %.2f %.2f true %.2f %.2f %.2f odo %.5f %.5f %.5f ball %.2f %.2f view %d est %.2f %.2f\n",
                    t, run, static_cast<int>(stage), c.walk.vx_mps, c.walk.vy_mps, c.walk.omega_rps, c.kick ? 1 : 0,
                    static_cast<int>(agent.motion().state()), agent.motion().fallen() ? 1 : 0, att.roll_rad / kDegToRad,
                    att.pitch_rad / kDegToRad, robot.torso_m.z, robot.up.x, robot.up.y, robot.up.z, self.p.x, self.p.y, self.theta,
                    robot.pose.p.x, robot.pose.p.y, robot.pose.theta, agent.percepts().odometry.dx_m,
-                   agent.percepts().odometry.dy_m, agent.percepts().odometry.dtheta_rad);
+                   agent.percepts().odometry.dy_m, agent.percepts().odometry.dtheta_rad, ball.x, ball.y,
+                   !agent.cycles().empty() && agent.cycles().back().in_view ? 1 : 0, est.x, est.y);
     }
     switch (stage) {
       case Stage::kPause: {
@@ -358,10 +365,26 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
           if (!move.ok()) return move.status();
           KA_RETURN_IF_ERROR(s.SendMonitor(*move));
           KA_RETURN_IF_ERROR(s.SendMonitor(simspark::TrainerBall(ball, {0, 0, 0})));
-          placed_ball = ball;
           KA_RETURN_IF_ERROR(s.SendMonitor(*simspark::TrainerPlayMode(simspark::ServerPlayMode::kPlayOn)));
+          placed_ball = ball;
+          placed_start = start;
+          agent.set_paused(true);  // it stands until the run starts
+          stage = Stage::kSettle;
+          stage_since = now;
+        }
+        break;
+      }
+      case Stage::kSettle: {
+        // the run starts once the monitor shows the robot and the ball where they were put (after
+        // a goal its stream still has the ball in the goal for a few cycles), at most 2 s later:
+        // the frames the agent got before were seen from where the last run left it
+        const auto b = s.scene().Ball();
+        const auto me = s.scene().Robot(simspark::Side::kLeft, 1);
+        const bool ball_there = b && std::hypot(b->x - placed_ball.x, b->y - placed_ball.y) < 0.1;
+        const bool robot_there = me && Norm(me->pose.p - placed_start.p) < 0.2;
+        if ((ball_there && robot_there) || now - stage_since > 2.0) {
           s.ResetTruth();
-          agent.StartRun(start);
+          agent.StartRun(placed_start);
           agent.set_paused(false);
           eval.placements_s = {t};
           run_first_cycle = agent.cycles().size();
@@ -371,16 +394,8 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
           back0 = agent.motion().get_ups_back();
           falls_back0 = agent.motion().falls_back();
           run_t0 = t;
-          stage = Stage::kSettle;
-          stage_since = now;
+          stage = Stage::kPlay;
         }
-        break;
-      }
-      case Stage::kSettle: {
-        // the referee judges once the monitor shows the ball where it was put (after a goal
-        // its stream still has the ball in the goal for a few cycles), at most 2 s later
-        const auto b = s.scene().Ball();
-        if ((b && std::hypot(b->x - placed_ball.x, b->y - placed_ball.y) < 0.1) || now - stage_since > 2.0) stage = Stage::kPlay;
         break;
       }
       case Stage::kPlay: {

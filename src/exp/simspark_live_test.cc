@@ -380,6 +380,9 @@ TEST(SimsparkLive, CyclesJustAfterAPlacementAreNotScored) {
   // two windows of 0.2 s: at most 10 agent cycles each
   EXPECT_GT(a.cycles - b.cycles, 10);
   EXPECT_LE(a.cycles - b.cycles, 20);
+  // every scored cycle is in the split by activity (a standing agent: all walking)
+  EXPECT_EQ(a.by_activity[0].cycles + a.by_activity[1].cycles + a.by_activity[2].cycles, a.cycles);
+  EXPECT_EQ(a.by_activity[0].cycles, a.cycles);
 }
 
 // --set camera.* reaches the live agent: with the head pitched 20 degrees

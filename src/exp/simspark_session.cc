@@ -35,6 +35,7 @@ Result<std::unique_ptr<live::NaoAgent>> MakeNaoAgent(const Config& config, live:
   s.world.localizer.landmarks_while_fallen = sf.landmarks_while_fallen;
   s.world.localizer.landmarks_while_busy = sf.landmarks_while_busy;
   s.world.localizer.relocalize = sf.relocalize;
+  s.world.perception.ball_while_fallen = sf.ball_while_fallen;
   s.skills = config.skill;
   // on the real server the agent lines up for the real kick: its zone (kick.*), not the embedded robot's
   s.skills.kick_behind_m = config.kick.ball_x_m;
@@ -125,10 +126,8 @@ RunOutcome Evaluate(const live::NaoAgent& agent, const TruthTimeline& truth, con
     const Vec2 b = XY(*ball);
     // the estimates placed with the agent's own pose when it localises (soccer), else with the true one
     const Pose2 placed = c.self ? *c.self : *pose;
-    // the agent's self-localisation against the monitor's pose (zero when it does not localise)
-    out.self_loc_abs_x += std::abs(placed.p.x - pose->p.x);
-    out.self_loc_abs_y += std::abs(placed.p.y - pose->p.y);
-    for (std::size_t k = 0; k < nt; ++k) ScoreEstimate(out.errors[k], placed, c.est_m[k], b, *pose, c.in_view);
+    // and the agent's self-localisation against the monitor's pose (zero when it does not localise)
+    ScoreCycle(out, ActivityOf(c.fallen, c.motion_busy), placed, c.est_m, b, *pose, c.in_view);
     if (opt.keep_series) {
       out.series.t.push_back(c.game_time_s);
       out.series.true_x.push_back(b.x);

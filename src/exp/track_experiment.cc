@@ -45,29 +45,27 @@ void LogRow(CsvBuilder& csv, int run, const sim::Percepts& per, Vec3 ball, const
   csv.EndRow();
 }
 
-// Scores every tracker at this cycle against the true ball.
-void Score(RunOutcome& out, const agent::WorldModel& wm, Vec3 ball, const Pose2& truth_pose, bool in_view, bool record,
-           double t) {
-  const Vec2 truth{ball.x, ball.y};
-  const Frame2 self(wm.self()), truth_frame(truth_pose);
+// Scores every tracker at this cycle against the true ball (`est` is the cycle's scratch).
+void Score(RunOutcome& out, const agent::WorldModel& wm, Activity activity, Vec3 ball, const Pose2& truth_pose,
+           bool in_view, bool record, double t, std::vector<Vec2>& est) {
+  est.clear();
   for (int k = 0; k < wm.num_trackers(); ++k) {
     const auto e = wm.tracker(k).Estimate();
     // a tracker without an estimate (after a reset) is scored at the robot's feet
-    const Vec2 local = e.valid ? e.pos_m : Vec2{};
-    ScoreEstimate(out.errors[k], self, local, truth, truth_frame, in_view);
-    if (record) {
-      const Vec2 g = self.ToGlobal(local);
+    est.push_back(e.valid ? e.pos_m : Vec2{});
+  }
+  ScoreCycle(out, activity, wm.self(), est, {ball.x, ball.y}, truth_pose, in_view);
+  if (record) {
+    const Frame2 self(wm.self());
+    for (std::size_t k = 0; k < est.size(); ++k) {
+      const Vec2 g = self.ToGlobal(est[k]);
       out.series.est_x[k].push_back(g.x);
       out.series.est_y[k].push_back(g.y);
     }
-  }
-  if (record) {
     out.series.t.push_back(t);
     out.series.true_x.push_back(ball.x);
     out.series.true_y.push_back(ball.y);
   }
-  out.self_loc_abs_x += std::abs(wm.self().p.x - truth_pose.p.x);
-  out.self_loc_abs_y += std::abs(wm.self().p.y - truth_pose.p.y);
 }
 
 // Hands every cycle of a run to a monitor recording.
@@ -98,6 +96,7 @@ Status RunOne(const env::SoccerGame& game, const TrackOptions& o, int index, Run
   out->series.est_x.assign(static_cast<std::size_t>(nt), {});
   out->series.est_y.assign(static_cast<std::size_t>(nt), {});
   CsvBuilder log;
+  std::vector<Vec2> est;
   while (!e.done()) {
     KA_RETURN_IF_ERROR(e.Step());
     const sim::Percepts& per = e.percepts();
@@ -115,7 +114,8 @@ Status RunOne(const env::SoccerGame& game, const TrackOptions& o, int index, Run
     }
     if (wm.heard()) ++out->heard_used;
     if (e.scored()) {
-      Score(*out, wm, e.true_ball(), e.true_pose(), e.in_view(), index == 0, per.time_s);
+      Score(*out, wm, ActivityOf(per.fallen, per.motion_busy), e.true_ball(), e.true_pose(), e.in_view(), index == 0,
+            per.time_s, est);
       ++out->cycles;
     }
     if (o.keep_log) LogRow(log, index, per, e.true_ball(), e.true_pose(), wm, e.in_view());
@@ -156,6 +156,47 @@ void ScoreEstimate(ErrorSums& e, const Frame2& self, Vec2 local, Vec2 truth, con
   }
   e.ego_abs_x += std::abs(local.x - ego_truth.x);
   e.ego_abs_y += std::abs(local.y - ego_truth.y);
+}
+
+void ScoreCycle(RunOutcome& out, Activity activity, const Pose2& self, const std::vector<Vec2>& est_m, Vec2 ball,
+                const Pose2& truth_pose, bool in_view) {
+  ActivitySums& a = out.by_activity[static_cast<int>(activity)];
+  if (out.errors.size() != est_m.size()) out.errors.assign(est_m.size(), {});
+  if (a.errors.size() != est_m.size()) a.errors.assign(est_m.size(), {});
+  const Frame2 self_frame(self), truth_frame(truth_pose);
+  for (std::size_t k = 0; k < est_m.size(); ++k) {
+    ScoreEstimate(out.errors[k], self_frame, est_m[k], ball, truth_frame, in_view);
+    ScoreEstimate(a.errors[k], self_frame, est_m[k], ball, truth_frame, in_view);
+  }
+  const double ex = std::abs(self.p.x - truth_pose.p.x), ey = std::abs(self.p.y - truth_pose.p.y);
+  out.self_loc_abs_x += ex;
+  out.self_loc_abs_y += ey;
+  ++a.cycles;
+  a.self_abs_x += ex;
+  a.self_abs_y += ey;
+  a.self_abs_theta += std::abs(NormalizeAngle(self.theta - truth_pose.theta));
+}
+
+Activity ActivityOf(bool fallen, bool motion_busy) {
+  return fallen ? Activity::kLying : (motion_busy ? Activity::kSkill : Activity::kWalking);
+}
+
+const char* ActivityName(Activity a) {
+  switch (a) {
+    case Activity::kWalking: return "walking";
+    case Activity::kSkill: return "skill";
+    case Activity::kLying: return "lying";
+  }
+  return "?";
+}
+
+void ActivitySums::Add(const ActivitySums& o) {
+  cycles += o.cycles;
+  self_abs_x += o.self_abs_x;
+  self_abs_y += o.self_abs_y;
+  self_abs_theta += o.self_abs_theta;
+  if (errors.size() < o.errors.size()) errors.resize(o.errors.size());
+  for (std::size_t k = 0; k < o.errors.size(); ++k) errors[k].Add(o.errors[k]);
 }
 
 void LandmarkErrorSums::Add(Vec2 z, Vec2 truth) {

@@ -4,6 +4,7 @@
 // identical percept stream; errors are measured against the true ball.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -57,6 +58,21 @@ struct LandmarkErrorSums {
   void Add(const LandmarkErrorSums& o);
 };
 
+// What the robot's body does in a cycle, for the split of the errors: walking (or standing), a
+// kick or a get-up running, lying.
+enum class Activity : std::uint8_t { kWalking = 0, kSkill = 1, kLying = 2 };
+inline constexpr int kActivities = 3;
+Activity ActivityOf(bool fallen, bool motion_busy);
+const char* ActivityName(Activity a);
+
+// A run's scored cycles of one activity: the self-localisation's and every tracker's errors.
+struct ActivitySums {
+  long long cycles = 0;
+  double self_abs_x = 0, self_abs_y = 0, self_abs_theta = 0;  // m, m, rad
+  std::vector<ErrorSums> errors;                               // per tracker
+  void Add(const ActivitySums& o);
+};
+
 struct TrackerSummary {
   std::string name;
   long long cycles = 0, inview_cycles = 0;  // scored; 0: the errors below mean nothing (null in summary.json)
@@ -82,6 +98,7 @@ struct RunOutcome {
   long long kicks = 0, falls = 0, frames = 0, frames_with_ball = 0, heard_used = 0;
   double self_loc_abs_x = 0, self_loc_abs_y = 0;  // sums over cycles
   LandmarkErrorSums landmarks;         // every frame the localiser may take, scored or not
+  std::array<ActivitySums, kActivities> by_activity;  // the scored cycles, split by Activity
   std::vector<ErrorSums> errors;       // per tracker
   std::vector<long long> resets, jumps, rejected;
   std::string log_csv;                 // rows without header, if kept
@@ -106,6 +123,12 @@ env::SoccerSetup MakeSoccerSetup(const Config& c);
 
 // Column header of the `--log` CSV.
 std::string TrackLogHeader(const std::vector<std::string>& trackers);
+
+// Scores one cycle: every tracker's estimate `est_m` (torso frame, placed with the agent's pose
+// belief `self`) against the true ball, and the belief against the true pose, overall and for the
+// cycle's activity. Sizes the run's sums on its first call.
+void ScoreCycle(RunOutcome& out, Activity activity, const Pose2& self, const std::vector<Vec2>& est_m, Vec2 ball,
+                const Pose2& truth_pose, bool in_view);
 
 Result<TrackResult> RunTrackExperiment(const Config& config, const TrackOptions& options);
 // Runs the trackers offline on a `--log` file's text; errors as in the live run.

@@ -157,12 +157,13 @@ TEST(TrackExperiment, AnEpisodeSteppedByHandGivesTheRunsErrors) {
     auto e = env::SoccerEpisode::Create(*game, 1);
     ASSERT_TRUE(e.ok());
     std::vector<ErrorSums> errors(game->trackers().size());
-    long long cycles = 0, frames = 0;
+    long long cycles = 0, frames = 0, by_activity[kActivities] = {};
     while (!e->done()) {
       ASSERT_TRUE(e->Step().ok());
       frames += e->percepts().has_vision;
       if (!e->scored()) continue;
       ++cycles;
+      ++by_activity[static_cast<int>(ActivityOf(e->percepts().fallen, e->percepts().motion_busy))];
       const agent::WorldModel& wm = e->world_model();
       for (int k = 0; k < wm.num_trackers(); ++k) {
         const auto est = wm.tracker(k).Estimate();
@@ -184,7 +185,47 @@ TEST(TrackExperiment, AnEpisodeSteppedByHandGivesTheRunsErrors) {
       EXPECT_EQ(run.resets[k], e->world_model().tracker(static_cast<int>(k)).stats().divergence_resets);
     }
     EXPECT_GT(cycles, 0) << scenario;
+    // the split by activity: its cycles are the body's, and its parts add up to the whole
+    ErrorSums whole;
+    for (int a = 0; a < kActivities; ++a) {
+      EXPECT_EQ(run.by_activity[a].cycles, by_activity[a]) << scenario << " " << ActivityName(static_cast<Activity>(a));
+      if (run.by_activity[a].cycles > 0) whole.Add(run.by_activity[a].errors[0]);
+    }
+    EXPECT_EQ(whole.n, run.errors[0].n) << scenario;
+    EXPECT_NEAR(whole.abs_x, run.errors[0].abs_x, 1e-9 * run.errors[0].abs_x) << scenario;
+    EXPECT_NEAR(whole.ego_abs_y, run.errors[0].ego_abs_y, 1e-9 * run.errors[0].ego_abs_y) << scenario;
   }
+}
+
+// A scored cycle goes to the overall sums and to its activity's; lying wins over a skill.
+TEST(TrackExperiment, ErrorsAreSplitByWhatTheBodyDoes) {
+  EXPECT_EQ(ActivityOf(false, false), Activity::kWalking);
+  EXPECT_EQ(ActivityOf(false, true), Activity::kSkill);
+  EXPECT_EQ(ActivityOf(true, true), Activity::kLying);
+  RunOutcome out;
+  const Pose2 truth{{1, 2}, 0.5};
+  // walking: the belief 0.1 m off in x, the ball seen where it is from the belief
+  ScoreCycle(out, Activity::kWalking, {{1.1, 2}, 0.5}, {{1, 0}, {2, 0}}, ToGlobal(truth, {1, 0}), truth, true);
+  // lying: the belief 0.3 rad off in heading
+  ScoreCycle(out, Activity::kLying, {{1, 2}, 0.8}, {{1, 0}, {1, 0}}, ToGlobal(truth, {1, 0}), truth, false);
+  ASSERT_EQ(out.errors.size(), 2u);
+  EXPECT_EQ(out.errors[0].n, 2);
+  EXPECT_EQ(out.by_activity[0].cycles, 1);
+  EXPECT_EQ(out.by_activity[1].cycles, 0);
+  EXPECT_EQ(out.by_activity[2].cycles, 1);
+  EXPECT_NEAR(out.by_activity[0].self_abs_x, 0.1, 1e-12);
+  EXPECT_NEAR(out.by_activity[0].self_abs_theta, 0.0, 1e-12);
+  EXPECT_NEAR(out.by_activity[2].self_abs_theta, 0.3, 1e-12);
+  EXPECT_NEAR(out.self_loc_abs_x, 0.1, 1e-12);
+  // the walking cycle's first estimate is off by the belief's 0.1 m in x
+  EXPECT_NEAR(out.by_activity[0].errors[0].abs_x, 0.1, 1e-12);
+  EXPECT_NEAR(out.by_activity[0].errors[0].abs_y, 0.0, 1e-12);
+  EXPECT_EQ(out.by_activity[0].errors[0].in_n, 1);
+  EXPECT_EQ(out.by_activity[2].errors[0].in_n, 0);
+  // the lying cycle's estimate is 1 m ahead along a heading 0.3 rad off
+  const Vec2 est = ToGlobal(Pose2{{1, 2}, 0.8}, {1, 0}), ball = ToGlobal(truth, {1, 0});
+  EXPECT_NEAR(out.by_activity[2].errors[0].abs_y, std::abs(est.y - ball.y), 1e-12);
+  EXPECT_NEAR(out.errors[0].abs_x, 0.1 + std::abs(est.x - ball.x), 1e-12);
 }
 
 // A landmark's error splits into along and across its true line of sight, binned by its true

@@ -1,6 +1,7 @@
 #include "exp/track_output.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -169,6 +170,39 @@ nlohmann::json TrackSummaryJson(const TrackResult& r, const std::vector<std::str
       {"definition", "landmarks placed with the camera pose the agent believed, against the field's seen from the true pose; "
                      "along (range) and across the line of sight, by true distance; frames upright with no kick or get-up"},
       {"bins", bins}};
+  // the scored cycles split by what the body did: where the errors come from
+  std::array<ActivitySums, kActivities> act;
+  for (const auto& run : r.runs)
+    for (int a = 0; a < kActivities; ++a) act[a].Add(run.by_activity[a]);
+  nlohmann::json split = nlohmann::json::array();
+  for (int a = 0; a < kActivities; ++a) {
+    const ActivitySums& s = act[a];
+    const bool any = s.cycles > 0;
+    const double n = std::max<double>(1, static_cast<double>(s.cycles));
+    nlohmann::json trackers = nlohmann::json::object();
+    for (std::size_t k = 0; k < s.errors.size() && k < r.trackers.size(); ++k) {
+      const ErrorSums& e = s.errors[k];
+      const double m = std::max<double>(1, static_cast<double>(e.n)), mi = std::max<double>(1, static_cast<double>(e.in_n));
+      trackers[r.trackers[k]] = {{"inview_cycles", e.in_n},
+                                 {"mae_x_m", OrNull(e.n > 0, e.abs_x / m)},
+                                 {"mae_y_m", OrNull(e.n > 0, e.abs_y / m)},
+                                 {"inview_mae_x_m", OrNull(e.in_n > 0, e.in_abs_x / mi)},
+                                 {"inview_mae_y_m", OrNull(e.in_n > 0, e.in_abs_y / mi)},
+                                 {"ego_mae_x_m", OrNull(e.n > 0, e.ego_abs_x / m)},
+                                 {"ego_mae_y_m", OrNull(e.n > 0, e.ego_abs_y / m)}};
+    }
+    split.push_back({{"activity", ActivityName(static_cast<Activity>(a))},
+                     {"cycles", s.cycles},
+                     {"share", OrNull(cycles > 0, static_cast<double>(s.cycles) / std::max<double>(1, static_cast<double>(cycles)))},
+                     {"self_localization_mae_x_m", OrNull(any, s.self_abs_x / n)},
+                     {"self_localization_mae_y_m", OrNull(any, s.self_abs_y / n)},
+                     {"self_localization_mae_theta_rad", OrNull(any, s.self_abs_theta / n)},
+                     {"trackers", trackers}});
+  }
+  j["episodes"]["by_activity"] = {
+      {"definition", "the scored cycles split by what the body did: walking (or standing), a kick or a get-up running "
+                     "(skill), lying; field-frame errors through the agent's pose belief"},
+      {"activities", split}};
   return j;
 }
 

@@ -178,6 +178,8 @@ Status NaoAgent::OnMessage(std::string_view message) {
     rec.est_m.push_back(e.valid ? e.pos_m : Vec2{});
   }
   if (walks) rec.self = wm_.self();
+  rec.fallen = percepts_.fallen;
+  rec.motion_busy = percepts_.motion_busy;
   if (percepts_.has_vision && !percepts_.fallen && !percepts_.motion_busy)
     for (const sim::LandmarkPercept& lm : percepts_.vision.landmarks) {
       const Vec3 w = sim::CameraToWalk(wm_.camera(), sim::ToSpherical(lm.polar));

@@ -21,6 +21,7 @@ struct CycleRecord {
   Vec2 meas_m;             // the measurement, torso frame (when seen)
   std::vector<Vec2> est_m; // per tracker, torso frame (0,0 while invalid)
   std::optional<Pose2> self;  // the agent's own belief of its pose (field frame), when it localises
+  bool fallen = false, motion_busy = false;  // the body: lying; a kick or a get-up running
   // the landmarks of this cycle's camera frame, placed in the torso frame with the camera pose the
   // agent believed (sim::Landmark ids); only upright, with no kick or get-up running, when the
   // localiser may take them

@@ -39,6 +39,8 @@ void Describe(PerceptOptions& p, ParamRegistry& r) {
         "ours, after live soccer runs on rcssserver3d 0.7.2 (docs/simspark.md)", {0, 4});
   r.Add("landmarks_while_fallen", &p.landmarks_while_fallen, "the live agent corrects its pose with landmarks seen while fallen",
         "ours: off, a lying robot's camera is not where its torso estimate puts it");
+  r.Add("ball_while_fallen", &p.ball_while_fallen, "the live agent's trackers take the ball seen while lying",
+        "ours: on; off (the embedded robot sees nothing lying) gave 0.121 / 0.093 m against 0.113 / 0.076 on rcssserver3d 0.7.2, seeds 1-5 (docs/calibration.md)");
   r.Add("relocalize", &p.relocalize, "the live agent solves its pose anew from two landmarks after a fall or a run of gated frames",
         "ours, after live soccer runs on rcssserver3d 0.7.2: get-ups left beliefs 1-2 m and up to 180 deg off (docs/calibration.md)");
   r.Add("landmarks_while_busy", &p.landmarks_while_busy, "the live agent corrects its pose with landmarks seen while a kick or a get-up runs",

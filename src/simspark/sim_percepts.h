@@ -42,6 +42,9 @@ struct PerceptOptions {
   // the live agent's localizer.landmarks_while_fallen: off, a lying robot's camera is not where
   // its torso estimate puts it; ours
   bool landmarks_while_fallen = false;
+  // the live agent's perception.ball_while_fallen: on; off was no better on the real server
+  // (docs/calibration.md)
+  bool ball_while_fallen = true;
   // the live agent's localizer.landmarks_while_busy: off, during a get-up (and until the walk
   // resumes) the torso estimate is still off from the get-up's swings; ours (docs/calibration.md)
   bool landmarks_while_busy = false;
