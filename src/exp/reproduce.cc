@@ -104,7 +104,8 @@ const std::vector<std::string>& ImprovedPassOverrides() {
   // a faster, better aligned, stronger kick (docs/reproduce.md)
   static const std::vector<std::string> v = {
       "robot.kick_duration_s=0.6",      "robot.kick_contact_s=0.3",     "robot.kick_direction_sd_rad=0.035",
-      "robot.kick_distance_sd=0.08",    "robot.kick_max_distance_m=7",  "robot.kick_fall_probability=0.01"};
+      "robot.kick_distance_sd=0.08",    "robot.kick_max_distance_m=7",  "robot.kick_fall_probability=0.01",
+      "robot.kick_fall_after_contact_s=0.15"};
   return v;
 }
 
@@ -112,6 +113,13 @@ Status RunReproduce(const Config& c, const std::vector<std::string>& overrides, 
   const auto t0 = std::chrono::steady_clock::now();
   const ReproducePlan plan = MakePlan(o.quick);
   const std::filesystem::path d(o.out);
+  // the improved pass's configuration, refused before any work if it does not hold
+  Config better = c;
+  std::vector<std::string> better_overrides = overrides;
+  auto applied = ApplyOverrides(better, "", ImprovedPassOverrides());
+  if (!applied.ok()) return applied.status();
+  better_overrides.insert(better_overrides.end(), applied->begin(), applied->end());
+
   KA_RETURN_IF_ERROR(EnsureDirectory(o.out));
   auto say = [&](const std::string& s) {
     if (o.progress) o.progress(s);
@@ -147,11 +155,6 @@ Status RunReproduce(const Config& c, const std::vector<std::string>& overrides, 
   auto online = Learn(online_c, o, "true-online-sarsa", plan.extra_hours, plan.extra_seeds, &*base, overrides,
                       (d / "learn_true_online").string(), "learn true-online-sarsa");
   if (!online.ok()) return online.status();
-  Config better = c;
-  std::vector<std::string> better_overrides = overrides;
-  auto applied = ApplyOverrides(better, "", ImprovedPassOverrides());
-  if (!applied.ok()) return applied.status();
-  better_overrides.insert(better_overrides.end(), applied->begin(), applied->end());
   say("baselines with the improved pass");
   auto better_base = RunBaselines(better, bo);
   if (!better_base.ok()) return better_base.status();

@@ -7,6 +7,8 @@ namespace ka::sim {
 
 Status RobotParams::Validate() const {
   if (kick_contact_s >= kick_duration_s) return Status::Error("robot.kick_contact_s must be below robot.kick_duration_s");
+  if (kick_contact_s + kick_fall_after_contact_s >= kick_duration_s)
+    return Status::Error("robot.kick_contact_s plus robot.kick_fall_after_contact_s must be below robot.kick_duration_s");
   if (kick_min_distance_m > kick_max_distance_m) return Status::Error("robot.kick_min_distance_m must not exceed robot.kick_max_distance_m");
   if (kick_zone_min_x_m >= kick_zone_max_x_m) return Status::Error("robot.kick_zone_min_x_m must be below robot.kick_zone_max_x_m");
   if (neck_pitch_min_rad >= neck_pitch_max_rad) return Status::Error("robot.neck_pitch_min_rad must be below robot.neck_pitch_max_rad");
@@ -59,7 +61,11 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("kick_direction_sd_rad", &p.kick_direction_sd_rad, "rad", "sd of the kick direction", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md); was 0.07", {0, 1});
   r.Add("kick_offcentre_gain", &p.kick_offcentre_gain, "rad/m", "direction error per metre the foot misses the ball's centre", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md); was 4.0", {-100, 100});
   r.Add("kick_max_angle_rad", &p.kick_max_angle_rad, "rad", "largest kick direction off the body axis", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the kick goes along the foot; was 0.35", {0, 1.6});
-  r.Add("kick_fall_probability", &p.kick_fall_probability, "1", "chance a kick topples the kicker", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): 0 of 131 kicks; was 0.03", unit);
+  r.Add("kick_fall_probability", &p.kick_fall_probability, "1", "chance a kick topples the kicker",
+        "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 164 of 1372 kicks (docs/calibration.md; "
+        "simspark calibrate's kicks from a settled stand: 0 of 131); was 0.0", unit);
+  r.Add("kick_fall_after_contact_s", &p.kick_fall_after_contact_s, "s", "a toppling kick falls this long after the ball's contact",
+        "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: median 2.21 s into the kick, 164 falls (docs/calibration.md)", {0, 10});
   r.Add("collision_fall_speed_mps", &p.collision_fall_speed_mps, "m/s", "relative speed above which robots may topple on contact", "ours", pos);
   r.Add("collision_fall_probability", &p.collision_fall_probability, "1", "chance each robot topples when such a contact starts", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): no flat part, see robot.collision_fall_per_mps; was 0.25", unit);
   r.Add("collision_fall_per_mps", &p.collision_fall_per_mps, "1/(m/s)", "added to robot.collision_fall_probability per m/s of closing speed (the chance at most 1)", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the robots that fell over their closing speeds, 28 robots meeting at 0.45-0.93 m/s; was 0 (a flat chance)", {0, 100});
@@ -67,7 +73,9 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         "ours at first, then measured on rcssserver3d 0.7.2, type 0, in simspark keepaway's always-hold: 693 push falls in 673 robot-s of pushing (1.03 +- 0.08 per s) against 0.97 per s embedded at this value, by the same contact meter (docs/calibration.md), so kept; always-hold runs 16 / 31 / 92 s at 0.3 / 1 / 3 (docs/keepaway.md)", {0, 1000});
   r.Add("walk_fall_rate_per_s", &p.walk_fall_rate_per_s, "1/s",
         "falls per second of walking at full effort (forward, sideways or turning speed over its limit), in proportion to the effort",
-        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer: 68 falls in 4994 s of play, 0.0136 per s, which the embedded soccer runs show at this rate (docs/calibration.md); was 0", {0, 100});
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 18 falls began while walking in 16437 s of play, "
+        "0.0011 per s, which the embedded soccer runs show at this rate (0.0152 per s at 0.03; docs/calibration.md); the other 164 began in kicks "
+        "(robot.kick_fall_probability); was 0.027, every fall in play counted as a walking fall", {0, 100});
   r.Add("fall_shift_sd_m", &p.fall_shift_sd_m, "m", "sd in x and in y of the shift a fall's get-up gives the body when it ends, unknown to odometry",
         "ours: 0, off; measured 0.09 m for back falls (docs/calibration.md), but moving the body at the get-up's end makes contacts with an impact that the real robots do not show in keepaway (impact falls per contact 0.24-0.45 against 0.10-0.14 live)", {0, 10});
   r.Add("fall_turn_sd_rad", &p.fall_turn_sd_rad, "rad", "sd of the turn a fall's get-up gives the body, unknown to odometry",
@@ -88,6 +96,13 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         "ours: 0, off; measured 0.24 m rms, 61 falls (docs/calibration.md)", {0, 2});
   r.Add("kick_torso_shift_m", &p.kick_torso_shift_m, "m", "kicking, the torso leant this far over the support foot at the kick's middle",
         "ours: 0, off; measured 0.043 m by simspark track --scenario soccer --trace, 246 kicks (docs/calibration.md)", {0, 0.5});
+  r.Add("kick_turn_sd_rad", &p.kick_turn_sd_rad, "rad", "a kick's turn of the body, from the contact to the end: sd of the usual turn",
+        "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: rms of the 1153 of 1194 kicks ended upright "
+        "that turned less than 0.1 rad (docs/calibration.md); was 0", {0, 3});
+  r.Add("kick_big_turn_probability", &p.kick_big_turn_probability, "1", "share of kicks that turn the body far instead (a stumble)",
+        "measured the same way: 41 of 1194 kicks turned more than 0.1 rad (docs/calibration.md); was 0", unit);
+  r.Add("kick_big_turn_sd_rad", &p.kick_big_turn_sd_rad, "rad", "sd of a far turn",
+        "measured the same way: the rms of those 41, 0.50 rad; most turned to the right, the model draws either side (docs/calibration.md); was 0", {0, 3});
   r.Add("getup_time_s", &p.getup_time_s, "s", "time lying plus getting up", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls; was 3.5", {0, 60});
   r.Add("contact_friction", &p.contact_friction, "1", "share of two touching robots' sliding past each other that the contact stops (1: they stick)",
         "SimSpark: every contact has friction mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)", unit);
@@ -180,6 +195,11 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, const Ro
   const Vec2 plan_body{(ch * s.vel_body.x - h * s.vel_body.y) * dt_s, (h * s.vel_body.x + ch * s.vel_body.y) * dt_s};
   const double on = effort > 0 ? 1.0 + p.odometry_noise_sd * rng.Normal() : 1.0;
   s.odometry = {plan_body.x * on, plan_body.y * on, s.omega * dt_s * on};
+  // what a motion turned, once the walk resumes (the gyro's reading: exact)
+  if (s.skill_turn != 0 && !MotionBusy(s)) {
+    s.odometry.dtheta_rad += s.skill_turn;
+    s.skill_turn = 0;
+  }
 
   // torso sway with the gait, and the IMU estimate's error
   if (effort > 0.02) s.gait_phase = std::fmod(s.gait_phase + 2 * kPi * p.step_frequency_hz * dt_s, 2 * kPi);
@@ -209,6 +229,13 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, const Ro
 
   // motion timers
   if (s.kick_timer >= 0) {
+    // after the contact the body turns evenly by the kick's turn until the end
+    if (s.kick_turn != 0 && s.kick_contact_done && p.kick_duration_s > p.kick_contact_s) {
+      const double left = p.kick_duration_s - std::max(p.kick_contact_s, s.kick_timer);
+      const double d = s.kick_turn * std::clamp(dt_s, 0.0, std::max(0.0, left)) / (p.kick_duration_s - p.kick_contact_s);
+      s.pose.theta = NormalizeAngle(s.pose.theta + d);
+      s.skill_turn += d;
+    }
     s.kick_timer += dt_s;
     if (s.kick_timer >= p.kick_duration_s) s.kick_timer = -1, s.kick_contact_done = false;
   }
@@ -225,6 +252,8 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, const Ro
   }
   if (!MotionBusy(s) && cmd.kick) {
     s.kick_timer = 0;
+    s.kick_turn = 0;
+    s.kick_fall_at_s = -1;
     s.kick_contact_done = false;
     s.kick = *cmd.kick;
   }

@@ -66,13 +66,18 @@ struct RobotParams {
   double kick_direction_sd_rad = 0.0153;  // rad, was 0.07; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   double kick_offcentre_gain = -0.291;  // rad/m, was 4.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   double kick_max_angle_rad = 0.0;  // rad, was 0.35; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the kick goes along the foot
-  double kick_fall_probability = 0.0;  // 1, was 0.03; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): 0 of 111 kicks
+  // 1, was 0.0; measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 164 of 1372 kicks (docs/calibration.md)
+  double kick_fall_probability = 0.12;
+  double kick_fall_after_contact_s = 0.87;  // s, a toppling kick falls this long after the contact; measured: median 2.21 s into the kick, 164 falls
   // falls
   double collision_fall_speed_mps = 0.3;  // m/s, relative speed above which a robot collision may topple, ours
   double collision_fall_probability = 0.0;  // 1, was 0.25; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): no flat part, the chance grows with the closing speed
   double collision_fall_per_mps = 0.641;  // 1/(m/s), added to that chance per m/s of closing speed, was 0 (a flat chance); measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the robots that fell over their closing speeds, 28 robots meeting at 0.45-0.93 m/s
   double push_fall_rate_per_s = 1.0;  // 1/s, while the push goes on, ours at first; measured on rcssserver3d 0.7.2, type 0, in simspark keepaway's always-hold (693 push falls in 673 robot-s of pushing, 1.03 +- 0.08 per s, against 0.97 embedded at this value; docs/calibration.md), so kept
-  double walk_fall_rate_per_s = 0.027;  // 1/s, falls per second of walking at full effort (in proportion to it), was 0; measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer (68 falls in 4994 s of play, docs/calibration.md)
+  // 1/s, falls per second of walking at full effort (in proportion to it), was 0.027 (every fall in play
+  // counted as a walking fall); measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer
+  // --trace: 18 falls while walking in 16437 s of play, the other 164 began in kicks (docs/calibration.md)
+  double walk_fall_rate_per_s = 0.0022;
   double fall_shift_sd_m = 0.0;   // m, sd in x and in y of where a fall's get-up leaves the body (moved when it ends), ours: off, though measured (docs/calibration.md): moving the body at once makes contacts the real robots do not show
   double fall_turn_sd_rad = 0.18;  // rad, sd of the heading a fall's get-up turns the body by, was 0; measured on rcssserver3d 0.7.2, type 0, by simspark getup --trace (40 falls) and the back share (docs/calibration.md)
   double back_fall_shift_m = 0.0;  // m, how far a fall backwards and the back get-up move the body back along its heading (mean), ours: off, though measured 0.13 (docs/calibration.md): as robot.fall_shift_sd_m
@@ -85,6 +90,14 @@ struct RobotParams {
   double lying_torso_offset_m = 0.0;   // m, ours: off; measured 0.33 (61 falls, docs/calibration.md)
   double lying_torso_side_sd_m = 0.0;  // m, ours: off; measured 0.24 rms
   double kick_torso_shift_m = 0.0;     // m, at the kick's middle; ours: off; measured 0.043 (246 kicks)
+  // a kick turns the body between the ball's contact and the kick's end, by a turn drawn at the
+  // contact: usually a few hundredths of a radian, now and then half a radian (a stumble). The walk's
+  // odometry reports it when the walk resumes (the live engine's motion.skill_turn_odometry)
+  // (0: off). Measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer
+  // --trace, the 1194 kicks that ended upright (docs/calibration.md); was 0 (no turn)
+  double kick_turn_sd_rad = 0.028;          // rad, rms of the 1153 turns under 0.1 rad
+  double kick_big_turn_probability = 0.034; // 1, 41 of the 1194 turned more
+  double kick_big_turn_sd_rad = 0.50;       // rad, their rms (most of them to the right)
   double getup_time_s = 3.35;  // s, was 3.5; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls
   // contact
   double contact_friction = 1.0;      // 1, share of two touching robots' sliding past each other that the contact stops (1: they stick), SimSpark contacts have mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)
@@ -110,6 +123,9 @@ struct RobotState {
   double kick_timer = -1;          // >= 0 while a kick runs
   bool kick_contact_done = false;
   KickCommand kick;
+  double kick_turn = 0;            // the turn the running kick makes after contact (drawn at contact)
+  double kick_fall_at_s = -1;      // the running kick topples the kicker at this kick_timer (drawn at contact; < 0: it does not)
+  double skill_turn = 0;           // turned while a motion ran, for the odometry once the walk resumes
   double fallen_timer = -1;        // >= 0 while lying / getting up
   Vec2 getup_shift;                // where the get-up will leave the body, field frame (drawn at the fall)
   double getup_turn = 0;           // and how far it turns it

@@ -207,8 +207,16 @@ void Simulator::ResolveKick(int i) {
   } else {
     ++world_.kick_misses;
   }
-  // a kick may topple the kicker
-  if (physics_rng_.Bernoulli(p.kick_fall_probability)) Topple(s);
+  // the turn the kick makes from here to its end (no draw without the form: the streams stay)
+  if (p.kick_turn_sd_rad > 0 || p.kick_big_turn_probability > 0) {
+    const bool big = p.kick_big_turn_probability > 0 && physics_rng_.Bernoulli(p.kick_big_turn_probability);
+    s.kick_turn = (big ? p.kick_big_turn_sd_rad : p.kick_turn_sd_rad) * physics_rng_.Normal();
+  }
+  // a kick may topple the kicker, a little after the contact
+  if (physics_rng_.Bernoulli(p.kick_fall_probability)) {
+    if (p.kick_fall_after_contact_s > 0) s.kick_fall_at_s = s.kick_timer + p.kick_fall_after_contact_s;
+    else Topple(s);
+  }
 }
 
 void Simulator::MaybeFallWalking(int i) {
@@ -332,10 +340,14 @@ void Simulator::Step() {
     c.kick.reset();
     c.say.reset();
   }
-  // kicks meet the ball at the contact time of their motion
+  // kicks meet the ball at the contact time of their motion, and a toppling one falls later
   for (int i = 0; i < num_robots(); ++i) {
-    const RobotState& s = world_.robots[i].state;
+    RobotState& s = world_.robots[i].state;
     if (s.kick_timer >= params_.robot.kick_contact_s && !s.kick_contact_done) ResolveKick(i);
+    if (s.kick_fall_at_s >= 0 && s.kick_timer >= s.kick_fall_at_s) {
+      s.kick_fall_at_s = -1;
+      Topple(s);
+    }
   }
   StepBall(world_.ball, params_.ball, dt);
   ResolveCollisions();

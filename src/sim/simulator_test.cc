@@ -18,6 +18,8 @@ SimParams Quiet() {
   p.robot.kick_direction_sd_rad = 0;
   p.robot.walk_fall_rate_per_s = 0;  // no fall unless a test asks for one
   p.robot.fall_turn_sd_rad = 0;
+  p.robot.kick_turn_sd_rad = 0;
+  p.robot.kick_big_turn_probability = 0;
   p.vision.noise = false;
   return p;
 }
@@ -420,6 +422,74 @@ TEST(Simulator, ABackFallMovesTheBodyBackAlongItsHeading) {
   }
   EXPECT_EQ(back + still, worlds);
   EXPECT_NEAR(static_cast<double>(back) / worlds, 0.25, 0.06);
+}
+
+// A kick turns the body evenly from the ball's contact to the kick's end, and the odometry
+// reports the whole turn on the first cycle the walk runs again.
+TEST(Simulator, AKickTurnsTheBodyAfterTheContactAndOdometryReportsItAfter) {
+  SimParams params = Quiet();
+  params.robot.kick_turn_sd_rad = 0.3;
+  const RobotParams& rp = params.robot;
+  int turned = 0;
+  double sq = 0;
+  const int worlds = 200;
+  for (int seed = 1; seed <= worlds; ++seed) {
+    Simulator sim(params, static_cast<std::uint64_t>(seed));
+    sim.AddRobot(Team::kLeft, 1, {{1, 2}, 0.5});
+    sim.PlaceBall({1 + 0.2 * std::cos(0.5), 2 + 0.2 * std::sin(0.5), 0.04027});
+    Percepts per;
+    Command kick;
+    kick.kick = KickCommand{Foot::kRight, 0.0, 3.0};
+    double before_contact = 0, reported = 0;
+    bool busy_seen = false;
+    for (int i = 0; i < 250; ++i) {
+      sim.Sense(0, &per);
+      if (per.motion_busy) busy_seen = true;
+      reported += per.odometry.dtheta_rad;
+      // no turn before the contact; odometry silent while the kick runs
+      const RobotState& s = sim.truth().robots[0].state;
+      if (s.kick_timer >= 0 && s.kick_timer < rp.kick_contact_s) before_contact = std::max(before_contact, std::abs(s.pose.theta - 0.5));
+      if (per.motion_busy) EXPECT_EQ(per.odometry.dtheta_rad, 0.0);
+      sim.Act(0, kick);
+      kick.kick.reset();
+      sim.Step();
+    }
+    ASSERT_TRUE(busy_seen);
+    EXPECT_EQ(before_contact, 0.0);
+    const double turn = NormalizeAngle(sim.truth().robots[0].state.pose.theta - 0.5);
+    EXPECT_NEAR(reported, turn, 1e-9) << seed;
+    if (std::abs(turn) > 1e-6) ++turned;
+    sq += turn * turn;
+  }
+  EXPECT_EQ(turned, worlds);
+  EXPECT_NEAR(std::sqrt(sq / worlds), 0.3, 0.04);
+}
+
+// A toppling kick falls robot.kick_fall_after_contact_s after the ball's contact.
+TEST(Simulator, AToppingKickFallsAfterTheContact) {
+  SimParams params = Quiet();
+  params.robot.kick_fall_probability = 1.0;
+  params.robot.kick_fall_after_contact_s = 0.5;
+  Simulator sim(params, 3);
+  sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+  sim.PlaceBall({0.2, -0.045, 0.04027});
+  Percepts per;
+  Command kick;
+  kick.kick = KickCommand{Foot::kRight, 0.0, 3.0};
+  double fell_at = -1, kicked_at = -1;
+  for (int i = 0; i < 200 && fell_at < 0; ++i) {
+    sim.Sense(0, &per);
+    sim.Act(0, kick);
+    kick.kick.reset();
+    sim.Step();
+    if (kicked_at < 0 && sim.truth().kicks > 0) kicked_at = sim.truth().time_s;
+    if (sim.truth().falls > 0) fell_at = sim.truth().time_s;
+  }
+  ASSERT_GE(kicked_at, 0);
+  ASSERT_GE(fell_at, 0);
+  EXPECT_NEAR(fell_at - kicked_at, 0.5, 0.021);
+  params.robot.kick_fall_after_contact_s = params.robot.kick_duration_s;  // past the kick's end: refused
+  EXPECT_FALSE(params.robot.Validate().ok());
 }
 
 TEST(Simulator, SameSeedSameWorld) {
