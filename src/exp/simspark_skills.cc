@@ -76,7 +76,7 @@ class Recovery {
   const std::string& detected() const { return detected_; }
   const std::string& chosen() const { return chosen_; }
   bool running() const { return running_; }
-  double torso_pitch_rad() const { return getup_.torso_pitch_rad(); }
+  double torso_pitch_rad() const { return player_ ? player_->torso_pitch_rad() : getup_.torso_pitch_rad(); }
 
  private:
   motion::NaoModel model_;
@@ -548,7 +548,13 @@ Result<motion::KeyframeMotion> KeyframeMotionFromJson(const std::string& text) {
       k.hold_s = f.value("hold_s", k.hold_s);
       k.wait_stable_max_s = f.value("wait_stable_max_s", k.wait_stable_max_s);
       k.balance = f.value("balance", false);
-      if (!(k.move_s >= 0 && k.hold_s >= 0 && k.wait_stable_max_s >= 0)) return Status::Error("frame times must be non-negative");
+      k.wait_pitch_max_s = f.value("wait_pitch_max_s", 0.0);
+      k.wait_pitch_below_rad = f.value("wait_pitch_below_deg", 0.0) * kDegToRad;
+      k.branch_to = f.value("branch_to", -1);
+      k.branch_pitch_above_rad = f.value("branch_pitch_above_deg", 0.0) * kDegToRad;
+      k.ends = f.value("ends", false);
+      if (!(k.move_s >= 0 && k.hold_s >= 0 && k.wait_stable_max_s >= 0 && k.wait_pitch_max_s >= 0))
+        return Status::Error("frame times must be non-negative");
       m.frames.push_back(k);
     }
   } catch (const nlohmann::json::exception& e) {
@@ -577,7 +583,9 @@ nlohmann::json KeyframeMotionJson(const motion::KeyframeMotion& m) {
     frames.push_back({{"pose", {{"neck_yaw", p.neck_yaw}, {"neck_pitch", p.neck_pitch}, {"left_arm", ArmJson(p.left_arm)},
                                 {"right_arm", ArmJson(p.right_arm)}, {"left_leg", LegJson(p.left_leg)}, {"right_leg", LegJson(p.right_leg)}}},
                       {"move_s", f.move_s}, {"hold_s", f.hold_s}, {"wait_stable_max_s", f.wait_stable_max_s},
-                      {"balance", f.balance}});
+                      {"balance", f.balance}, {"wait_pitch_max_s", f.wait_pitch_max_s},
+                      {"wait_pitch_below_deg", f.wait_pitch_below_rad * kRadToDeg}, {"branch_to", f.branch_to},
+                      {"branch_pitch_above_deg", f.branch_pitch_above_rad * kRadToDeg}, {"ends", f.ends}});
   }
   return {{"name", m.name},
           {"source", m.source},

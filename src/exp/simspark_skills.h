@@ -93,7 +93,8 @@ nlohmann::json KickProbeJson(const KickProbeResult& r, const KickProbeOptions& o
 std::string FormatKickProbe(const KickProbeResult& r);
 
 // Key frames from JSON for tuning: {"name": .., "frames": [{"pose": {..}, "move_s": .., "hold_s": ..,
-// "wait_stable_max_s": ..}]}; a pose has neck_yaw, neck_pitch and left_arm / right_arm / left_leg /
+// "wait_stable_max_s": .., "balance": .., "wait_pitch_max_s": .., "wait_pitch_below_deg": .., "branch_to": ..,
+// "branch_pitch_above_deg": .., "ends": ..}]}; a pose has neck_yaw, neck_pitch and left_arm / right_arm / left_leg /
 // right_leg (or arms / legs for both) with PoseDeg's field names, degrees.
 Result<motion::KeyframeMotion> KeyframeMotionFromJson(const std::string& text);
 nlohmann::json KeyframeMotionJson(const motion::KeyframeMotion& m);

@@ -68,7 +68,7 @@ double KeyframeMotion::nominal_s() const {
 
 double KeyframeMotion::max_s() const {
   double t = nominal_s();
-  for (const KeyFrame& f : frames) t += f.wait_stable_max_s;
+  for (const KeyFrame& f : frames) t += f.wait_stable_max_s + f.wait_pitch_max_s;
   return t;
 }
 
@@ -77,8 +77,10 @@ KeyframePlayer::KeyframePlayer(const NaoModel& model, KeyframeMotion motion, dou
   for (const KeyFrame& f : motion_.frames) {
     poses_.push_back(ClampToRanges(ToBodyPose(f.pose), model_));
     balances_ = balances_ || f.balance;
+    estimates_ = estimates_ || f.wait_pitch_max_s > 0 || f.branch_to >= 0;
   }
   balances_ = balances_ && (motion_.balance.kp != 0 || motion_.balance.kd_s != 0 || motion_.balance.hip_kp != 0);
+  estimates_ = estimates_ || balances_;
 }
 
 void KeyframePlayer::Start(const BodySensors& sensed, const BodyPose& /*last_targets*/) {
@@ -86,7 +88,12 @@ void KeyframePlayer::Start(const BodySensors& sensed, const BodyPose& /*last_tar
   t_ = frame_t_ = 0;
   frame_ = 0;
   still_cycles_ = 0;
-  if (balances_) torso_.ResetFromAcc(sensed.acc_mps2);
+  pitch_wait_from_s_ = -1;
+  branches_ = 0;
+  last_done_ = -1;
+  branch_from_.reset();
+  last_targets_ = from_;
+  if (estimates_) torso_.ResetFromAcc(sensed.acc_mps2);
   balance_chain_.reset();
   done_ = false;
 }
@@ -96,7 +103,7 @@ bool KeyframePlayer::Step(const BodySensors& sensed, BodyPose* targets) {
   if (!done_) {
     t_ += cycle_s_;
     frame_t_ += cycle_s_;
-    if (balances_) torso_.UpdateOurFrame(sensed.gyro_rps, sensed.acc_mps2, cycle_s_);
+    if (estimates_) torso_.UpdateOurFrame(sensed.gyro_rps, sensed.acc_mps2, cycle_s_);
   }
   // the frames whose time is up, a wait for rest ending when the gyro is still
   constexpr double kEps = 1e-9;
@@ -104,24 +111,42 @@ bool KeyframePlayer::Step(const BodySensors& sensed, BodyPose* targets) {
     const KeyFrame& f = motion_.frames[static_cast<std::size_t>(frame_)];
     const double end = f.move_s + f.hold_s;
     if (frame_t_ + kEps < end) break;
-    if (f.wait_stable_max_s > 0) {
+    if (f.wait_stable_max_s > 0 && pitch_wait_from_s_ < 0) {
       const bool still = sensed.gyro_rps.cwiseAbs().maxCoeff() < motion_.stable_gyro_rps;
       still_cycles_ = still ? still_cycles_ + 1 : 0;
       if (still_cycles_ < motion_.stable_cycles && frame_t_ + kEps < end + f.wait_stable_max_s) break;
-      frame_t_ = 0;
-    } else {
-      frame_t_ -= end;
     }
+    if (f.wait_pitch_max_s > 0) {
+      if (pitch_wait_from_s_ < 0) pitch_wait_from_s_ = frame_t_;  // the wait for a pitch starts now
+      if (torso_.attitude().pitch_rad >= f.wait_pitch_below_rad && frame_t_ + kEps < pitch_wait_from_s_ + f.wait_pitch_max_s) break;
+    }
+    // after a wait the next frame starts now, else where this one's time ended
+    frame_t_ = f.wait_stable_max_s > 0 || f.wait_pitch_max_s > 0 ? 0 : frame_t_ - end;
     still_cycles_ = 0;
-    ++frame_;
+    pitch_wait_from_s_ = -1;
+    branch_from_.reset();
+    last_done_ = frame_;
+    frame_ = f.ends ? n : frame_ + 1;
+  }
+  // a branch: the torso pitched too far forward while this frame plays
+  if (!done_ && frame_ < n) {
+    const KeyFrame& f = motion_.frames[static_cast<std::size_t>(frame_)];
+    if (f.branch_to > frame_ && f.branch_to < n && torso_.attitude().pitch_rad > f.branch_pitch_above_rad) {
+      frame_ = f.branch_to;
+      frame_t_ = cycle_s_;
+      still_cycles_ = 0;
+      pitch_wait_from_s_ = -1;
+      branch_from_ = last_targets_;
+      ++branches_;
+    }
   }
   if (done_ || frame_ >= n) {
     done_ = true;
-    *targets = n > 0 ? poses_.back() : from_;
+    *targets = last_done_ >= 0 ? poses_[static_cast<std::size_t>(last_done_)] : n > 0 ? poses_.back() : from_;
     return false;
   }
   const KeyFrame& f = motion_.frames[static_cast<std::size_t>(frame_)];
-  const BodyPose& prev = frame_ == 0 ? from_ : poses_[static_cast<std::size_t>(frame_ - 1)];
+  const BodyPose& prev = branch_from_ ? *branch_from_ : frame_ == 0 ? from_ : poses_[static_cast<std::size_t>(frame_ - 1)];
   const double w = f.move_s > 0 ? Smooth(frame_t_ / f.move_s) : 1.0;
   *targets = Blend(prev, poses_[static_cast<std::size_t>(frame_)], w);
   const AnkleBalance& b = motion_.balance;
@@ -146,6 +171,7 @@ bool KeyframePlayer::Step(const BodySensors& sensed, BodyPose* targets) {
   } else {
     balance_chain_.reset();
   }
+  last_targets_ = *targets;
   return true;
 }
 

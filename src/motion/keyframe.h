@@ -57,6 +57,17 @@ struct KeyFrame {
   double wait_stable_max_s = 0;
   // true: while this frame plays, the ankles balance the body on its soles (KeyframeMotion::balance)
   bool balance = false;
+  // s; > 0: after the hold (and any wait for rest), wait until the torso's estimated pitch
+  // (TorsoEstimator from the motion's start, > 0 forward) is below wait_pitch_below_rad, at most this long
+  double wait_pitch_max_s = 0;
+  double wait_pitch_below_rad = 0;  // rad
+  // a later frame's index: while this frame plays, a torso whose estimated pitch rises above
+  // branch_pitch_above_rad makes the motion go on at frame branch_to (reached from the targets of
+  // that moment); -1 (or not later): none
+  int branch_to = -1;
+  double branch_pitch_above_rad = 0;  // rad
+  // true: the motion ends after this frame (the frames after it are played only after a branch)
+  bool ends = false;
 };
 
 // Ankle feedback for the frames marked `balance`: the feet's pitch from the
@@ -82,7 +93,8 @@ struct KeyframeMotion {
   double stable_gyro_rps = 0.35;  // rad/s (20 deg/s), at rest for wait_stable_max_s; ours
   int stable_cycles = 3;          // consecutive cycles at rest; ours
   AnkleBalance balance{};         // for the frames marked `balance`
-  // s, the motion's length without its waits for rest
+  // s, the motion's length without its waits for rest (with branches or ends: the longest
+  // path, every frame; a branch goes only forward)
   double nominal_s() const;
   // s, the longest it can take (every wait to its end)
   double max_s() const;
@@ -102,8 +114,9 @@ class KeyframePlayer : public Skill {
   const KeyframeMotion& motion() const { return motion_; }
   double elapsed_s() const { return t_; }
   int frame() const { return frame_; }  // the frame being played, frames().size() when done
-  // rad, the torso's pitch the balance feedback uses (> 0 forward), kept from the start
-  // (0 for a motion without balance)
+  int branches() const { return branches_; }  // how often a frame's branch was taken since the start
+  // rad, the torso's pitch the balance feedback and the waits for a pitch use (> 0 forward),
+  // kept from the start (0 for a motion with neither)
   double torso_pitch_rad() const { return torso_.attitude().pitch_rad; }
 
  private:
@@ -116,8 +129,14 @@ class KeyframePlayer : public Skill {
   double frame_t_ = 0;           // s into the current frame
   int frame_ = 0;
   int still_cycles_ = 0;
-  bool balances_ = false;        // a frame is marked and a gain is set: the torso is estimated
-  TorsoEstimator torso_;         // from the start: the torso's pitch for the balance
+  int branches_ = 0;
+  int last_done_ = -1;                   // the frame played last to its end; -1: none yet
+  BodyPose last_targets_;                // the targets of the last cycle
+  std::optional<BodyPose> branch_from_;  // the targets the branch left from: the frame it went to starts there
+  double pitch_wait_from_s_ = -1;  // s into the frame its wait for a pitch began; < 0: not yet
+  bool balances_ = false;        // a frame is marked and a gain is set
+  bool estimates_ = false;       // the balance or a wait for a pitch needs the torso's estimate
+  TorsoEstimator torso_;         // from the start: the torso's pitch for the balance and the waits
   std::optional<double> balance_chain_;  // rad, the legs' pitch chain the balance saw last cycle
   bool done_ = true;
 };

@@ -149,6 +149,113 @@ TEST(Keyframe, TheBalanceTurnsTheAnklesAgainstTheFeetsPitch) {
   EXPECT_NEAR(ankle_after(m, 10, true, 20), 0, 1e-12);
 }
 
+// The body's sensors for a torso pitched `pitch` (> 0 forward) and turning at `rate` about its y
+// axis: gravity's reaction as ACC reads it, the rate as the gyro does.
+BodySensors Pitched(double pitch_rad, double rate_rps = 0) {
+  BodySensors s;
+  s.acc_mps2 = {-9.81 * std::sin(pitch_rad), 0, 9.81 * std::cos(pitch_rad)};
+  s.gyro_rps = {0, rate_rps, 0};
+  return s;
+}
+
+// A wait for a pitch holds the frame's pose until the torso's estimate is below the limit, at
+// most wait_pitch_max_s; a torso already below goes on at the frame's nominal end.
+TEST(Keyframe, WaitsForAPitchAtMostItsLimit) {
+  const NaoModel model = Model();
+  KeyframeMotion m{"pitch wait", "test", {}};
+  m.frames.push_back({StandPose(), 0.1, 0.1});
+  m.frames.back().wait_pitch_max_s = 0.4;
+  m.frames.back().wait_pitch_below_rad = -60 * kDegToRad;
+  m.frames.push_back({StandPose(), 0.1, 0.0});
+  EXPECT_NEAR(m.max_s(), m.nominal_s() + 0.4, 1e-12);
+  auto cycles = [&](double pitch_deg) {
+    KeyframePlayer p(model, m);
+    const BodySensors s = Pitched(pitch_deg * kDegToRad);
+    p.Start(s, {});
+    BodyPose t;
+    int n = 1;
+    while (p.Step(s, &t) && n < 1000) ++n;
+    return n;
+  };
+  const int lying_back = cycles(-80), sitting = cycles(0);
+  EXPECT_LE(lying_back * 0.02, m.nominal_s() + 0.021);
+  EXPECT_NEAR(sitting * 0.02, m.max_s() + 0.02, 0.021);  // the wait ran out
+}
+
+// A branch: while a frame with one plays, a torso pitched past its limit sends the motion on to
+// the later frame it names, reached from the targets of that moment; below the limit the motion
+// plays its frames in order and ends at the frame marked `ends`.
+TEST(Keyframe, BranchesOnlyWhenThePitchPassesItsLimit) {
+  const NaoModel model = Model();
+  const PoseDeg a = Symmetric({.shoulder_pitch = 30}, {.hip_pitch = 40, .knee = -80, .ankle_pitch = 40});
+  const PoseDeg b = Symmetric({.shoulder_pitch = -90}, {.hip_pitch = 10, .knee = -20, .ankle_pitch = 10});
+  const PoseDeg c = Symmetric({.shoulder_pitch = 0}, {.hip_pitch = 60, .knee = -100, .ankle_pitch = 40});
+  KeyframeMotion m{"branch", "test", {}};
+  m.frames.push_back({a, 0.4, 0.2});
+  m.frames.back().branch_to = 2;
+  m.frames.back().branch_pitch_above_rad = 20 * kDegToRad;
+  m.frames.push_back({b, 0.3, 0.1});
+  m.frames.back().ends = true;
+  m.frames.push_back({c, 0.3, 0.1});
+  // the torso rises from 0 at 1 rad/s (57 deg/s) after `rise_at` s; never when negative
+  auto play = [&](double rise_at, BodyPose* last, int* max_frame, double* pitch_at_branch) {
+    KeyframePlayer p(model, m);
+    double pitch = 0;
+    p.Start(Pitched(pitch), {});
+    int n = 1;
+    *max_frame = 0;
+    *pitch_at_branch = 0;
+    for (; n < 1000; ++n) {
+      const double rate = rise_at >= 0 && n * 0.02 > rise_at ? 1.0 : 0.0;
+      pitch += rate * 0.02;
+      const int before = p.branches();
+      const bool running = p.Step(Pitched(pitch, rate), last);
+      if (p.branches() > before) *pitch_at_branch = p.torso_pitch_rad();
+      if (!running) break;
+      *max_frame = std::max(*max_frame, p.frame());
+    }
+    EXPECT_LE(n * 0.02, m.nominal_s() + 0.021);
+    return p.branches();
+  };
+  BodyPose last;
+  int max_frame = 0;
+  double at = 0;
+  EXPECT_EQ(play(-1, &last, &max_frame, &at), 0);  // upright all along: no branch
+  EXPECT_EQ(max_frame, 1);
+  EXPECT_LT(MaxDiff(last, ClampToRanges(ToBodyPose(b), model)), 1e-9);  // it ended at the frame marked `ends`
+  EXPECT_EQ(play(0.1, &last, &max_frame, &at), 1);  // pitched forward past 20 deg within the first frame
+  EXPECT_EQ(max_frame, 2);
+  EXPECT_GT(at, 20 * kDegToRad);
+  EXPECT_LT(at, 25 * kDegToRad);  // taken as soon as the estimate passed the limit
+  EXPECT_LT(MaxDiff(last, ClampToRanges(ToBodyPose(c), model)), 1e-9);
+  EXPECT_EQ(play(0.59, &last, &max_frame, &at), 0);  // past the limit only once the first frame is over
+  EXPECT_EQ(max_frame, 1);
+}
+
+// The branch starts its frame from the targets it left: the targets move by at most one cycle's
+// blend step when it is taken.
+TEST(Keyframe, ABranchIsContinuous) {
+  const NaoModel model = Model();
+  KeyframeMotion m{"branch", "test", {}};
+  m.frames.push_back({Symmetric({.shoulder_pitch = 30}, {.hip_pitch = 40, .knee = -80, .ankle_pitch = 40}), 0.4, 0.2});
+  m.frames.back().branch_to = 2;
+  m.frames.back().branch_pitch_above_rad = 10 * kDegToRad;
+  m.frames.push_back({StandPose(), 0.3, 0.1});
+  m.frames.push_back({Symmetric({.shoulder_pitch = -60}, {.hip_pitch = 90, .knee = -120, .ankle_pitch = 60}), 0.3, 0.1});
+  KeyframePlayer p(model, m);
+  p.Start(Pitched(0), {});
+  BodyPose prev, t;
+  p.Step(Pitched(0), &prev);
+  double pitch = 0;
+  for (int n = 0; n < 40; ++n) {
+    pitch += 0.02;
+    if (!p.Step(Pitched(pitch, 1.0), &t)) break;
+    EXPECT_LT(MaxDiff(prev, t), 0.25) << n;  // rad a cycle: no jump
+    prev = t;
+  }
+  EXPECT_EQ(p.branches(), 1);
+}
+
 // Every built-in motion keeps its targets in the joints' ranges, for every
 // type, and ends within its longest duration.
 TEST(Keyframe, BuiltInMotionsStayInRangeAndEnd) {
