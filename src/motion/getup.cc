@@ -1,9 +1,12 @@
 #include "motion/getup.h"
 
+#include "geometry/geometry.h"
+
 namespace ka::motion {
 
 Status GetUpParams::Validate() const {
   if (!(time_scale > 0 && settle_max_s >= 0)) return Status::Error("getup.time_scale must be positive, getup.settle_max_s non-negative");
+  if (!(snap_wait_max_s >= 0 && squat_wait_max_s >= 0)) return Status::Error("getup.snap_wait_max_s and getup.squat_wait_max_s must not be negative");
   return Status::Ok();
 }
 
@@ -19,6 +22,28 @@ void Describe(GetUpParams& p, ParamRegistry& r) {
   r.Add("balance_hip_kp", &p.balance_hip_kp, "deg/deg",
         "back get-up, squat and rise: hip pitch taken off per degree of the feet's pitch forward (a hip strategy; 0: none)", "ours", {-5, 5});
   r.Add("balance_max_deg", &p.balance_max_deg, "deg", "back get-up: the largest ankle correction of the balance", "ours", {0, 60});
+  r.Add("snap_wait_max_s", &p.snap_wait_max_s, "s",
+        "back get-up: after the legs are thrown down, the longest wait for the torso to lie back before the legs snap in (0: none)",
+        "ours, after trials on rcssserver3d 0.7.2 (0.3 s at -70 deg: 48 % within 4 s of 60 falls, none: 68 %; docs/motion.md)", {0, 2});
+  r.Add("snap_wait_pitch_deg", &p.snap_wait_pitch_deg, "deg",
+        "back get-up: the torso's estimated pitch (< 0 backwards) below which it lies back and the legs snap in", "ours", {-120, 0});
+  r.Add("situp_catch", &p.situp_catch,
+        "back get-up: a torso sitting up past situp_pitch_deg in the jackknife has the legs snapped in at once (the arms at situp_shoulder_pitch_deg), "
+        "then squats and stands",
+        "ours, chosen after trials on rcssserver3d 0.7.2 (120 back falls, pushes jittered: 78 % stood within 4 s with it, 66 % without; "
+        "docs/motion.md)");
+  r.Add("situp_pitch_deg", &p.situp_pitch_deg, "deg",
+        "back get-up: the torso's estimated pitch (< 0 backwards) past which the jackknife has sat it up too far",
+        "ours, from traces on rcssserver3d 0.7.2 (the jackknife sat the torso up to -33..-26 deg in get-ups that stood, to -4..+16 in those that fell "
+        "back flat; docs/motion.md)",
+        {-90, 90});
+  r.Add("situp_shoulder_pitch_deg", &p.situp_shoulder_pitch_deg, "deg",
+        "back get-up, the sit-up catch: the arms' shoulder pitch while the legs snap in (-90 down, 0 forward)",
+        "ours, chosen after trials on rcssserver3d 0.7.2 (-60 to +45; -20 caught about half the sit-ups, -60 none, +45 tipped them onto the front; "
+        "docs/motion.md)",
+        {-120, 120});
+  r.Add("squat_wait_max_s", &p.squat_wait_max_s, "s", "back get-up: the squat waits at most this for rest before the rise (0: none)",
+        "ours, after trials on rcssserver3d 0.7.2 (0.4 s: 67 % within 4 s of 60 falls, none: 68 %; docs/motion.md)", {0, 2});
 }
 
 PoseDeg StandPose() {
@@ -70,20 +95,41 @@ KeyframeMotion GetUpBackMotion(const GetUpParams& p) {
   // found on rcssserver3d 0.7.2 by scripts/getup-search.py from data/getup/back_start.json, with
   // three and then five falls per evaluation (docs/motion.md), rounded to the degree and 0.01 s
   KeyframeMotion m{"getup_back", "ours, a random search on rcssserver3d 0.7.2 (scripts/getup-search.py)", {}};
-  // on the back: the straight legs raised (a jackknife) with the thighs turned out, the arms above
-  // the head: the torso sits up part way
-  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = 60, .shoulder_roll = 4}, {.hip_yaw_pitch = -39, .hip_pitch = 100, .ankle_pitch = 30}),
-                           0.52, 0.28, p));
-  // the legs thrown down and the arms swung down along the body
-  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = -82, .shoulder_roll = 1}, {.hip_yaw_pitch = -15, .ankle_pitch = 4}), 0.12, 0.16, p));
-  // the legs snapped in, the thighs wide open: the feet land under the hips, the torso over them
-  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = -60, .shoulder_roll = 2},
-                                     {.hip_yaw_pitch = -87, .hip_pitch = 99, .knee = -122, .ankle_pitch = 57}),
-                           0.12, 0.24, p));
-  // a deep squat on flat feet
-  KeyFrame squat = Frame(Symmetric({.shoulder_pitch = -79, .shoulder_roll = 7}, {.hip_pitch = 68, .knee = -130, .ankle_pitch = 73}), 0.45, 0.02, p);
-  m.frames.push_back(p.balance_squat ? Balanced(squat) : squat);
-  m.frames.push_back(Balanced(Frame(StandPose(), 0.65, 0.3, p)));
+  const LegDeg snap_legs{.hip_yaw_pitch = -87, .hip_pitch = 99, .knee = -122, .ankle_pitch = 57};
+  const KeyFrame squat_frame =
+      Frame(Symmetric({.shoulder_pitch = -79, .shoulder_roll = 7}, {.hip_pitch = 68, .knee = -130, .ankle_pitch = 73}), 0.45, 0.02, p,
+            p.squat_wait_max_s);
+  const KeyFrame squat = p.balance_squat ? Balanced(squat_frame) : squat_frame;
+  const KeyFrame stand = Balanced(Frame(StandPose(), 0.65, 0.3, p));
+  // 0. on the back: the straight legs raised (a jackknife) with the thighs turned out, the arms
+  // above the head: the torso sits up part way
+  KeyFrame jackknife = Frame(Symmetric({.shoulder_pitch = 60, .shoulder_roll = 4}, {.hip_yaw_pitch = -39, .hip_pitch = 100, .ankle_pitch = 30}),
+                             0.52, 0.28, p);
+  if (p.situp_catch) {
+    jackknife.branch_to = kSitUpCatchFrame;
+    jackknife.branch_pitch_above_rad = p.situp_pitch_deg * kDegToRad;
+  }
+  m.frames.push_back(jackknife);
+  // 1. the legs thrown down and the arms swung down along the body
+  KeyFrame down = Frame(Symmetric({.shoulder_pitch = -82, .shoulder_roll = 1}, {.hip_yaw_pitch = -15, .ankle_pitch = 4}), 0.12, 0.16, p);
+  // a torso that sat up too far in the jackknife falls back later: the snap may wait for it to lie back
+  down.wait_pitch_max_s = p.snap_wait_max_s;
+  down.wait_pitch_below_rad = p.snap_wait_pitch_deg * kDegToRad;
+  m.frames.push_back(down);
+  // 2. the legs snapped in, the thighs wide open: the feet land under the hips, the torso over them
+  m.frames.push_back(Frame(Symmetric({.shoulder_pitch = -60, .shoulder_roll = 2}, snap_legs), 0.12, 0.24, p));
+  // 3. a deep squat on flat feet; 4. the stand
+  m.frames.push_back(squat);
+  m.frames.push_back(stand);
+  if (p.situp_catch) {
+    m.frames.back().ends = true;
+    // 5-7. the sit-up catch: the torso came up too far in the jackknife (it would fall back flat
+    // before the snap); the legs snap in at once under the sitting torso, the arms half forward
+    // keep it leaning over the feet, then the squat and the stand
+    m.frames.push_back(Frame(Symmetric({.shoulder_pitch = p.situp_shoulder_pitch_deg, .shoulder_roll = 2}, snap_legs), 0.12, 0.24, p));
+    m.frames.push_back(squat);
+    m.frames.push_back(stand);
+  }
   m.balance = {.kp = p.balance_kp, .kd_s = p.balance_kd_s, .max_deg = p.balance_max_deg, .hip_kp = p.balance_hip_kp};
   return m;
 }

@@ -26,6 +26,17 @@ struct GetUpParams {
   bool balance_squat = true;   // the squat balanced too, not only the rise
   double balance_max_deg = 25; // deg, the largest ankle correction
   double balance_hip_kp = 0;   // deg of hip pitch (less flexion) per deg of the feet's pitch forward; 0: none
+  // the back get-up's legs snap in only once the torso lies back (its estimated pitch below
+  // snap_wait_pitch_deg), waiting at most snap_wait_max_s after the legs are thrown down; 0: no wait
+  double snap_wait_max_s = 0;       // s
+  double snap_wait_pitch_deg = -70; // deg, < 0 backwards
+  // the sit-up catch: a torso that sits up past situp_pitch_deg in the back get-up's jackknife
+  // (it would fall back flat before the snap) has the legs snapped in at once, the arms at
+  // situp_shoulder_pitch_deg instead of thrown down, then squats and stands
+  bool situp_catch = true;
+  double situp_pitch_deg = -10;           // deg, < 0 backwards
+  double situp_shoulder_pitch_deg = -20;  // deg, the arms while the legs snap in (-90 down, 0 forward)
+  double squat_wait_max_s = 0;      // s, the back get-up's squat waits at most this for rest before the rise; 0: none
   Status Validate() const;
 };
 void Describe(GetUpParams& p, ParamRegistry& r);  // keys "getup.<field>"
@@ -42,6 +53,8 @@ GetUpFrom ChooseGetUp(Lying l);
 // The key frames (ours, designed on rcssserver3d 0.7.2, docs/motion.md).
 KeyframeMotion GetUpFrontMotion(const GetUpParams& p = {});
 KeyframeMotion GetUpBackMotion(const GetUpParams& p = {});
+// The back get-up's first frame of the sit-up catch (GetUpParams::situp_catch).
+inline constexpr int kSitUpCatchFrame = 5;
 // From a side onto the back: the upper arm swung across and the legs opened; ours.
 KeyframeMotion RollToBackMotion(Lying side, const GetUpParams& p = {});
 

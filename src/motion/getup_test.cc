@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
+#include "geometry/geometry.h"
+
 namespace ka::motion {
 namespace {
 
@@ -59,6 +64,66 @@ TEST(GetUp, ParamsScaleTheFrames) {
   GetUpParams bad;
   bad.time_scale = 0;
   EXPECT_FALSE(bad.Validate().ok());
+}
+
+// The sit-up catch of the back get-up: a torso that sits up past getup.situp_pitch_deg during the
+// jackknife goes on at the catch's frames; one that sits up only part way (as the get-ups that
+// stand do, to about -30 deg) or stays lying plays the frames in order and ends at the stand. Either
+// way every target is within its hinge's range and the motion ends within its nominal length.
+TEST(GetUp, TheSitUpCatchIsTakenOnlyWhenTheTorsoSitsUpTooFar) {
+  GetUpParams p;
+  p.situp_catch = false;
+  EXPECT_EQ(GetUpBackMotion(p).frames.size(), 5u);  // off: the motion as it was
+  p.situp_catch = true;
+  const KeyframeMotion m = GetUpBackMotion(p);
+  ASSERT_EQ(m.frames.size(), 8u);
+  for (int type = 0; type <= 4; ++type) {
+    const NaoModel model = *NaoModel::ForType(type);
+    // lying on the back (-90 deg), the torso sitting up at 4 rad/s from 0.2 s until `up_to` deg
+    auto play = [&](double up_to_deg, int* max_frame) {
+      KeyframePlayer player(model, m);
+      double pitch = -std::numbers::pi / 2;
+      auto sensors = [&](double rate) {
+        BodySensors b;
+        b.acc_mps2 = {-9.81 * std::sin(pitch), 0, 9.81 * std::cos(pitch)};
+        b.gyro_rps = {0, rate, 0};
+        return b;
+      };
+      player.Start(sensors(0), {});
+      BodyPose t;
+      *max_frame = 0;
+      int n = 1;
+      for (; n < 10000; ++n) {
+        const double rate = n * 0.02 > 0.2 && pitch < up_to_deg * kDegToRad ? 4.0 : 0.0;
+        pitch += rate * 0.02;
+        if (!player.Step(sensors(rate), &t)) break;
+        *max_frame = std::max(*max_frame, player.frame());
+        for (const HingeRef& h : Hinges(model)) {
+          EXPECT_GE(h.in(t), h.spec->min_rad - 1e-12) << h.spec->perceptor;
+          EXPECT_LE(h.in(t), h.spec->max_rad + 1e-12) << h.spec->perceptor;
+        }
+      }
+      EXPECT_LE(n * 0.02, m.nominal_s() + 0.021) << "type " << type;
+      return player.branches();
+    };
+    int max_frame = 0;
+    EXPECT_EQ(play(-90, &max_frame), 0) << "type " << type;  // lying still
+    EXPECT_EQ(max_frame, 4);
+    EXPECT_EQ(play(-30, &max_frame), 0) << "type " << type;  // part way, as the get-ups that stand
+    EXPECT_EQ(max_frame, 4);
+    EXPECT_EQ(play(5, &max_frame), 1) << "type " << type;  // sat up too far
+    EXPECT_EQ(max_frame, kSitUpCatchFrame + 2);
+  }
+  // a threshold above every pitch it reaches: never
+  p.situp_pitch_deg = 30;
+  const KeyframeMotion high = GetUpBackMotion(p);
+  KeyframePlayer player(*NaoModel::ForType(0), high);
+  BodySensors b;
+  b.acc_mps2 = {0, 0, 9.81};  // upright all along
+  player.Start(b, {});
+  BodyPose t;
+  while (player.Step(b, &t)) EXPECT_LT(player.frame(), kSitUpCatchFrame);
+  EXPECT_EQ(player.branches(), 0);
 }
 
 }  // namespace
