@@ -42,22 +42,35 @@ struct PrivateServer {
 };
 
 // A motion written as JSON (the --motion files, scripts/getup-search.py) and read back keeps its
-// frames, which frames balance, and the balance's gains; a balance of the wrong form is refused.
+// frames, which frames balance, wait for a pitch, branch and end, and the balance's gains; a balance of the
+// wrong form is refused.
 TEST(SimsparkSkills, AKeyFrameMotionRoundTripsThroughJson) {
   motion::GetUpParams p;
   p.balance_hip_kp = 0.7;
+  p.snap_wait_max_s = 0.2;  // a wait for a pitch; the sit-up catch (on) gives a branch and an end
   const motion::KeyframeMotion m = motion::GetUpBackMotion(p);
   auto back = KeyframeMotionFromJson(KeyframeMotionJson(m).dump());
   ASSERT_TRUE(back.ok()) << back.status().message();
   ASSERT_EQ(back->frames.size(), m.frames.size());
-  int balanced = 0;
+  int balanced = 0, branches = 0, ends = 0, waits = 0;
   for (std::size_t i = 0; i < m.frames.size(); ++i) {
     EXPECT_EQ(back->frames[i].balance, m.frames[i].balance) << i;
     EXPECT_DOUBLE_EQ(back->frames[i].move_s, m.frames[i].move_s) << i;
     EXPECT_DOUBLE_EQ(back->frames[i].pose.left_leg.knee, m.frames[i].pose.left_leg.knee) << i;
+    EXPECT_DOUBLE_EQ(back->frames[i].wait_pitch_max_s, m.frames[i].wait_pitch_max_s) << i;
+    EXPECT_NEAR(back->frames[i].wait_pitch_below_rad, m.frames[i].wait_pitch_below_rad, 1e-12) << i;
+    EXPECT_EQ(back->frames[i].branch_to, m.frames[i].branch_to) << i;
+    EXPECT_NEAR(back->frames[i].branch_pitch_above_rad, m.frames[i].branch_pitch_above_rad, 1e-12) << i;
+    EXPECT_EQ(back->frames[i].ends, m.frames[i].ends) << i;
     balanced += m.frames[i].balance;
+    branches += m.frames[i].branch_to >= 0;
+    ends += m.frames[i].ends;
+    waits += m.frames[i].wait_pitch_max_s > 0;
   }
   EXPECT_GT(balanced, 0);
+  EXPECT_EQ(branches, 1);
+  EXPECT_EQ(ends, 1);
+  EXPECT_EQ(waits, 1);
   EXPECT_DOUBLE_EQ(back->balance.kp, p.balance_kp);
   EXPECT_DOUBLE_EQ(back->balance.hip_kp, 0.7);
   EXPECT_DOUBLE_EQ(back->balance.max_deg, p.balance_max_deg);

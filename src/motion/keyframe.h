@@ -115,8 +115,8 @@ class KeyframePlayer : public Skill {
   double elapsed_s() const { return t_; }
   int frame() const { return frame_; }  // the frame being played, frames().size() when done
   int branches() const { return branches_; }  // how often a frame's branch was taken since the start
-  // rad, the torso's pitch the balance feedback and the waits for a pitch use (> 0 forward),
-  // kept from the start (0 for a motion with neither)
+  // rad, the torso's pitch the balance feedback, the waits for a pitch and the branches use
+  // (> 0 forward), kept from the start (0 for a motion with none of them)
   double torso_pitch_rad() const { return torso_.attitude().pitch_rad; }
 
  private:
@@ -129,14 +129,14 @@ class KeyframePlayer : public Skill {
   double frame_t_ = 0;           // s into the current frame
   int frame_ = 0;
   int still_cycles_ = 0;
-  int branches_ = 0;
+  int branches_ = 0;                     // branches taken since the start
   int last_done_ = -1;                   // the frame played last to its end; -1: none yet
   BodyPose last_targets_;                // the targets of the last cycle
   std::optional<BodyPose> branch_from_;  // the targets the branch left from: the frame it went to starts there
   double pitch_wait_from_s_ = -1;  // s into the frame its wait for a pitch began; < 0: not yet
   bool balances_ = false;        // a frame is marked and a gain is set
-  bool estimates_ = false;       // the balance or a wait for a pitch needs the torso's estimate
-  TorsoEstimator torso_;         // from the start: the torso's pitch for the balance and the waits
+  bool estimates_ = false;       // the balance, a wait for a pitch or a branch needs the torso's estimate
+  TorsoEstimator torso_;         // from the start: the torso's pitch for the balance, the waits and the branches
   std::optional<double> balance_chain_;  // rad, the legs' pitch chain the balance saw last cycle
   bool done_ = true;
 };
