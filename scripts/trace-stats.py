@@ -9,8 +9,11 @@ the odometry), as docs/calibration.md reports them.
   scripts/trace-stats.py odometry TRACE...   the true motion against the odometry's over windows of
                                              walking (--window cycles, 50 by default)
   scripts/trace-stats.py skills TRACE...     where a kick (a skill begun upright, ended without a
-                                             fall) leaves the torso, and its largest lateral offset
+                                             fall) leaves the torso, its largest lateral offset, and
+                                             its turn's tail
   scripts/trace-stats.py sway TRACE...       the torso's position about its own 0.5 s mean
+  scripts/trace-stats.py falls TRACE...      what each fall began in (a kick, a get-up, walking), when in the
+                                             kick, and the walking falls per second of play
 
 Only the cycles of play count (stage 2: the run placed, the game on)."""
 import argparse
@@ -131,6 +134,42 @@ def skills(rs, _):
     for k, name in enumerate(names):
         v = [f[k] for f in found]
         print(f'{name}: mean {st.mean(v):+.3f}, sd {st.pstdev(v):.3f}, median of the size {st.median([abs(x) for x in v]):.3f}')
+    # the turn's tail (robot.kick_turn_sd_rad, kick_big_turn_probability, kick_big_turn_sd_rad)
+    turns = [f[2] for f in found]
+    small = [t for t in turns if abs(t) <= 0.1]
+    big = [t for t in turns if abs(t) > 0.1]
+    rms = lambda v: math.sqrt(sum(x * x for x in v) / len(v)) if v else float('nan')
+    print(f'turns of at most 0.1 rad: {len(small)}, rms {rms(small):.3f} rad; larger: {len(big)} '
+          f'({len(big) / len(turns):.3f}), rms {rms(big):.3f} rad, mean {st.mean(big) if big else float("nan"):+.3f} rad')
+
+
+def falls(rs, _):
+    """What each fall began in (a kick, a get-up, walking), and when in the kick."""
+    kicks, began, into, kind = 0, collections.Counter(), [], None
+    walking_s = 0.0
+    for prev, r in zip(rs, rs[1:]):
+        if r['run'] != prev['run']:
+            kind = None
+            continue
+        state = 'lying' if r['fallen'] else ('skill' if r['motion'] else 'walking')
+        before = 'lying' if prev['fallen'] else ('skill' if prev['motion'] else 'walking')
+        if state == 'walking':
+            walking_s += 0.02
+        if state == 'skill' and before != 'skill':
+            kind = ('get-up', r['t']) if before == 'lying' else ('kick', r['t'])
+            kicks += kind[0] == 'kick'
+        if state == 'lying' and before != 'lying':
+            what = 'walking' if before == 'walking' else (kind[0] if kind else 'skill')
+            began[what] += 1
+            if what == 'kick':
+                into.append(r['t'] - kind[1])
+    play_s = 0.02 * len(rs)
+    print(f'{kicks} kicks; falls that began in a kick {began["kick"]} ({began["kick"] / max(1, kicks):.3f} of the kicks), '
+          f'in a get-up {began["get-up"]}, while walking {began["walking"]}')
+    print(f'{play_s:.0f} s of play, {walking_s:.0f} s walking or standing: {began["walking"] / max(play_s, 1e-9):.4f} walking falls per s of play')
+    if into:
+        q = sorted(into)
+        print(f'a kick that falls, the time into the kick: median {st.median(q):.2f} s, quartiles {q[len(q) // 4]:.2f} and {q[3 * len(q) // 4]:.2f} s')
 
 
 def sway(rs, _):
@@ -151,7 +190,7 @@ def sway(rs, _):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    ap.add_argument('what', choices=['selfloc', 'speed', 'odometry', 'skills', 'sway'])
+    ap.add_argument('what', choices=['selfloc', 'speed', 'odometry', 'skills', 'sway', 'falls'])
     ap.add_argument('traces', nargs='+')
     ap.add_argument('--window', type=int, default=50, help='odometry: cycles per window')
     args = ap.parse_args()
@@ -163,7 +202,7 @@ def main():
     if not rs:
         print('trace-stats: no cycles of play in the traces (simspark track --scenario soccer --trace)', file=sys.stderr)
         return 2
-    {'selfloc': selfloc, 'speed': speed, 'odometry': odometry, 'skills': skills, 'sway': sway}[args.what](rs, args)
+    {'selfloc': selfloc, 'speed': speed, 'odometry': odometry, 'skills': skills, 'sway': sway, 'falls': falls}[args.what](rs, args)
     return 0
 
 

@@ -97,12 +97,12 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("kick_torso_shift_m", &p.kick_torso_shift_m, "m", "kicking, the torso leant this far over the support foot at the kick's middle",
         "ours: 0, off; measured 0.043 m by simspark track --scenario soccer --trace, 246 kicks (docs/calibration.md)", {0, 0.5});
   r.Add("kick_turn_sd_rad", &p.kick_turn_sd_rad, "rad", "a kick's turn of the body, from the contact to the end: sd of the usual turn",
-        "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: rms of the 1153 of 1194 kicks ended upright "
-        "that turned less than 0.1 rad (docs/calibration.md); was 0", {0, 3});
+        "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: rms of the 970 of 1007 kicks ended upright "
+        "that turned at most 0.1 rad (scripts/trace-stats.py skills, docs/calibration.md); was 0", {0, 3});
   r.Add("kick_big_turn_probability", &p.kick_big_turn_probability, "1", "share of kicks that turn the body far instead (a stumble)",
-        "measured the same way: 41 of 1194 kicks turned more than 0.1 rad (docs/calibration.md); was 0", unit);
+        "measured the same way: 37 of 1007 kicks turned more than 0.1 rad (docs/calibration.md); was 0", unit);
   r.Add("kick_big_turn_sd_rad", &p.kick_big_turn_sd_rad, "rad", "sd of a far turn",
-        "measured the same way: the rms of those 41, 0.50 rad; most turned to the right, the model draws either side (docs/calibration.md); was 0", {0, 3});
+        "measured the same way: the rms of those 37, 0.51 rad; most turned to the right, the model draws either side (docs/calibration.md); was 0", {0, 3});
   r.Add("getup_time_s", &p.getup_time_s, "s", "time lying plus getting up", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls; was 3.5", {0, 60});
   r.Add("contact_friction", &p.contact_friction, "1", "share of two touching robots' sliding past each other that the contact stops (1: they stick)",
         "SimSpark: every contact has friction mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)", unit);

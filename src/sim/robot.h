@@ -94,10 +94,11 @@ struct RobotParams {
   // contact: usually a few hundredths of a radian, now and then half a radian (a stumble). The walk's
   // odometry reports it when the walk resumes (the live engine's motion.skill_turn_odometry)
   // (0: off). Measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer
-  // --trace, the 1194 kicks that ended upright (docs/calibration.md); was 0 (no turn)
-  double kick_turn_sd_rad = 0.028;          // rad, rms of the 1153 turns under 0.1 rad
-  double kick_big_turn_probability = 0.034; // 1, 41 of the 1194 turned more
-  double kick_big_turn_sd_rad = 0.50;       // rad, their rms (most of them to the right)
+  // --trace, the 1007 kicks that ended upright, walking on (scripts/trace-stats.py skills;
+  // docs/calibration.md); was 0 (no turn)
+  double kick_turn_sd_rad = 0.027;          // rad, rms of the 970 turns of at most 0.1 rad
+  double kick_big_turn_probability = 0.037; // 1, 37 of the 1007 turned more
+  double kick_big_turn_sd_rad = 0.51;       // rad, their rms (most of them to the right)
   double getup_time_s = 3.35;  // s, was 3.5; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls
   // contact
   double contact_friction = 1.0;      // 1, share of two touching robots' sliding past each other that the contact stops (1: they stick), SimSpark contacts have mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)
