@@ -223,6 +223,28 @@ void LandmarkErrorSums::Add(const LandmarkErrorSums& o) {
   }
 }
 
+TrackerSummary SummarizeErrors(const std::string& name, const ErrorSums& e) {
+  TrackerSummary s;
+  s.name = name;
+  s.cycles = e.n;
+  s.inview_cycles = e.in_n;
+  const double n = std::max<double>(1, static_cast<double>(e.n));
+  const double in = std::max<double>(1, static_cast<double>(e.in_n));
+  s.mae_x_m = e.abs_x / n;
+  s.mae_y_m = e.abs_y / n;
+  s.rmse_m = std::sqrt(e.sq / n);
+  s.inview_mae_x_m = e.in_abs_x / in;
+  s.inview_mae_y_m = e.in_abs_y / in;
+  const double out_n = std::max<double>(1, static_cast<double>(e.n - e.in_n));
+  s.outview_mae_x_m = (e.abs_x - e.in_abs_x) / out_n;
+  s.outview_mae_y_m = (e.abs_y - e.in_abs_y) / out_n;
+  s.inview_fraction = static_cast<double>(e.in_n) / n;
+  s.outview_sq_share = e.sq > 0 ? (e.sq - e.in_sq) / e.sq : 0.0;
+  s.ego_mae_x_m = e.ego_abs_x / n;
+  s.ego_mae_y_m = e.ego_abs_y / n;
+  return s;
+}
+
 void ErrorSums::Add(const ErrorSums& o) {
   abs_x += o.abs_x;
   abs_y += o.abs_y;
@@ -254,32 +276,19 @@ std::vector<TrackerSummary> SummarizeRuns(const std::vector<std::string>& tracke
   std::vector<TrackerSummary> out;
   for (int k = 0; k < nt; ++k) {
     ErrorSums e;
-    TrackerSummary s;
-    s.name = trackers[k];
+    long long resets = 0, jumps = 0, rejected = 0;
     for (auto r = first; r != last; ++r) {
       e.Add(r->errors[k]);
       if (k < static_cast<int>(r->resets.size())) {
-        s.divergence_resets += r->resets[k];
-        s.jump_resets += r->jumps[k];
-        s.rejected += r->rejected[k];
+        resets += r->resets[k];
+        jumps += r->jumps[k];
+        rejected += r->rejected[k];
       }
     }
-    s.cycles = e.n;
-    s.inview_cycles = e.in_n;
-    const double n = std::max<double>(1, static_cast<double>(e.n));
-    const double in = std::max<double>(1, static_cast<double>(e.in_n));
-    s.mae_x_m = e.abs_x / n;
-    s.mae_y_m = e.abs_y / n;
-    s.rmse_m = std::sqrt(e.sq / n);
-    s.inview_mae_x_m = e.in_abs_x / in;
-    s.inview_mae_y_m = e.in_abs_y / in;
-    const double out_n = std::max<double>(1, static_cast<double>(e.n - e.in_n));
-    s.outview_mae_x_m = (e.abs_x - e.in_abs_x) / out_n;
-    s.outview_mae_y_m = (e.abs_y - e.in_abs_y) / out_n;
-    s.inview_fraction = static_cast<double>(e.in_n) / n;
-    s.outview_sq_share = e.sq > 0 ? (e.sq - e.in_sq) / e.sq : 0.0;
-    s.ego_mae_x_m = e.ego_abs_x / n;
-    s.ego_mae_y_m = e.ego_abs_y / n;
+    TrackerSummary s = SummarizeErrors(trackers[k], e);
+    s.divergence_resets = resets;
+    s.jump_resets = jumps;
+    s.rejected = rejected;
     out.push_back(s);
   }
   return out;

@@ -85,6 +85,9 @@ struct TrackerSummary {
   long long divergence_resets = 0, jump_resets = 0, rejected = 0;
 };
 
+// One tracker's summary from its pooled error sums (the resets stay 0).
+TrackerSummary SummarizeErrors(const std::string& name, const ErrorSums& e);
+
 // The ball and the estimates over time, for the figures (first run only).
 struct Series {
   std::vector<double> t, true_x, true_y;

@@ -181,15 +181,15 @@ nlohmann::json TrackSummaryJson(const TrackResult& r, const std::vector<std::str
     const double n = std::max<double>(1, static_cast<double>(s.cycles));
     nlohmann::json trackers = nlohmann::json::object();
     for (std::size_t k = 0; k < s.errors.size() && k < r.trackers.size(); ++k) {
-      const ErrorSums& e = s.errors[k];
-      const double m = std::max<double>(1, static_cast<double>(e.n)), mi = std::max<double>(1, static_cast<double>(e.in_n));
-      trackers[r.trackers[k]] = {{"inview_cycles", e.in_n},
-                                 {"mae_x_m", OrNull(e.n > 0, e.abs_x / m)},
-                                 {"mae_y_m", OrNull(e.n > 0, e.abs_y / m)},
-                                 {"inview_mae_x_m", OrNull(e.in_n > 0, e.in_abs_x / mi)},
-                                 {"inview_mae_y_m", OrNull(e.in_n > 0, e.in_abs_y / mi)},
-                                 {"ego_mae_x_m", OrNull(e.n > 0, e.ego_abs_x / m)},
-                                 {"ego_mae_y_m", OrNull(e.n > 0, e.ego_abs_y / m)}};
+      const TrackerSummary t = SummarizeErrors(r.trackers[k], s.errors[k]);
+      const bool scored = t.cycles > 0, in = t.inview_cycles > 0;
+      trackers[t.name] = {{"inview_cycles", t.inview_cycles},
+                          {"mae_x_m", OrNull(scored, t.mae_x_m)},
+                          {"mae_y_m", OrNull(scored, t.mae_y_m)},
+                          {"inview_mae_x_m", OrNull(in, t.inview_mae_x_m)},
+                          {"inview_mae_y_m", OrNull(in, t.inview_mae_y_m)},
+                          {"ego_mae_x_m", OrNull(scored, t.ego_mae_x_m)},
+                          {"ego_mae_y_m", OrNull(scored, t.ego_mae_y_m)}};
     }
     split.push_back({{"activity", ActivityName(static_cast<Activity>(a))},
                      {"cycles", s.cycles},
@@ -258,10 +258,9 @@ Status WriteTrackOutputs(const TrackResult& r, const std::vector<std::string>& o
   err.EndRow();
   for (std::size_t i = 0; i < r.runs.size(); ++i) {
     for (std::size_t k = 0; k < r.trackers.size(); ++k) {
-      const ErrorSums& e = r.runs[i].errors[k];
-      const double n = std::max<double>(1, static_cast<double>(e.n)), in = std::max<double>(1, static_cast<double>(e.in_n));
-      err.Field(static_cast<long long>(i)).Field(r.trackers[k]).Field(e.n).Field(e.abs_x / n).Field(e.abs_y / n)
-          .Field(std::sqrt(e.sq / n)).Field(e.in_n).Field(e.in_abs_x / in).Field(e.in_abs_y / in);
+      const TrackerSummary t = SummarizeErrors(r.trackers[k], r.runs[i].errors[k]);
+      err.Field(static_cast<long long>(i)).Field(t.name).Field(t.cycles).Field(t.mae_x_m).Field(t.mae_y_m)
+          .Field(t.rmse_m).Field(t.inview_cycles).Field(t.inview_mae_x_m).Field(t.inview_mae_y_m);
       err.EndRow();
     }
   }

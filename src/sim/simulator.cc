@@ -212,11 +212,8 @@ void Simulator::ResolveKick(int i) {
     const bool big = p.kick_big_turn_probability > 0 && physics_rng_.Bernoulli(p.kick_big_turn_probability);
     s.kick_turn = (big ? p.kick_big_turn_sd_rad : p.kick_turn_sd_rad) * physics_rng_.Normal();
   }
-  // a kick may topple the kicker, a little after the contact
-  if (physics_rng_.Bernoulli(p.kick_fall_probability)) {
-    if (p.kick_fall_after_contact_s > 0) s.kick_fall_at_s = s.kick_timer + p.kick_fall_after_contact_s;
-    else Topple(s);
-  }
+  // a kick may topple the kicker, a little after the contact (Step topples it then; at once for 0)
+  if (physics_rng_.Bernoulli(p.kick_fall_probability)) s.kick_fall_at_s = s.kick_timer + p.kick_fall_after_contact_s;
 }
 
 void Simulator::MaybeFallWalking(int i) {
