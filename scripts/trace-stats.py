@@ -12,10 +12,18 @@ the odometry), as docs/calibration.md reports them.
                                              fall) leaves the torso, its largest lateral offset, and
                                              its turn's tail
   scripts/trace-stats.py sway TRACE...       the torso's position about its own 0.5 s mean
+  scripts/trace-stats.py lag TRACE...        how many cycles the true motion follows the odometry by: the
+                                             shift of the odometry that best matches the torso's true
+                                             forward distance over windows of walking (--window)
+  scripts/trace-stats.py parts TRACE...      the naive ball estimate's error in the field split into the
+                                             belief's position, its heading and the robot's own frame
+                                             (the ball in view)
   scripts/trace-stats.py falls TRACE...      what each fall began in (a kick, a get-up, walking), when in the
                                              kick, and the walking falls per second of play
 
-Only the cycles of play count (stage 2: the run placed, the game on)."""
+Only the cycles of play count (stage 2: the run placed, the game on). A TRACE may also be an
+embedded `keepaway3d track --log FILE` (its columns fallen and busy tell what the body does), so
+both worlds are measured alike."""
 import argparse
 import collections
 import math
@@ -23,11 +31,35 @@ import statistics as st
 import sys
 
 
+def log_rows(path, f):
+    """The cycles of an embedded `track --log` file (its scored and unscored cycles alike), as rows()."""
+    import csv
+    out = []
+    for c in csv.DictReader(f):
+        fallen = int(c['fallen'])
+        r = {'t': float(c['time_s']), 'run': (path, int(c['run'])), 'motion': 2 if fallen else int(c['busy']),
+             'fallen': fallen, 'self': (float(c['self_x']), float(c['self_y']), float(c['self_theta'])),
+             'true': (float(c['agent_x']), float(c['agent_y']), float(c['agent_theta'])),
+             'odo': (float(c['odo_dx']), float(c['odo_dy']), float(c['odo_dtheta']))}
+        if c['est_naive_x']:
+            r['ball'] = (float(c['ball_x']), float(c['ball_y']))
+            r['view'] = int(c['in_view'])
+            r['est'] = (float(c['est_naive_x']), float(c['est_naive_y']))
+        out.append(r)
+    return out
+
+
 def rows(paths):
-    """The trace's cycles of play, in order, each a dict."""
+    """The trace's cycles of play, in order, each a dict; a path whose first line is a `track --log`
+    header is read as the embedded robot's log."""
     out = []
     for path in paths:
         with open(path) as f:
+            if f.readline().startswith('run,cycle,'):
+                f.seek(0)
+                out += log_rows(path, f)
+                continue
+            f.seek(0)
             for line in f:
                 w = line.split()
                 if not line.startswith('t ') or len(w) < 34 or w[5] != '2':
@@ -36,6 +68,10 @@ def rows(paths):
                      'self': (float(w[27]), float(w[28]), float(w[29])), 'true': (float(w[31]), float(w[32]), float(w[33]))}
                 if len(w) >= 38 and w[34] == 'odo':
                     r['odo'] = (float(w[35]), float(w[36]), float(w[37]))
+                if len(w) >= 46 and w[38] == 'ball':
+                    r['ball'] = (float(w[39]), float(w[40]))
+                    r['view'] = int(w[42])
+                    r['est'] = (float(w[44]), float(w[45]))
                 out.append(r)
     return out
 
@@ -108,6 +144,74 @@ def odometry(rs, args):
     print(f'true over planned forward distance: {sum(o[3] for o in forward) / sum(o[0] for o in forward):.3f}')
     print(f'sideways, true less planned: sd {st.pstdev([o[4] - o[1] for o in forward]):.3f} m')
     print(f'turn, true less planned: mean {st.mean([o[5] - o[2] for o in out]):+.3f} sd {st.pstdev([o[5] - o[2] for o in out]):.3f} rad')
+
+
+def lag(rs, args):
+    """The odometry shifted by L cycles against the true forward distance over windows of walking: the
+    L with the least squared difference is the lag of the body behind its odometry."""
+    w = args.window
+    # runs of walking cycles with odometry, each a list of (true pose, odometry)
+    spans, cur = [], []
+    for r in rs:
+        if r['fallen'] or r['motion'] or 'odo' not in r or (cur and cur[-1]['run'] != r['run']):
+            if len(cur) > w + 20:
+                spans.append(cur)
+            cur = []
+            if r['fallen'] or r['motion'] or 'odo' not in r:
+                continue
+        cur.append(r)
+    if len(cur) > w + 20:
+        spans.append(cur)
+    print(f'{len(spans)} spans of walking, {sum(len(s) for s in spans)} cycles')
+    print('shift (cycles) | mean squared difference over windows of {} cycles (cm^2) | true over odometry'.format(w))
+    for L in range(-2, 11):
+        sq, n, tr, od = 0.0, 0, 0.0, 0.0
+        for sp in spans:
+            for i in range(12, len(sp) - w - 12, 5):
+                a, b = sp[i]['true'], sp[i + w]['true']
+                c, s_ = math.cos(a[2]), math.sin(a[2])
+                true_fwd = c * (b[0] - a[0]) + s_ * (b[1] - a[1])
+                # the odometry of the cycles L before: the body does now what it planned L cycles ago
+                o = sum(sp[j]['odo'][0] for j in range(i + 1 - L, i + w + 1 - L))
+                sq += (true_fwd - o) ** 2
+                tr += true_fwd
+                od += o
+                n += 1
+        if n:
+            print(f'{L:+d} | {1e4 * sq / n:.3f} | {tr / max(1e-9, od):.3f}')
+
+
+def parts(rs, _):
+    """The naive ball estimate's field-frame error split into three parts: where the belief puts the
+    robot, how it turns it (the heading's error times the ball's offset), and the ball in the robot's
+    own frame (turned by the true heading); mean absolute x and y of each, by what the body does, over
+    the cycles with the ball in view (the trace's estimate is the belief's position when there is none)."""
+    sums = collections.defaultdict(lambda: [0] + [0.0] * 8)
+    for r in rs:
+        if 'est' not in r or not r['view']:
+            continue
+        kind = 'lying' if r['fallen'] else ('a kick or a get-up' if r['motion'] else 'walking or standing')
+        (sx, sy, sth), (tx, ty, tth) = r['self'], r['true']
+        ex, ey = r['est']
+        bx, by = r['ball']
+        # the estimate in the believed robot frame
+        c, s_ = math.cos(sth), math.sin(sth)
+        lx, ly = c * (ex - sx) + s_ * (ey - sy), -s_ * (ex - sx) + c * (ey - sy)
+        ct, st_ = math.cos(tth), math.sin(tth)
+        pos = (sx - tx, sy - ty)
+        turn = ((c - ct) * lx - (s_ - st_) * ly, (s_ - st_) * lx + (c - ct) * ly)
+        # the ego part: the true frame's placement of the estimate against the true ball
+        ego = (tx + ct * lx - st_ * ly - bx, ty + st_ * lx + ct * ly - by)
+        tot = (ex - bx, ey - by)
+        v = sums[kind]
+        v[0] += 1
+        for k, part in enumerate((tot, pos, turn, ego)):
+            v[1 + 2 * k] += abs(part[0])
+            v[2 + 2 * k] += abs(part[1])
+    print("cycles | n | total x / y | the belief's position x / y | its heading x / y | the robot's frame x / y (m)")
+    for kind, v in sums.items():
+        n = v[0]
+        print(f'{kind} | {n} | ' + ' | '.join(f'{v[1 + 2 * k] / n:.3f} / {v[2 + 2 * k] / n:.3f}' for k in range(4)))
 
 
 def skills(rs, _):
@@ -190,7 +294,7 @@ def sway(rs, _):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    ap.add_argument('what', choices=['selfloc', 'speed', 'odometry', 'skills', 'sway', 'falls'])
+    ap.add_argument('what', choices=['selfloc', 'speed', 'odometry', 'lag', 'parts', 'skills', 'sway', 'falls'])
     ap.add_argument('traces', nargs='+')
     ap.add_argument('--window', type=int, default=50, help='odometry: cycles per window')
     args = ap.parse_args()
@@ -202,7 +306,7 @@ def main():
     if not rs:
         print('trace-stats: no cycles of play in the traces (simspark track --scenario soccer --trace)', file=sys.stderr)
         return 2
-    {'selfloc': selfloc, 'speed': speed, 'odometry': odometry, 'skills': skills, 'sway': sway, 'falls': falls}[args.what](rs, args)
+    {'selfloc': selfloc, 'speed': speed, 'odometry': odometry, 'lag': lag, 'parts': parts, 'skills': skills, 'sway': sway, 'falls': falls}[args.what](rs, args)
     return 0
 
 

@@ -32,6 +32,10 @@ void Describe(LocalizerParams& p, ParamRegistry& r) {
   r.Add("relocalize_after_gated_frames", &p.relocalize_after_gated_frames, "frames", "re-localisation after this many frames in a row with every landmark gated out", "ours", {1, 1000});
   r.Add("relocalize_sd_xy_m", &p.relocalize_sd_xy_m, "m", "re-localisation: the solved pose's position sd", "ours", {0.001, 10});
   r.Add("relocalize_sd_theta_rad", &p.relocalize_sd_theta_rad, "rad", "re-localisation: the solved pose's heading sd", "ours", {0.001, 4});
+  r.Add("landmarks_by_distance", &p.landmarks_by_distance,
+        "landmarks placed at their measured distance and the field's height, on the percept's horizontal bearing, instead of along the believed camera's ray",
+        "ours; measured better in both worlds (docs/calibration.md, 0.6.3); was off");
+  r.Add("by_distance_max_steep", &p.by_distance_max_steep, "1", "landmarks_by_distance: a landmark seen steeper than this is placed along the ray", "ours", {0, 100});
   r.Add("landmarks_while_busy", &p.landmarks_while_busy, "correct the pose with landmarks seen while a kick or a get-up runs (the live agent: simspark.landmarks_while_busy)", "ours");
 }
 
@@ -143,13 +147,20 @@ bool Localizer::CorrectOne(Vec2 z, Vec2 L, double sd_range, double sd_cross) {
   return true;
 }
 
+Vec2 Localizer::PlaceLandmark(const sim::LandmarkPercept& lm, const sim::CameraPose& camera) const {
+  const Spherical sph = sim::ToSpherical(lm.polar);
+  const Vec3 w = p_.landmarks_by_distance
+                     ? sim::CameraToWalkAtHeight(camera, sph, field_.landmarks[static_cast<int>(lm.id)].z, p_.by_distance_max_steep)
+                     : sim::CameraToWalk(camera, sph);
+  return {w.x, w.y};
+}
+
 Localizer::Observations Localizer::Observe(const sim::VisionFrame& frame, const sim::CameraPose& camera) const {
   Observations o;
   for (const auto& lm : frame.landmarks) {
     if (lm.polar.distance_m > p_.max_landmark_distance_m || o.n == sim::kNumLandmarks) continue;
-    const Vec3 w = sim::CameraToWalk(camera, sim::ToSpherical(lm.polar));
     const Vec3 L = field_.landmarks[static_cast<int>(lm.id)];
-    o.at[static_cast<std::size_t>(o.n++)] = {{w.x, w.y}, {L.x, L.y}};
+    o.at[static_cast<std::size_t>(o.n++)] = {PlaceLandmark(lm, camera), {L.x, L.y}};
   }
   return o;
 }

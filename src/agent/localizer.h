@@ -41,6 +41,10 @@ struct LocalizerParams {
   // frames in a row whose landmarks were all gated out (a belief confidently wrong). Off: the
   // embedded robot, whose belief a fall does not lose; ours
   bool relocalize = false;
+  // landmarks placed by their measured distance and the field's height (sim::CameraToWalkAtHeight);
+  // ours, measured better in both worlds (docs/calibration.md, 0.6.3)
+  bool landmarks_by_distance = true;
+  double by_distance_max_steep = 1.0;  // 1, as perception.by_distance_max_steep
   double relocalize_min_separation_m = 4.0;  // m, the pair's observed separation at least this; ours
   int relocalize_after_gated_frames = 5;     // frames (every third cycle: 0.3 s); ours
   double relocalize_sd_xy_m = 0.3;           // m, the solved pose's position sd; ours
@@ -66,6 +70,8 @@ class Localizer {
   // Corrects with every landmark in the frame, given the agent's own camera pose estimate
   // (after re-localising from it, when one is due and the frame allows).
   void Correct(const sim::VisionFrame& frame, const sim::CameraPose& camera);
+  // Where a landmark percept lies in the walking frame, seen with `camera`, as Correct places it.
+  Vec2 PlaceLandmark(const sim::LandmarkPercept& lm, const sim::CameraPose& camera) const;
   // The pose that puts the frame's two landmarks farthest apart (within max_landmark_distance_m,
   // observed at least relocalize_min_separation_m apart) where the field has them; nullopt if
   // the frame has no such pair.

@@ -20,6 +20,13 @@ void Describe(PerceptionParams& p, ParamRegistry& r) {
   r.Add("player_timeout_s", &p.player_timeout_s, "s", "a player unseen this long is forgotten", "ours", {0, 1e3});
   r.Add("say_max_age_s", &p.say_max_age_s, "s", "only balls seen this recently are broadcast", "ours", {0, 100});
   r.Add("ball_while_fallen", &p.ball_while_fallen, "the trackers take the ball seen while lying (the live agent: simspark.ball_while_fallen)", "ours");
+  r.Add("ball_by_distance", &p.ball_by_distance,
+        "the ball placed at its measured distance and known height, on the percept's horizontal bearing, instead of along the believed camera's ray",
+        "ours; measured better in both worlds (docs/calibration.md, 0.6.3); was off");
+  r.Add("ball_height_m", &p.ball_height_m, "m", "the ball's centre above the ground, for ball_by_distance", "SimSpark ball.rsg: its radius", {0, 1});
+  r.Add("by_distance_max_steep", &p.by_distance_max_steep, "1",
+        "ball_by_distance and localizer.landmarks_by_distance: a point seen steeper than this (height difference over horizontal distance) is placed along the ray",
+        "ours", {0, 100});
 }
 
 track::BallMeasurement MakeBallMeasurement(Vec2 pos, const sim::Odometry& odo, const PerceptionParams& pp,
@@ -100,7 +107,10 @@ void WorldModel::Update(const sim::Percepts& p) {
 
   // the ball percept, turned into the torso frame with the believed camera pose
   if (p.has_vision && p.vision.ball && (config_.perception.ball_while_fallen || !p.fallen)) {
-    const Vec3 w = sim::CameraToWalk(camera_, sim::ToSpherical(*p.vision.ball));
+    const Spherical sph = sim::ToSpherical(*p.vision.ball);
+    const PerceptionParams& pp = config_.perception;
+    const Vec3 w = pp.ball_by_distance ? sim::CameraToWalkAtHeight(camera_, sph, pp.ball_height_m, pp.by_distance_max_steep)
+                                       : sim::CameraToWalk(camera_, sph);
     const track::BallMeasurement z = MakeBallMeasurement({w.x, w.y}, p.odometry, config_.perception, config_.cycle_s);
     measurement_ = z;
     last_seen_s_ = time_s_;

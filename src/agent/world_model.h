@@ -33,6 +33,12 @@ struct PerceptionParams {
   // the trackers take the ball seen while lying (the embedded robot sees nothing then; the live
   // agent: simspark.ball_while_fallen), ours
   bool ball_while_fallen = true;
+  // the ball placed by its measured distance and its known height (sim::CameraToWalkAtHeight) rather
+  // than along the believed camera's ray: SimSpark's distances are good to 0.1 %, while the ray is
+  // tilted by the IMU estimate's error (docs/calibration.md, 0.6.3), ours
+  bool ball_by_distance = true;
+  double ball_height_m = 0.042;        // m, the ball's centre above the ground: its radius (SimSpark ball.rsg)
+  double by_distance_max_steep = 1.0;  // 1, nearer than this height difference over horizontal distance: along the ray, ours
   Status Validate() const;
 };
 void Describe(PerceptionParams& p, ParamRegistry& r);
@@ -83,6 +89,8 @@ class WorldModel {
 
   // self
   const Pose2& self() const { return localizer_.pose(); }
+  // A landmark of the latest frame in the torso frame, placed as the self-localisation places it.
+  Vec2 PlaceLandmark(const sim::LandmarkPercept& lm) const { return localizer_.PlaceLandmark(lm, camera_); }
   // the same with its rotation precomputed
   const Frame2& self_frame() const { return self_frame_; }
   double time_s() const { return time_s_; }

@@ -337,18 +337,27 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
       const Pose2 self = agent.world().self();
       // the monitor's ball, and the first tracker's estimate (naive) in the field through the belief
       const Vec3 ball = s.scene().Ball().value_or(Vec3{});
+      // the head's centre in the torso's heading frame (the monitor's), and where the agent believes
+      // its camera is in its walking frame
+      const Frame2 torso(robot.pose);
+      const Vec2 hxy = torso.ToLocal({robot.head_m.x, robot.head_m.y});
+      const Vec3 head{hxy.x, hxy.y, robot.head_m.z - robot.torso_m.z};
+      const Vec3 cam = agent.world().camera().origin;
       const Vec2 est = agent.cycles().empty() || agent.cycles().back().est_m.empty()
                            ? Vec2{}
                            : ToGlobal(self, agent.cycles().back().est_m[0]);
       std::fprintf(stderr,
                    "t %.2f run %d stage %d walk %.2f %.2f %.2f kick %d motion %d fallen %d est_roll %.1f est_pitch %.1f z %.3f up %.2f %.2f %.2f"
-                   " self %.2f %.2f %.2f true %.2f %.2f %.2f odo %.5f %.5f %.5f ball %.2f %.2f view %d est %.2f %.2f\n",
+                   " self %.2f %.2f %.2f true %.2f %.2f %.2f odo %.5f %.5f %.5f ball %.2f %.2f view %d est %.2f %.2f"
+                   " head %.3f %.3f %.3f cam %.3f %.3f %.3f neck %.4f hyaw %.4f\n",
                    t, run, static_cast<int>(stage), c.walk.vx_mps, c.walk.vy_mps, c.walk.omega_rps, c.kick ? 1 : 0,
                    static_cast<int>(agent.motion().state()), agent.motion().fallen() ? 1 : 0, att.roll_rad / kDegToRad,
                    att.pitch_rad / kDegToRad, robot.torso_m.z, robot.up.x, robot.up.y, robot.up.z, self.p.x, self.p.y, self.theta,
                    robot.pose.p.x, robot.pose.p.y, robot.pose.theta, agent.percepts().odometry.dx_m,
                    agent.percepts().odometry.dy_m, agent.percepts().odometry.dtheta_rad, ball.x, ball.y,
-                   !agent.cycles().empty() && agent.cycles().back().in_view ? 1 : 0, est.x, est.y);
+                   !agent.cycles().empty() && agent.cycles().back().in_view ? 1 : 0, est.x, est.y, head.x, head.y, head.z,
+                   cam.x, cam.y, cam.z, agent.percepts().neck_yaw_rad,
+                   NormalizeAngle(Atan2(robot.head_forward.y, robot.head_forward.x) - Atan2(robot.forward.y, robot.forward.x)));
     }
     switch (stage) {
       case Stage::kPause: {

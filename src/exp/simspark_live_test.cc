@@ -388,11 +388,14 @@ TEST(SimsparkLive, CyclesJustAfterAPlacementAreNotScored) {
 // --set camera.* reaches the live agent: with the head pitched 20 degrees
 // down, a pitch axis at the neck (0.065 m below the head centre, the old
 // geometry) puts the camera, and so the ball, 0.06 sin(20 deg) farther
-// forward than SimSpark's axis 0.005 m below the centre.
+// forward than SimSpark's axis 0.005 m below the centre (the ball placed along
+// the camera's ray, not by its distance).
 TEST(SimsparkLive, TheConfiguredCameraGeometryPlacesThePercepts) {
-  Config neck;
+  Config ray;
+  ray.perception.ball_by_distance = false;
+  Config neck = ray;
   neck.sim.camera.pitch_axis_below_head_m = 0.065;
-  auto a = MakeNaoAgent(Config{});
+  auto a = MakeNaoAgent(ray);
   auto b = MakeNaoAgent(neck);
   ASSERT_TRUE(a.ok() && b.ok());
   const char* msg = "(time (now 1.00))(HJ (n hj1) (ax 0.00))(HJ (n hj2) (ax -20.00))(See (B (pol 2.00 0.00 -10.00)))";

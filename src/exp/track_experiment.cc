@@ -34,6 +34,7 @@ void LogRow(CsvBuilder& csv, int run, const sim::Percepts& per, Vec3 ball, const
     csv.Empty().Empty().Empty().Empty().Empty();
   }
   csv.Field(per.has_vision ? 1 : 0).Field(in_view ? 1 : 0);
+  csv.Field(per.fallen ? 1 : 0).Field(per.motion_busy ? 1 : 0);
   for (int k = 0; k < wm.num_trackers(); ++k) {
     if (wm.tracker(k).Estimate().valid) {
       const Vec2 g = wm.ball_global(k);
@@ -106,9 +107,8 @@ Status RunOne(const env::SoccerGame& game, const TrackOptions& o, int index, Run
       if (!per.fallen && !per.motion_busy) {
         const Frame2 truth(e.true_pose());
         for (const sim::LandmarkPercept& lm : per.vision.landmarks) {
-          const Vec3 w = sim::CameraToWalk(wm.camera(), sim::ToSpherical(lm.polar));
           const Vec3 L = wm.config().field.landmarks[static_cast<int>(lm.id)];
-          out->landmarks.Add({w.x, w.y}, truth.ToLocal({L.x, L.y}));
+          out->landmarks.Add(wm.PlaceLandmark(lm), truth.ToLocal({L.x, L.y}));
         }
       }
     }
@@ -261,7 +261,7 @@ void ErrorSums::Add(const ErrorSums& o) {
 std::string TrackLogHeader(const std::vector<std::string>& trackers) {
   std::string h =
       "run,cycle,time_s,ball_x,ball_y,agent_x,agent_y,agent_theta,self_x,self_y,self_theta,odo_dx,odo_dy,odo_dtheta,"
-      "seen,meas_x,meas_y,heard,heard_x,heard_y,heard_vx,heard_vy,heard_age_s,frame,in_view";
+      "seen,meas_x,meas_y,heard,heard_x,heard_y,heard_vx,heard_vy,heard_age_s,frame,in_view,fallen,busy";
   for (const auto& t : trackers) h += ",est_" + t + "_x,est_" + t + "_y";
   return h + "\n";
 }

@@ -118,6 +118,7 @@ TEST(TrackExperiment, TheEkfBeatsNaiveOnAWalkingRobot) {
   // EKF's gain on 75 runs, docs/calibration.md; 4 runs would be a coin toss)
   Config c;
   c.sim.robot.walk_fall_rate_per_s = 0;
+  c.sim.robot.kick_fall_probability = 0;
   c.sim.robot.fall_turn_sd_rad = 0;
   TrackOptions o = SmallTrack(2);
   o.runs = 4;
@@ -244,6 +245,37 @@ TEST(TrackExperiment, LandmarkErrorsSplitAlongAndAcrossTheLineOfSight) {
   EXPECT_NEAR(s.abs_cross[0], 0.2, 1e-12);
   EXPECT_EQ(s.n[LandmarkErrorSums::kBins - 1], 1);
   EXPECT_DOUBLE_EQ(s.abs_range[LandmarkErrorSums::kBins - 1], 0.0);
+}
+
+// The walking IMU estimate's lean tilts the believed camera: landmarks placed along its ray are
+// seen centimetres short, placed by their distance and the field's height they are not, and the
+// ball's errors in view fall with them (docs/calibration.md, 0.6.3).
+TEST(TrackExperiment, PlacingByDistanceTakesOutTheTilt) {
+  Config ray;
+  ray.localizer.landmarks_by_distance = false;
+  ray.perception.ball_by_distance = false;
+  TrackOptions o = SmallTrack(2);
+  o.runs = 3;
+  auto a = RunTrackExperiment(ray, o);
+  auto b = RunTrackExperiment(Config{}, o);
+  ASSERT_TRUE(a.ok() && b.ok());
+  auto bias = [](const TrackResult& r) {
+    LandmarkErrorSums all;
+    for (const auto& run : r.runs) all.Add(run.landmarks);
+    double range = 0;
+    long long n = 0;
+    for (int i = 0; i < LandmarkErrorSums::kBins; ++i) range += all.range[i], n += all.n[i];
+    return range / static_cast<double>(std::max(1LL, n));
+  };
+  EXPECT_LT(bias(*a), -0.02);
+  EXPECT_GT(bias(*b), 0.5 * bias(*a));
+  auto naive_x = [](const TrackResult& r) {
+    for (const auto& t : r.summary)
+      if (t.name == "naive") return t.inview_mae_x_m;
+    ADD_FAILURE() << "no naive tracker";
+    return 0.0;
+  };
+  EXPECT_LT(naive_x(*b), naive_x(*a));
 }
 
 // A small golden run: the numbers every tracker gives on seed 7, bit for bit.

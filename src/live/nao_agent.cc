@@ -182,8 +182,7 @@ Status NaoAgent::OnMessage(std::string_view message) {
   rec.motion_busy = percepts_.motion_busy;
   if (percepts_.has_vision && !percepts_.fallen && !percepts_.motion_busy)
     for (const sim::LandmarkPercept& lm : percepts_.vision.landmarks) {
-      const Vec3 w = sim::CameraToWalk(wm_.camera(), sim::ToSpherical(lm.polar));
-      rec.landmarks_m.emplace_back(static_cast<int>(lm.id), Vec2{w.x, w.y});
+      rec.landmarks_m.emplace_back(static_cast<int>(lm.id), wm_.PlaceLandmark(lm));
     }
   cycles_.push_back(std::move(rec));
 

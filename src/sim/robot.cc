@@ -42,6 +42,9 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("imu_error_walking_rad", &p.imu_error_walking_rad, "rad", "amplitude at full walk speed of the IMU error that follows the gait", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md); was 0.026", {0, 0.5});
   r.Add("imu_error_noise_rad", &p.imu_error_noise_rad, "rad", "sd at full walk speed of a fast IMU error", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md); was 0.004", {0, 0.5});
   r.Add("imu_lean_forward_rad", &p.imu_lean_forward_rad, "rad", "IMU estimate's pitch error (leaning back) walking forward at full speed, in proportion to the speed", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md); was 0.0", {-0.5, 0.5});
+  r.Add("imu_yaw_error_scale", &p.imu_yaw_error_scale, "1",
+        "the share of the IMU estimate's error (drift, gait, noise) that its torso yaw about the walk's heading carries, against its roll and pitch",
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer: the landmarks' bearing errors in play, 0.038-0.042 / 0.057-0.065 / 0.094-0.107 m at 5-10 / 10-15 / 15+ m, which 0.25 gives (docs/calibration.md); was 1", {0, 10});
   r.Add("imu_lean_side_rad", &p.imu_lean_side_rad, "rad", "IMU estimate's roll error (leaning away) walking sideways at full speed, in proportion", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md); was 0.0", {-0.5, 0.5});
   r.Add("odometry_noise_sd", &p.odometry_noise_sd, "1", "relative sd of the reported odometry increment", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the live walk's odometry is its plan; the error is all in robot.motion_*; was 0.02", unit);
   r.Add("neck_yaw_max_rad", &p.neck_yaw_max_rad, "rad", "neck yaw limit (hj1 +-120 deg)", "SimSpark naoneckhead.rsg (simspark-facts.md 5)", {0, 3.2});

@@ -45,6 +45,10 @@ struct RobotParams {
   double imu_error_noise_rad = 0.00697;  // rad, was 0.004; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   double imu_lean_forward_rad = 0.0834;  // rad, was 0.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   double imu_lean_side_rad = 0.0492;  // rad, was 0.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
+  // the share of the estimate's error model (drift, gait, noise) that its yaw carries about the
+  // walk's heading, was 1; measured on rcssserver3d 0.7.2, type 0: the landmarks' bearing errors in
+  // play (docs/calibration.md, 0.6.3)
+  double imu_yaw_error_scale = 0.25;
   // odometry: the walk engine's belief
   double odometry_noise_sd = 0.0;  // 1, was 0.02; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the live walk's odometry is its plan; the error is all in robot.motion_*
   // neck (SimSpark joint limits, simspark-facts.md 5)

@@ -145,9 +145,11 @@ void Simulator::Sense(int i, Percepts* out) {
   out->play_mode = PlayMode::kPlayOn;
   out->neck_yaw_rad = s.neck_yaw;
   out->neck_pitch_rad = s.neck_pitch;
-  // the IMU's estimate: the true sway plus the estimate's error
+  // the IMU's estimate: the true sway plus the estimate's error (in yaw a share of it: the live
+  // agent's yaw is its gyro's, and SimSpark's gyro is noise-free)
+  const RobotParams& rp = params_.robot;
   out->torso = {s.sway.roll_rad + s.imu_error.roll_rad, s.sway.pitch_rad + s.imu_error.pitch_rad,
-                s.sway.yaw_rad + s.imu_error.yaw_rad};
+                s.sway.yaw_rad + rp.imu_yaw_error_scale * s.imu_error.yaw_rad};
   out->odometry = s.odometry;
   out->fallen = s.fallen_timer >= 0;
   out->motion_busy = MotionBusy(s);

@@ -47,6 +47,16 @@ Vec3 CameraToWalk(const CameraPose& cam, const Spherical& s) {
   return cam.origin + cam.fwd * c.x + cam.left * c.y + cam.up * c.z;
 }
 
+Vec3 CameraToWalkAtHeight(const CameraPose& cam, const Spherical& s, double z_m, double max_steep) {
+  const Vec3 w = CameraToWalk(cam, s);
+  const double dx = w.x - cam.origin.x, dy = w.y - cam.origin.y, dz = z_m - cam.origin.z;
+  const double ray_h = std::sqrt(dx * dx + dy * dy);
+  const double h2 = s.distance * s.distance - dz * dz;
+  if (ray_h < 1e-9 || h2 <= 0 || std::abs(dz) > max_steep * std::sqrt(h2)) return w;
+  const double k = std::sqrt(h2) / ray_h;
+  return {cam.origin.x + k * dx, cam.origin.y + k * dy, z_m};
+}
+
 CameraPose ToField(const CameraPose& c, const Pose2& robot) {
   // one rotation about z for the origin and the three axes
   double sn, cs;

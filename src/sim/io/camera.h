@@ -40,6 +40,14 @@ Spherical WalkToCamera(const CameraPose& cam, Vec3 p_walk);
 // The inverse: a camera-frame spherical percept placed in the walking frame.
 Vec3 CameraToWalk(const CameraPose& cam, const Spherical& s);
 
+// The same percept placed by its distance alone, for a point whose height `z_m` above the ground is
+// known (the ball's centre, a landmark): at the percept's horizontal bearing (through the camera
+// pose), and at the horizontal distance that the measured distance leaves over the height
+// difference from the camera. A tilt of the believed camera then moves the point across the line
+// of sight only, not along it. Falls back to CameraToWalk where the ray is steeper than
+// `max_steep` (the height difference over the horizontal distance), as for a ball at the feet.
+Vec3 CameraToWalkAtHeight(const CameraPose& cam, const Spherical& s, double z_m, double max_steep);
+
 // The same camera pose in the field frame, for a walking frame at `robot`
 // (the simulator uses this with the true robot pose).
 CameraPose ToField(const CameraPose& c, const Pose2& robot);

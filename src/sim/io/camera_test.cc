@@ -43,6 +43,40 @@ TEST(Camera, OrientationErrorShiftsTheBallLaterally) {
   EXPECT_NEAR(q.y, 3 * std::sin(1 * kDegToRad), 2e-3);
 }
 
+// A believed torso leaning back by 5 degrees (the live IMU estimate's walking lean) tilts the
+// camera's ray up: along the ray a ball 2 m ahead lands 2 centimetres off, placed by its
+// distance and known height it lands within a millimetre of where it is (the tilt moves it by
+// the believed camera's own offset only, 0.155 sin 5 deg behind the torso).
+TEST(Camera, APointOfKnownHeightPlacedByItsDistanceIgnoresTheTilt) {
+  const Vec3 ball{2.0, 0.0, 0.042};
+  const Spherical s = WalkToCamera(ComputeCameraPose({}, {}, 0, -0.4), ball);
+  const CameraPose tilted = ComputeCameraPose({}, {0, -5 * kDegToRad, 0}, 0, -0.4);
+  const Vec3 ray = CameraToWalk(tilted, s);
+  const Vec3 by_distance = CameraToWalkAtHeight(tilted, s, ball.z, 1.0);
+  const double offset = -0.155 * std::sin(5 * kDegToRad);
+  EXPECT_GT(std::abs(ray.x - ball.x - offset), 0.015);
+  EXPECT_NEAR(by_distance.z, ball.z, 1e-12);
+  EXPECT_NEAR(by_distance.x, ball.x + offset, 2e-3);
+  EXPECT_NEAR(by_distance.y, ball.y, 1e-9);
+  // the exact camera gives the point back exactly
+  const Vec3 exact = CameraToWalkAtHeight(ComputeCameraPose({}, {}, 0, -0.4), s, ball.z, 1.0);
+  EXPECT_NEAR(exact.x, ball.x, 1e-12);
+  EXPECT_NEAR(exact.y, ball.y, 1e-12);
+}
+
+// A point seen steeper than the limit (a ball at the feet) is placed along the ray, as is one
+// whose distance is shorter than the height difference.
+TEST(Camera, ASteepPointIsPlacedAlongTheRay) {
+  const CameraPose c = ComputeCameraPose({}, {0, -0.05, 0}, 0, -0.7);
+  const Spherical s = WalkToCamera(ComputeCameraPose({}, {}, 0, -0.7), {0.3, 0, 0.042});
+  const Vec3 ray = CameraToWalk(c, s);
+  const Vec3 q = CameraToWalkAtHeight(c, s, 0.042, 1.0);
+  EXPECT_EQ(q.x, ray.x);
+  EXPECT_EQ(q.y, ray.y);
+  const Vec3 r = CameraToWalkAtHeight(c, {0.2, 0, -1.0}, 0.042, 100.0);
+  EXPECT_EQ(r.x, CameraToWalk(c, {0.2, 0, -1.0}).x);
+}
+
 // The closed form against the rotations applied one by one: torso
 // T = Rz(yaw) Ry(pitch) Rx(roll), head H = Rz(neck yaw) Ry(-neck pitch), the
 // camera centre at torso height + T (the pitch axis + H (0, 0, its distance
