@@ -94,11 +94,11 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         "simspark-measured.md: +-10 deg", {0, 3.1416});
   r.Add("lying_torso_offset_m", &p.lying_torso_offset_m, "m",
         "lying, the torso this far back (a back fall, robot.back_fall_share) or ahead of where the robot stood; the camera and the truth's pose follow",
-        "ours: 0, off; measured 0.33 m by simspark track --scenario soccer --trace, 61 falls (docs/calibration.md)", {0, 2});
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 0.33 m over 61 falls (docs/calibration.md); was 0 (off) until 0.6.3", {0, 2});
   r.Add("lying_torso_side_sd_m", &p.lying_torso_side_sd_m, "m", "lying, the torso's sideways place, sd",
-        "ours: 0, off; measured 0.24 m rms, 61 falls (docs/calibration.md)", {0, 2});
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 0.24 m rms over 61 falls (docs/calibration.md); was 0 (off) until 0.6.3", {0, 2});
   r.Add("kick_torso_shift_m", &p.kick_torso_shift_m, "m", "kicking, the torso leant this far over the support foot at the kick's middle",
-        "ours: 0, off; measured 0.043 m by simspark track --scenario soccer --trace, 246 kicks (docs/calibration.md)", {0, 0.5});
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 0.043 m over 246 kicks (docs/calibration.md); was 0 (off) until 0.6.3", {0, 0.5});
   r.Add("kick_turn_sd_rad", &p.kick_turn_sd_rad, "rad", "a kick's turn of the body, from the contact to the end: sd of the usual turn",
         "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: rms of the 970 of 1007 kicks ended upright "
         "that turned at most 0.1 rad (scripts/trace-stats.py skills, docs/calibration.md); was 0", {0, 3});

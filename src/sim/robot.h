@@ -91,9 +91,9 @@ struct RobotParams {
   // where the torso is, besides the walking frame: lying, this far back (a back fall) or ahead of
   // where the robot stood, and a normal sideways; kicking, leant over the support foot. Moves the
   // truth's torso pose and the camera, not the feet. 0: off (the torso stays over the feet)
-  double lying_torso_offset_m = 0.0;   // m, ours: off; measured 0.33 (61 falls, docs/calibration.md)
-  double lying_torso_side_sd_m = 0.0;  // m, ours: off; measured 0.24 rms
-  double kick_torso_shift_m = 0.0;     // m, at the kick's middle; ours: off; measured 0.043 (246 kicks)
+  double lying_torso_offset_m = 0.33;   // m, measured in play (61 falls, docs/calibration.md); 0 (off) until 0.6.3
+  double lying_torso_side_sd_m = 0.24;  // m, measured rms, the same falls; 0 until 0.6.3
+  double kick_torso_shift_m = 0.043;    // m, at the kick's middle, measured (246 kicks); 0 until 0.6.3
   // a kick turns the body between the ball's contact and the kick's end, by a turn drawn at the
   // contact: usually a few hundredths of a radian, now and then half a radian (a stumble). The walk's
   // odometry reports it when the walk resumes (the live engine's motion.skill_turn_odometry)

@@ -25,7 +25,7 @@ TEST(Robot, TheTorsoMovesOffTheFeetOnlyLyingAndKicking) {
   EXPECT_EQ(TorsoPose(s, p).p.x, 1.0);
   s.fallen_timer = 0.5;
   s.lying_offset = {-0.33, 0.1};
-  // off by default: the offset drawn is 0, and a kick without the form does not move it
+  // without the lying offset drawn the torso stays over the feet
   RobotState off = s;
   off.lying_offset = {};
   EXPECT_EQ(TorsoPose(off, p).p.x, 1.0);
@@ -38,6 +38,7 @@ TEST(Robot, TheTorsoMovesOffTheFeetOnlyLyingAndKicking) {
   s.fallen_timer = -1;
   s.kick_timer = p.kick_duration_s / 2;
   s.kick.foot = Foot::kRight;
+  p.kick_torso_shift_m = 0;
   EXPECT_EQ(TorsoPose(s, p).p.x, 1.0);  // the form off
   p.kick_torso_shift_m = 0.043;
   EXPECT_NEAR(TorsoPose(s, p).p.x, 1.0 - 0.043, 1e-12);  // a right-foot kick leans left
