@@ -210,7 +210,7 @@ void RegisterLiveTrack(CLI::App* parent, Context& ctx) {
       ->capture_default_str();
   cmd->add_option("--runs", so.runs, "soccer: runs, each until a goal or soccer.max_time_s")->capture_default_str()->check(CLI::Range(1, 10000));
   cmd->add_option("--type", so.robot_type, "soccer: robot type 0-4")->capture_default_str();
-  cmd->add_flag("--trace", so.trace, "soccer: one line a cycle on stderr (the command, the motion, the monitor's torso)");
+  cmd->add_flag("--trace", so.trace, "soccer: one line a cycle on stderr (the command, the motion, the monitor's torso, head and ball, the belief, the odometry, the believed camera, the neck; scripts/trace-stats.py reads it)");
   cmd->add_option("--agents", to.agents, "standing agents")->capture_default_str()->check(CLI::Range(1, 11));
   cmd->add_option("--seed", to.seed, "seed of the ball positions, directions and speeds")->capture_default_str();
   cmd->add_option("--seconds", seconds, "game seconds to run (default: standing.duration_s)")->check(CLI::Range(0.1, 1e6));
