@@ -343,13 +343,27 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
       const Vec2 hxy = torso.ToLocal({robot.head_m.x, robot.head_m.y});
       const Vec3 head{hxy.x, hxy.y, robot.head_m.z - robot.torso_m.z};
       const Vec3 cam = agent.world().camera().origin;
+      // this cycle's landmarks as the localiser placed them: their mean error along the true line
+      // of sight from the monitor's pose, and their mean true distance
+      int lm_n = 0;
+      double lm_range = 0, lm_dist = 0;
+      if (!agent.cycles().empty())
+        for (const auto& [id, z] : agent.cycles().back().landmarks_m) {
+          const Vec3 L = agent.world().field().landmarks[id];
+          const Vec2 t = torso.ToLocal({L.x, L.y});
+          const double d = Norm(t);
+          if (d < 1e-6) continue;
+          lm_range += Dot(z - t, t / d);
+          lm_dist += d;
+          ++lm_n;
+        }
       const Vec2 est = agent.cycles().empty() || agent.cycles().back().est_m.empty()
                            ? Vec2{}
                            : ToGlobal(self, agent.cycles().back().est_m[0]);
       std::fprintf(stderr,
                    "t %.2f run %d stage %d walk %.2f %.2f %.2f kick %d motion %d fallen %d est_roll %.1f est_pitch %.1f z %.3f up %.2f %.2f %.2f"
                    " self %.2f %.2f %.2f true %.2f %.2f %.2f odo %.5f %.5f %.5f ball %.2f %.2f view %d est %.2f %.2f"
-                   " head %.3f %.3f %.3f cam %.3f %.3f %.3f neck %.4f hyaw %.4f\n",
+                   " head %.3f %.3f %.3f cam %.3f %.3f %.3f neck %.4f hyaw %.4f lm %d %.4f %.4f\n",
                    t, run, static_cast<int>(stage), c.walk.vx_mps, c.walk.vy_mps, c.walk.omega_rps, c.kick ? 1 : 0,
                    static_cast<int>(agent.motion().state()), agent.motion().fallen() ? 1 : 0, att.roll_rad / kDegToRad,
                    att.pitch_rad / kDegToRad, robot.torso_m.z, robot.up.x, robot.up.y, robot.up.z, self.p.x, self.p.y, self.theta,
@@ -357,7 +371,8 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
                    agent.percepts().odometry.dy_m, agent.percepts().odometry.dtheta_rad, ball.x, ball.y,
                    !agent.cycles().empty() && agent.cycles().back().in_view ? 1 : 0, est.x, est.y, head.x, head.y, head.z,
                    cam.x, cam.y, cam.z, agent.percepts().neck_yaw_rad,
-                   NormalizeAngle(Atan2(robot.head_forward.y, robot.head_forward.x) - Atan2(robot.forward.y, robot.forward.x)));
+                   NormalizeAngle(Atan2(robot.head_forward.y, robot.head_forward.x) - Atan2(robot.forward.y, robot.forward.x)),
+                   lm_n, lm_n ? lm_range / lm_n : 0.0, lm_n ? lm_dist / lm_n : 0.0);
     }
     switch (stage) {
       case Stage::kPause: {

@@ -27,7 +27,7 @@ struct RobotParams {
   double turn_accel_rps2 = 2.27;  // rad/s^2, was 4.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   // motion noise: true motion differs from the walk engine's plan
   double motion_scale_sd = 0.08;      // 1, sd of the per-step speed scale error (foot slip), ours
-  double motion_scale_mean = 0.948;  // 1, was 1.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): true over planned distance
+  double motion_scale_mean = 0.926;  // 1, was 1.0, then 0.948 (calibrate's straight walks); measured in play on rcssserver3d 0.7.2, type 0 (docs/calibration.md, 0.6.3)
   double motion_turn_scale_mean = 0.999;  // 1, was 1.0; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): 1.000
   double motion_drift_sd_mps = 0.019;  // m/s, was 0.02; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
   double motion_turn_drift_sd_rps = 0.00966;  // rad/s, was 0.03; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md)
