@@ -15,12 +15,13 @@ void Describe(GetUpParams& p, ParamRegistry& r) {
   r.Add("time_scale", &p.time_scale, "", "every get-up frame's move and hold time multiplied by this", "ours", {0.2, 5});
   r.Add("settle_max_s", &p.settle_max_s, "s", "longest wait for rest before the last rise", "ours", {0, 5});
   r.Add("balance_kp", &p.balance_kp, "deg/deg", "back get-up, squat and rise: ankle pitch per degree of the feet's pitch from the ground",
-        "ours, chosen after trials on rcssserver3d 0.7.2 (0 to 3; 0.5 stood 75 % within 4 s of 60 falls, 0: 63 %; docs/motion.md)", {-5, 5});
+        "ours, found by scripts/getup-cma.py on rcssserver3d 0.7.2 (docs/motion.md; before it 0.5, chosen from trials of 0 to 3)", {-5, 5});
   r.Add("balance_kd_s", &p.balance_kd_s, "s", "back get-up, squat and rise: ankle pitch (deg) per deg/s of the feet's pitch rate",
         "ours, after trials on rcssserver3d 0.7.2 (0.02 to 0.1 stood at most 55 % within 4 s; docs/motion.md)", {-2, 2});
   r.Add("balance_squat", &p.balance_squat, "back get-up: the squat is balanced as well as the rise", "ours");
   r.Add("balance_hip_kp", &p.balance_hip_kp, "deg/deg",
-        "back get-up, squat and rise: hip pitch taken off per degree of the feet's pitch forward (a hip strategy; 0: none)", "ours", {-5, 5});
+        "back get-up, squat and rise: hip pitch taken off per degree of the feet's pitch forward (a hip strategy; 0: none)",
+        "ours, found by scripts/getup-cma.py on rcssserver3d 0.7.2 (docs/motion.md; 2 and more threw the body backwards)", {-5, 5});
   r.Add("balance_max_deg", &p.balance_max_deg, "deg", "back get-up: the largest ankle correction of the balance", "ours", {0, 60});
   r.Add("snap_wait_max_s", &p.snap_wait_max_s, "s",
         "back get-up: after the legs are thrown down, the longest wait for the torso to lie back before the legs snap in (0: none)",
@@ -39,8 +40,8 @@ void Describe(GetUpParams& p, ParamRegistry& r) {
         {-90, 90});
   r.Add("situp_shoulder_pitch_deg", &p.situp_shoulder_pitch_deg, "deg",
         "back get-up, the sit-up catch: the arms' shoulder pitch while the legs snap in (-90 down, 0 forward)",
-        "ours, chosen after trials on rcssserver3d 0.7.2 (-60 to +45; -20 caught about half the sit-ups, -60 none, +45 tipped them onto the front; "
-        "docs/motion.md)",
+        "ours, found by scripts/getup-cma.py on rcssserver3d 0.7.2 with the catch's frames (docs/motion.md; by hand before, -60 to +45 tried: "
+        "-20 caught about half the sit-ups, -60 none, +45 tipped them onto the front)",
         {-120, 120});
   r.Add("squat_wait_max_s", &p.squat_wait_max_s, "s", "back get-up: the squat waits at most this for rest before the rise (0: none)",
         "ours, after trials on rcssserver3d 0.7.2 (0.4 s: 67 % within 4 s of 60 falls, none: 68 %; docs/motion.md)", {0, 2});
@@ -93,14 +94,17 @@ KeyframeMotion GetUpFrontMotion(const GetUpParams& p) {
 
 KeyframeMotion GetUpBackMotion(const GetUpParams& p) {
   // found on rcssserver3d 0.7.2 by scripts/getup-search.py from data/getup/back_start.json, with
-  // three and then five falls per evaluation (docs/motion.md), rounded to the degree and 0.01 s
-  KeyframeMotion m{"getup_back", "ours, a random search on rcssserver3d 0.7.2 (scripts/getup-search.py)", {}};
+  // three and then five falls per evaluation (docs/motion.md), rounded to the degree and 0.01 s;
+  // the squats, the rise's time and the sit-up catch's snap by scripts/getup-cma.py (a CMA-ES over
+  // them and the balance's gains, 24 jittered falls a candidate; docs/motion.md), rounded the same way
+  KeyframeMotion m{"getup_back", "ours, random searches on rcssserver3d 0.7.2 (scripts/getup-search.py, scripts/getup-cma.py)", {}};
   const LegDeg snap_legs{.hip_yaw_pitch = -87, .hip_pitch = 99, .knee = -122, .ankle_pitch = 57};
-  const KeyFrame squat_frame =
-      Frame(Symmetric({.shoulder_pitch = -79, .shoulder_roll = 7}, {.hip_pitch = 68, .knee = -130, .ankle_pitch = 73}), 0.45, 0.02, p,
-            p.squat_wait_max_s);
-  const KeyFrame squat = p.balance_squat ? Balanced(squat_frame) : squat_frame;
-  const KeyFrame stand = Balanced(Frame(StandPose(), 0.65, 0.3, p));
+  // a squat: it may wait for rest (getup.squat_wait_max_s) and is balanced unless getup.balance_squat is off
+  auto squat = [&](const PoseDeg& pose, double move_s) {
+    const KeyFrame f = Frame(pose, move_s, 0.02, p, p.squat_wait_max_s);
+    return p.balance_squat ? Balanced(f) : f;
+  };
+  const KeyFrame stand = Balanced(Frame(StandPose(), 0.67, 0.3, p));
   // 0. on the back: the straight legs raised (a jackknife) with the thighs turned out, the arms
   // above the head: the torso sits up part way
   KeyFrame jackknife = Frame(Symmetric({.shoulder_pitch = 60, .shoulder_roll = 4}, {.hip_yaw_pitch = -39, .hip_pitch = 100, .ankle_pitch = 30}),
@@ -119,15 +123,18 @@ KeyframeMotion GetUpBackMotion(const GetUpParams& p) {
   // 2. the legs snapped in, the thighs wide open: the feet land under the hips, the torso over them
   m.frames.push_back(Frame(Symmetric({.shoulder_pitch = -60, .shoulder_roll = 2}, snap_legs), 0.12, 0.24, p));
   // 3. a deep squat on flat feet; 4. the stand
-  m.frames.push_back(squat);
+  m.frames.push_back(squat(Symmetric({.shoulder_pitch = -79, .shoulder_roll = 7}, {.hip_pitch = 64, .knee = -130, .ankle_pitch = 72}), 0.42));
   m.frames.push_back(stand);
   if (p.situp_catch) {
     m.frames.back().ends = true;
     // 5-7. the sit-up catch: the torso came up too far in the jackknife (it would fall back flat
-    // before the snap); the legs snap in at once under the sitting torso, the arms half forward
-    // keep it leaning over the feet, then the squat and the stand
-    m.frames.push_back(Frame(Symmetric({.shoulder_pitch = p.situp_shoulder_pitch_deg, .shoulder_roll = 2}, snap_legs), 0.12, 0.24, p));
-    m.frames.push_back(squat);
+    // before the snap); the legs snap in at once under the sitting torso (the hips a little less
+    // flexed, the knees less, the toes lower than the main snap's, held longer), the arms part way
+    // forward keep it leaning over the feet, then a squat with the hips more open and the stand
+    m.frames.push_back(Frame(Symmetric({.shoulder_pitch = p.situp_shoulder_pitch_deg, .shoulder_roll = 2},
+                                       {.hip_yaw_pitch = -87, .hip_pitch = 97, .knee = -119, .ankle_pitch = 32}),
+                             0.17, 0.40, p));
+    m.frames.push_back(squat(Symmetric({.shoulder_pitch = -72, .shoulder_roll = 7}, {.hip_pitch = 60, .knee = -130, .ankle_pitch = 75}), 0.46));
     m.frames.push_back(stand);
   }
   m.balance = {.kp = p.balance_kp, .kd_s = p.balance_kd_s, .max_deg = p.balance_max_deg, .hip_kp = p.balance_hip_kp};

@@ -21,11 +21,11 @@ struct GetUpParams {
   double time_scale = 1.0;     // every frame's move and hold time multiplied by this; ours
   double settle_max_s = 0.6;   // s, the longest a get-up waits for rest before its last rise; ours
   // the ankle balance of the back get-up's squat and rise (AnkleBalance, keyframe.h)
-  double balance_kp = 0.5;     // deg of ankle per deg of the feet's pitch; ours, tried on the server (docs/motion.md)
+  double balance_kp = 0.66;    // deg of ankle per deg of the feet's pitch; ours, found by scripts/getup-cma.py (docs/motion.md)
   double balance_kd_s = 0;     // deg of ankle per deg/s of the feet's pitch rate
   bool balance_squat = true;   // the squat balanced too, not only the rise
   double balance_max_deg = 25; // deg, the largest ankle correction
-  double balance_hip_kp = 0;   // deg of hip pitch (less flexion) per deg of the feet's pitch forward; 0: none
+  double balance_hip_kp = 0.57;  // deg of hip pitch (less flexion) per deg of the feet's pitch forward; 0: none; ours, scripts/getup-cma.py
   // the back get-up's legs snap in only once the torso lies back (its estimated pitch below
   // snap_wait_pitch_deg), waiting at most snap_wait_max_s after the legs are thrown down; 0: no wait
   double snap_wait_max_s = 0;       // s
@@ -35,7 +35,7 @@ struct GetUpParams {
   // situp_shoulder_pitch_deg instead of thrown down, then squats and stands
   bool situp_catch = true;
   double situp_pitch_deg = -10;           // deg, < 0 backwards
-  double situp_shoulder_pitch_deg = -20;  // deg, the arms while the legs snap in (-90 down, 0 forward)
+  double situp_shoulder_pitch_deg = -36;  // deg, the arms while the legs snap in (-90 down, 0 forward)
   double squat_wait_max_s = 0;      // s, the back get-up's squat waits at most this for rest before the rise; 0: none
   Status Validate() const;
 };
