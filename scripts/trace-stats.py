@@ -13,8 +13,8 @@ the odometry), as docs/calibration.md reports them.
                                              its turn's tail
   scripts/trace-stats.py sway TRACE...       the torso's position about its own 0.5 s mean
   scripts/trace-stats.py lag TRACE...        how many cycles the true motion follows the odometry by: the
-                                             shift of the odometry that best matches the torso's true
-                                             forward distance over windows of walking (--window)
+                                             correlation of the torso's true forward speed changes with
+                                             the odometry's, shifted (--window cycles of smoothing)
   scripts/trace-stats.py parts TRACE...      the naive ball estimate's error in the field split into the
                                              belief's position, its heading and the robot's own frame
                                              (the ball in view)
@@ -80,6 +80,25 @@ def wrap(a):
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
+def activity(r, names=('walking or standing', 'a kick or a get-up', 'lying')):
+    """What the body does in a cycle, as episodes.by_activity splits it."""
+    return names[2] if r['fallen'] else (names[1] if r['motion'] else names[0])
+
+
+def walking_spans(rs, min_len):
+    """The runs of consecutive walking cycles with odometry, within one run, of at least min_len."""
+    spans, cur = [], []
+    for r in rs + [None]:
+        ok = r is not None and not r['fallen'] and not r['motion'] and 'odo' in r
+        if not ok or (cur and cur[-1]['run'] != r['run']):
+            if len(cur) >= min_len:
+                spans.append(cur)
+            cur = []
+        if ok:
+            cur.append(r)
+    return spans
+
+
 def along_across(r):
     """The belief's position error in the true heading's frame."""
     (sx, sy, _), (tx, ty, th) = r['self'], r['true']
@@ -90,7 +109,7 @@ def along_across(r):
 def selfloc(rs, _):
     sums = collections.defaultdict(lambda: [0, 0.0, 0.0, 0.0])
     for r in rs:
-        kind = 'lying' if r['fallen'] else ('a kick or a get-up' if r['motion'] else 'walking or standing')
+        kind = activity(r)
         a, c = along_across(r)
         s = sums[kind]
         s[0] += 1
@@ -147,38 +166,34 @@ def odometry(rs, args):
 
 
 def lag(rs, args):
-    """The odometry shifted by L cycles against the true forward distance over windows of walking: the
-    L with the least squared difference is the lag of the body behind its odometry."""
+    """How many cycles the torso's true forward speed follows the odometry's: both smoothed over
+    --window cycles, their changes over the same span correlated with the odometry shifted by L
+    cycles; the L of the highest correlation is the body's lag behind its odometry."""
     w = args.window
-    # runs of walking cycles with odometry, each a list of (true pose, odometry)
-    spans, cur = [], []
-    for r in rs:
-        if r['fallen'] or r['motion'] or 'odo' not in r or (cur and cur[-1]['run'] != r['run']):
-            if len(cur) > w + 20:
-                spans.append(cur)
-            cur = []
-            if r['fallen'] or r['motion'] or 'odo' not in r:
-                continue
-        cur.append(r)
-    if len(cur) > w + 20:
-        spans.append(cur)
-    print(f'{len(spans)} spans of walking, {sum(len(s) for s in spans)} cycles')
-    print('shift (cycles) | mean squared difference over windows of {} cycles (cm^2) | true over odometry'.format(w))
-    for L in range(-2, 11):
-        sq, n, tr, od = 0.0, 0, 0.0, 0.0
-        for sp in spans:
-            for i in range(12, len(sp) - w - 12, 5):
-                a, b = sp[i]['true'], sp[i + w]['true']
-                c, s_ = math.cos(a[2]), math.sin(a[2])
-                true_fwd = c * (b[0] - a[0]) + s_ * (b[1] - a[1])
-                # the odometry of the cycles L before: the body does now what it planned L cycles ago
-                o = sum(sp[j]['odo'][0] for j in range(i + 1 - L, i + w + 1 - L))
-                sq += (true_fwd - o) ** 2
-                tr += true_fwd
-                od += o
-                n += 1
-        if n:
-            print(f'{L:+d} | {1e4 * sq / n:.3f} | {tr / max(1e-9, od):.3f}')
+    num, den_t, den_o = collections.Counter(), collections.Counter(), collections.Counter()
+    shifts = range(-5, 16)
+    for sp in walking_spans(rs, 4 * w):
+        fwd = []  # the true forward distance of each cycle, in the heading of its start
+        for p, r in zip(sp, sp[1:]):
+            c, s_ = math.cos(p['true'][2]), math.sin(p['true'][2])
+            fwd.append(c * (r['true'][0] - p['true'][0]) + s_ * (r['true'][1] - p['true'][1]))
+        odo = [r['odo'][0] for r in sp[1:]]
+
+        def smoothed_change(x):
+            m = [sum(x[i:i + w]) / w for i in range(len(x) - w + 1)]
+            return [m[i + w] - m[i] for i in range(len(m) - w)]
+        dt, do = smoothed_change(fwd), smoothed_change(odo)
+        for L in shifts:
+            for i in range(max(0, L), min(len(dt), len(do) + L)):
+                num[L] += dt[i] * do[i - L]
+                den_t[L] += dt[i] ** 2
+                den_o[L] += do[i - L] ** 2
+    if not num:
+        print('no span of walking long enough')
+        return
+    print(f'shift (cycles) | correlation of the speed changes over {w} cycles')
+    for L in shifts:
+        print(f'{L:+d} | {num[L] / math.sqrt(max(1e-18, den_t[L] * den_o[L])):.4f}')
 
 
 def parts(rs, _):
@@ -190,7 +205,7 @@ def parts(rs, _):
     for r in rs:
         if 'est' not in r or not r['view']:
             continue
-        kind = 'lying' if r['fallen'] else ('a kick or a get-up' if r['motion'] else 'walking or standing')
+        kind = activity(r)
         (sx, sy, sth), (tx, ty, tth) = r['self'], r['true']
         ex, ey = r['est']
         bx, by = r['ball']
@@ -255,8 +270,8 @@ def falls(rs, _):
         if r['run'] != prev['run']:
             kind = None
             continue
-        state = 'lying' if r['fallen'] else ('skill' if r['motion'] else 'walking')
-        before = 'lying' if prev['fallen'] else ('skill' if prev['motion'] else 'walking')
+        state = activity(r, ('walking', 'skill', 'lying'))
+        before = activity(prev, ('walking', 'skill', 'lying'))
         if state == 'walking':
             walking_s += 0.02
         if state == 'skill' and before != 'skill':
@@ -296,7 +311,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('what', choices=['selfloc', 'speed', 'odometry', 'lag', 'parts', 'skills', 'sway', 'falls'])
     ap.add_argument('traces', nargs='+')
-    ap.add_argument('--window', type=int, default=50, help='odometry: cycles per window')
+    ap.add_argument('--window', type=int, default=50, help='odometry: cycles per window; lag: cycles of smoothing (docs/calibration.md: 25)')
     args = ap.parse_args()
     try:
         rs = rows(args.traces)

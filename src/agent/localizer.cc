@@ -35,7 +35,6 @@ void Describe(LocalizerParams& p, ParamRegistry& r) {
   r.Add("landmarks_by_distance", &p.landmarks_by_distance,
         "landmarks placed at their measured distance and the field's height, on the percept's horizontal bearing, instead of along the believed camera's ray",
         "ours; measured better in both worlds (docs/calibration.md, 0.6.3); was off");
-  r.Add("by_distance_max_steep", &p.by_distance_max_steep, "1", "landmarks_by_distance: a landmark seen steeper than this is placed along the ray", "ours", {0, 100});
   r.Add("landmarks_while_busy", &p.landmarks_while_busy, "correct the pose with landmarks seen while a kick or a get-up runs (the live agent: simspark.landmarks_while_busy)", "ours");
 }
 

@@ -44,7 +44,8 @@ struct LocalizerParams {
   // landmarks placed by their measured distance and the field's height (sim::CameraToWalkAtHeight);
   // ours, measured better in both worlds (docs/calibration.md, 0.6.3)
   bool landmarks_by_distance = true;
-  double by_distance_max_steep = 1.0;  // 1, as perception.by_distance_max_steep
+  // 1, not a parameter of its own: the world model sets it from perception.by_distance_max_steep
+  double by_distance_max_steep = 1.0;
   double relocalize_min_separation_m = 4.0;  // m, the pair's observed separation at least this; ours
   int relocalize_after_gated_frames = 5;     // frames (every third cycle: 0.3 s); ours
   double relocalize_sd_xy_m = 0.3;           // m, the solved pose's position sd; ours

@@ -19,11 +19,9 @@ void Describe(PerceptionParams& p, ParamRegistry& r) {
   r.Add("walking_speed_mps", &p.walking_speed_mps, "m/s", "own speed above which the walking sd applies", "ours", {0, 10});
   r.Add("player_timeout_s", &p.player_timeout_s, "s", "a player unseen this long is forgotten", "ours", {0, 1e3});
   r.Add("say_max_age_s", &p.say_max_age_s, "s", "only balls seen this recently are broadcast", "ours", {0, 100});
-  r.Add("ball_while_fallen", &p.ball_while_fallen, "the trackers take the ball seen while lying (the live agent: simspark.ball_while_fallen)", "ours");
   r.Add("ball_by_distance", &p.ball_by_distance,
         "the ball placed at its measured distance and known height, on the percept's horizontal bearing, instead of along the believed camera's ray",
         "ours; measured better in both worlds (docs/calibration.md, 0.6.3); was off");
-  r.Add("ball_height_m", &p.ball_height_m, "m", "the ball's centre above the ground, for ball_by_distance", "SimSpark ball.rsg: its radius", {0, 1});
   r.Add("by_distance_max_steep", &p.by_distance_max_steep, "1",
         "ball_by_distance and localizer.landmarks_by_distance: a point seen steeper than this (height difference over horizontal distance) is placed along the ray",
         "ours", {0, 100});
@@ -58,8 +56,20 @@ WorldModel& WorldModel::operator=(const WorldModel& o) {
   return *this;
 }
 
+namespace {
+
+// The localiser's parameters with the placement's steepness limit, which the ball and the
+// landmarks share (perception.by_distance_max_steep).
+LocalizerParams LocalizerFor(const WorldModel::Config& c) {
+  LocalizerParams p = c.localizer;
+  p.by_distance_max_steep = c.perception.by_distance_max_steep;
+  return p;
+}
+
+}  // namespace
+
 WorldModel::WorldModel(const Config& config, std::vector<std::unique_ptr<track::BallTracker>> trackers, int control)
-    : config_(config), localizer_(config.localizer, config.field), trackers_(std::move(trackers)), fallback_(config.comm), control_(control) {
+    : config_(config), localizer_(LocalizerFor(config), config.field), trackers_(std::move(trackers)), fallback_(config.comm), control_(control) {
   KA_CHECK(!trackers_.empty());
   KA_CHECK(control_ >= 0 && control_ < num_trackers());
 }
@@ -109,7 +119,7 @@ void WorldModel::Update(const sim::Percepts& p) {
   if (p.has_vision && p.vision.ball && (config_.perception.ball_while_fallen || !p.fallen)) {
     const Spherical sph = sim::ToSpherical(*p.vision.ball);
     const PerceptionParams& pp = config_.perception;
-    const Vec3 w = pp.ball_by_distance ? sim::CameraToWalkAtHeight(camera_, sph, pp.ball_height_m, pp.by_distance_max_steep)
+    const Vec3 w = pp.ball_by_distance ? sim::CameraToWalkAtHeight(camera_, sph, config_.ball_radius_m, pp.by_distance_max_steep)
                                        : sim::CameraToWalk(camera_, sph);
     const track::BallMeasurement z = MakeBallMeasurement({w.x, w.y}, p.odometry, config_.perception, config_.cycle_s);
     measurement_ = z;

@@ -30,15 +30,16 @@ struct PerceptionParams {
   double walking_speed_mps = 0.05;    // m/s, believed own speed above which the walking sigma applies, ours
   double player_timeout_s = 4.0;      // s, a player not seen for this long is forgotten, ours
   double say_max_age_s = 0.5;         // s, only balls seen this recently are broadcast, ours
-  // the trackers take the ball seen while lying (the embedded robot sees nothing then; the live
-  // agent: simspark.ball_while_fallen), ours
+  // the trackers take the ball seen while lying; not a parameter of its own: the embedded robot sees
+  // nothing then, and the live session sets it from simspark.ball_while_fallen
   bool ball_while_fallen = true;
   // the ball placed by its measured distance and its known height (sim::CameraToWalkAtHeight) rather
   // than along the believed camera's ray: SimSpark's distances are good to 0.1 %, while the ray is
   // tilted by the IMU estimate's error (docs/calibration.md, 0.6.3), ours
   bool ball_by_distance = true;
-  double ball_height_m = 0.042;        // m, the ball's centre above the ground: its radius (SimSpark ball.rsg)
-  double by_distance_max_steep = 1.0;  // 1, nearer than this height difference over horizontal distance: along the ray, ours
+  // 1, the ball and the landmarks (localizer.landmarks_by_distance) seen steeper than this height
+  // difference over horizontal distance are placed along the ray, ours
+  double by_distance_max_steep = 1.0;
   Status Validate() const;
 };
 void Describe(PerceptionParams& p, ParamRegistry& r);
@@ -66,6 +67,7 @@ class WorldModel {
     double cycle_s = 0.02;
     track::CommParams comm;        // the paper's fallback: a heard ball replaces the percept after 3000 ms unseen
     double rolling_decay_per_s = 1.0616;  // 1/s, to roll a heard ball forward to now (simspark-measured.md)
+    double ball_radius_m = 0.042;  // m, the ball's centre above the ground, to place it by its distance (SimSpark ball.rsg)
     bool localize = true;          // false: the pose stays at the beam (a standing robot that knows where it was beamed)
     // the sd of the start pose belief: a beam lands uniformly within +-w of
     // its command, sd w / sqrt(3) (robot.beam_noise_*, known to the agent as SimSpark's rule)

@@ -109,6 +109,7 @@ agent::WorldModel::Config MakeWorldModelConfig(const Config& c) {
   w.cycle_s = c.sim.timing.cycle_s;
   w.comm = c.track.comm;
   w.rolling_decay_per_s = c.sim.ball.rolling_decay_per_s;
+  w.ball_radius_m = c.sim.ball.radius_m;
   // a uniform beam error of +-w has sd w / sqrt(3); a floor keeps the filter from certainty
   w.start_sd_xy_m = std::max(0.01, c.sim.robot.beam_noise_xy_m / std::sqrt(3.0));
   w.start_sd_theta_rad = std::max(0.01, c.sim.robot.beam_noise_rad / std::sqrt(3.0));

@@ -269,6 +269,54 @@ Result<SimsparkLiveResult> RunSimsparkTrack(const Config& config, const Simspark
   return r;
 }
 
+namespace {
+
+// One line of `simspark track --trace` on stderr (scripts/trace-stats.py reads it): the command,
+// the motion, the torso estimate, the monitor's torso, the belief, the odometry, the monitor's ball,
+// in view and the naive estimate, the monitor's head in the torso's heading frame and the believed
+// camera, the neck's yaw in the percept and the monitor's, and this cycle's landmarks as the
+// localiser placed them (their number, mean error along the true line of sight, mean distance).
+void PrintTraceLine(double t, int run, int stage, const live::NaoAgent& agent, const simspark::MonitorScene& scene) {
+  const sim::Command& c = agent.command();
+  const simspark::RobotTruth robot = scene.Robot(simspark::Side::kLeft, 1).value_or(simspark::RobotTruth{});
+  const motion::TorsoAttitude att = agent.motion().torso().attitude();
+  const Pose2 self = agent.world().self();
+  const Vec3 ball = scene.Ball().value_or(Vec3{});
+  const Frame2 torso(robot.pose);
+  const Vec2 hxy = torso.ToLocal({robot.head_m.x, robot.head_m.y});
+  const Vec3 head{hxy.x, hxy.y, robot.head_m.z - robot.torso_m.z};
+  const Vec3 cam = agent.world().camera().origin;
+  const live::CycleRecord* last = agent.cycles().empty() ? nullptr : &agent.cycles().back();
+  LandmarkErrorSums lm;
+  double lm_dist = 0;
+  if (last)
+    for (const auto& [id, z] : last->landmarks_m) {
+      const Vec3 L = agent.world().field().landmarks[id];
+      const Vec2 truth = torso.ToLocal({L.x, L.y});
+      lm.Add(z, truth);
+      lm_dist += Norm(truth);
+    }
+  long long lm_n = 0;
+  double lm_range = 0;
+  for (int i = 0; i < LandmarkErrorSums::kBins; ++i) lm_n += lm.n[i], lm_range += lm.range[i];
+  const Vec2 est = last && !last->est_m.empty() ? ToGlobal(self, last->est_m[0]) : Vec2{};
+  const sim::Odometry& odo = agent.percepts().odometry;
+  std::fprintf(stderr,
+               "t %.2f run %d stage %d walk %.2f %.2f %.2f kick %d motion %d fallen %d est_roll %.1f est_pitch %.1f z %.3f up %.2f %.2f %.2f"
+               " self %.2f %.2f %.2f true %.2f %.2f %.2f odo %.5f %.5f %.5f ball %.2f %.2f view %d est %.2f %.2f"
+               " head %.3f %.3f %.3f cam %.3f %.3f %.3f neck %.4f hyaw %.4f lm %lld %.4f %.4f\n",
+               t, run, stage, c.walk.vx_mps, c.walk.vy_mps, c.walk.omega_rps, c.kick ? 1 : 0,
+               static_cast<int>(agent.motion().state()), agent.motion().fallen() ? 1 : 0, att.roll_rad / kDegToRad,
+               att.pitch_rad / kDegToRad, robot.torso_m.z, robot.up.x, robot.up.y, robot.up.z, self.p.x, self.p.y, self.theta,
+               robot.pose.p.x, robot.pose.p.y, robot.pose.theta, odo.dx_m, odo.dy_m, odo.dtheta_rad, ball.x, ball.y,
+               last && last->in_view ? 1 : 0, est.x, est.y, head.x, head.y, head.z, cam.x, cam.y, cam.z,
+               agent.percepts().neck_yaw_rad,
+               NormalizeAngle(Atan2(robot.head_forward.y, robot.head_forward.x) - Atan2(robot.forward.y, robot.forward.x)),
+               lm_n, lm_n ? lm_range / static_cast<double>(lm_n) : 0.0, lm_n ? lm_dist / static_cast<double>(lm_n) : 0.0);
+}
+
+}  // namespace
+
 Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const SimsparkSoccerOptions& opt,
                                              std::vector<SimsparkSoccerRun>* runs) {
   if (opt.runs < 1) return Status::Error("--runs must be at least 1");
@@ -330,50 +378,7 @@ Result<SimsparkLiveResult> RunSimsparkSoccer(const Config& config, const Simspar
   s.set_on_clock([&]() -> Status {
     if (!kicked_off) return Status::Ok();
     const double now = agent.last().now_s.value_or(0), t = game_time();
-    if (opt.trace) {
-      const sim::Command& c = agent.command();
-      const simspark::RobotTruth robot = s.scene().Robot(simspark::Side::kLeft, 1).value_or(simspark::RobotTruth{});
-      const motion::TorsoAttitude att = agent.motion().torso().attitude();
-      const Pose2 self = agent.world().self();
-      // the monitor's ball, and the first tracker's estimate (naive) in the field through the belief
-      const Vec3 ball = s.scene().Ball().value_or(Vec3{});
-      // the head's centre in the torso's heading frame (the monitor's), and where the agent believes
-      // its camera is in its walking frame
-      const Frame2 torso(robot.pose);
-      const Vec2 hxy = torso.ToLocal({robot.head_m.x, robot.head_m.y});
-      const Vec3 head{hxy.x, hxy.y, robot.head_m.z - robot.torso_m.z};
-      const Vec3 cam = agent.world().camera().origin;
-      // this cycle's landmarks as the localiser placed them: their mean error along the true line
-      // of sight from the monitor's pose, and their mean true distance
-      int lm_n = 0;
-      double lm_range = 0, lm_dist = 0;
-      if (!agent.cycles().empty())
-        for (const auto& [id, z] : agent.cycles().back().landmarks_m) {
-          const Vec3 L = agent.world().field().landmarks[id];
-          const Vec2 t = torso.ToLocal({L.x, L.y});
-          const double d = Norm(t);
-          if (d < 1e-6) continue;
-          lm_range += Dot(z - t, t / d);
-          lm_dist += d;
-          ++lm_n;
-        }
-      const Vec2 est = agent.cycles().empty() || agent.cycles().back().est_m.empty()
-                           ? Vec2{}
-                           : ToGlobal(self, agent.cycles().back().est_m[0]);
-      std::fprintf(stderr,
-                   "t %.2f run %d stage %d walk %.2f %.2f %.2f kick %d motion %d fallen %d est_roll %.1f est_pitch %.1f z %.3f up %.2f %.2f %.2f"
-                   " self %.2f %.2f %.2f true %.2f %.2f %.2f odo %.5f %.5f %.5f ball %.2f %.2f view %d est %.2f %.2f"
-                   " head %.3f %.3f %.3f cam %.3f %.3f %.3f neck %.4f hyaw %.4f lm %d %.4f %.4f\n",
-                   t, run, static_cast<int>(stage), c.walk.vx_mps, c.walk.vy_mps, c.walk.omega_rps, c.kick ? 1 : 0,
-                   static_cast<int>(agent.motion().state()), agent.motion().fallen() ? 1 : 0, att.roll_rad / kDegToRad,
-                   att.pitch_rad / kDegToRad, robot.torso_m.z, robot.up.x, robot.up.y, robot.up.z, self.p.x, self.p.y, self.theta,
-                   robot.pose.p.x, robot.pose.p.y, robot.pose.theta, agent.percepts().odometry.dx_m,
-                   agent.percepts().odometry.dy_m, agent.percepts().odometry.dtheta_rad, ball.x, ball.y,
-                   !agent.cycles().empty() && agent.cycles().back().in_view ? 1 : 0, est.x, est.y, head.x, head.y, head.z,
-                   cam.x, cam.y, cam.z, agent.percepts().neck_yaw_rad,
-                   NormalizeAngle(Atan2(robot.head_forward.y, robot.head_forward.x) - Atan2(robot.forward.y, robot.forward.x)),
-                   lm_n, lm_n ? lm_range / lm_n : 0.0, lm_n ? lm_dist / lm_n : 0.0);
-    }
+    if (opt.trace) PrintTraceLine(t, run, static_cast<int>(stage), agent, s.scene());
     switch (stage) {
       case Stage::kPause: {
         auto ready = pause.Step(s, now, t, agent.motion().busy());

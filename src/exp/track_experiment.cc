@@ -158,19 +158,18 @@ void ScoreEstimate(ErrorSums& e, const Frame2& self, Vec2 local, Vec2 truth, con
   e.ego_abs_y += std::abs(local.y - ego_truth.y);
 }
 
-void ScoreCycle(RunOutcome& out, Activity activity, const Pose2& self, const std::vector<Vec2>& est_m, Vec2 ball,
-                const Pose2& truth_pose, bool in_view) {
-  ActivitySums& a = out.by_activity[static_cast<int>(activity)];
+void ScoreCycle(RunOutcome& out, std::optional<Activity> activity, const Pose2& self, const std::vector<Vec2>& est_m,
+                Vec2 ball, const Pose2& truth_pose, bool in_view) {
   if (out.errors.size() != est_m.size()) out.errors.assign(est_m.size(), {});
-  if (a.errors.size() != est_m.size()) a.errors.assign(est_m.size(), {});
   const Frame2 self_frame(self), truth_frame(truth_pose);
-  for (std::size_t k = 0; k < est_m.size(); ++k) {
-    ScoreEstimate(out.errors[k], self_frame, est_m[k], ball, truth_frame, in_view);
-    ScoreEstimate(a.errors[k], self_frame, est_m[k], ball, truth_frame, in_view);
-  }
+  for (std::size_t k = 0; k < est_m.size(); ++k) ScoreEstimate(out.errors[k], self_frame, est_m[k], ball, truth_frame, in_view);
   const double ex = std::abs(self.p.x - truth_pose.p.x), ey = std::abs(self.p.y - truth_pose.p.y);
   out.self_loc_abs_x += ex;
   out.self_loc_abs_y += ey;
+  if (!activity) return;
+  ActivitySums& a = out.by_activity[static_cast<int>(*activity)];
+  if (a.errors.size() != est_m.size()) a.errors.assign(est_m.size(), {});
+  for (std::size_t k = 0; k < est_m.size(); ++k) ScoreEstimate(a.errors[k], self_frame, est_m[k], ball, truth_frame, in_view);
   ++a.cycles;
   a.self_abs_x += ex;
   a.self_abs_y += ey;

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -129,8 +130,9 @@ std::string TrackLogHeader(const std::vector<std::string>& trackers);
 
 // Scores one cycle: every tracker's estimate `est_m` (torso frame, placed with the agent's pose
 // belief `self`) against the true ball, and the belief against the true pose, overall and for the
-// cycle's activity. Sizes the run's sums on its first call.
-void ScoreCycle(RunOutcome& out, Activity activity, const Pose2& self, const std::vector<Vec2>& est_m, Vec2 ball,
+// cycle's activity (none: the overall sums only, as for a log without the body's columns). Sizes
+// the run's sums on its first call.
+void ScoreCycle(RunOutcome& out, std::optional<Activity> activity, const Pose2& self, const std::vector<Vec2>& est_m, Vec2 ball,
                 const Pose2& truth_pose, bool in_view);
 
 Result<TrackResult> RunTrackExperiment(const Config& config, const TrackOptions& options);

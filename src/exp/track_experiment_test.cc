@@ -57,6 +57,17 @@ TEST(TrackExperiment, ReplayOfTheLogGivesTheSameErrors) {
     EXPECT_EQ(l.inview_mae_x_m, r.inview_mae_x_m) << l.name;
     EXPECT_EQ(l.inview_mae_y_m, r.inview_mae_y_m) << l.name;
   }
+  // the log's body columns split the replay's errors as the live run's, and its self-localisation
+  ASSERT_EQ(replay->runs.size(), live->runs.size());
+  for (std::size_t i = 0; i < live->runs.size(); ++i) {
+    EXPECT_EQ(replay->runs[i].self_loc_abs_x, live->runs[i].self_loc_abs_x) << i;
+    for (int a = 0; a < kActivities; ++a) {
+      EXPECT_EQ(replay->runs[i].by_activity[a].cycles, live->runs[i].by_activity[a].cycles) << i << " " << a;
+      if (live->runs[i].by_activity[a].cycles > 0) {
+        EXPECT_EQ(replay->runs[i].by_activity[a].errors[0].abs_x, live->runs[i].by_activity[a].errors[0].abs_x) << i;
+      }
+    }
+  }
 }
 
 TEST(TrackExperiment, MalformedLogsAreRefusedWithAReason) {

@@ -34,6 +34,9 @@ Result<TrackResult> ReplayTrackLog(const Config& c, const std::string& text, con
                                 "heard_vy", "heard_age_s", "in_view"};
   for (const char* k : kNeed)
     if (!col.count(k)) return Status::Error(name + ": not a track log (no column '" + std::string(k) + "')");
+  // what the body did (logs since 0.6.3): the errors are then split by it, as in the live run
+  const bool has_activity = col.count("fallen") > 0 && col.count("busy") > 0;
+  std::vector<Vec2> est;
 
   TrackResult res;
   res.trackers = track::TrackerNames();
@@ -110,11 +113,17 @@ Result<TrackResult> ReplayTrackLog(const Config& c, const std::string& text, con
     const Vec2 truth{get("ball_x"), get("ball_y")};
     const Pose2 truth_pose{{get("agent_x"), get("agent_y")}, get("agent_theta")};
     const bool in_view = get("in_view") != 0;
-    const Frame2 self_frame(self), truth_frame(truth_pose);
+    est.clear();
     for (int k = 0; k < nt; ++k) {
       const auto e = trackers[k]->Estimate();
-      ScoreEstimate(out->errors[k], self_frame, e.valid ? e.pos_m : Vec2{}, truth, truth_frame, in_view);
+      est.push_back(e.valid ? e.pos_m : Vec2{});
     }
+    std::optional<Activity> activity;
+    if (has_activity) {
+      if (!has("fallen") || !has("busy")) return Status::Error(name + ": row " + std::to_string(row_no) + ": column fallen or busy is empty");
+      activity = ActivityOf(get("fallen") != 0, get("busy") != 0);
+    }
+    ScoreCycle(*out, activity, self, est, truth, truth_pose, in_view);
     ++out->cycles;
     out->sim_seconds = get("time_s") + dt;
   }

@@ -449,7 +449,9 @@ TEST(Simulator, AKickTurnsTheBodyAfterTheContactAndOdometryReportsItAfter) {
       // no turn before the contact; odometry silent while the kick runs
       const RobotState& s = sim.truth().robots[0].state;
       if (s.kick_timer >= 0 && s.kick_timer < rp.kick_contact_s) before_contact = std::max(before_contact, std::abs(s.pose.theta - 0.5));
-      if (per.motion_busy) EXPECT_EQ(per.odometry.dtheta_rad, 0.0);
+      if (per.motion_busy) {
+        EXPECT_EQ(per.odometry.dtheta_rad, 0.0);
+      }
       sim.Act(0, kick);
       kick.kick.reset();
       sim.Step();
@@ -466,7 +468,7 @@ TEST(Simulator, AKickTurnsTheBodyAfterTheContactAndOdometryReportsItAfter) {
 }
 
 // A toppling kick falls robot.kick_fall_after_contact_s after the ball's contact.
-TEST(Simulator, AToppingKickFallsAfterTheContact) {
+TEST(Simulator, ATopplingKickFallsAfterTheContact) {
   SimParams params = Quiet();
   params.robot.kick_fall_probability = 1.0;
   params.robot.kick_fall_after_contact_s = 0.5;
