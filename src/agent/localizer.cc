@@ -26,7 +26,8 @@ void Describe(LocalizerParams& p, ParamRegistry& r) {
   r.Add("max_landmark_distance_m", &p.max_landmark_distance_m, "m", "farther landmarks are ignored (the live agent: simspark.max_landmark_distance_m)", "ours", {0.5, 100});
   r.Add("fall_sd_xy_m", &p.fall_sd_xy_m, "m", "after a fall the position sd is raised to at least this (0: off; the live agent: simspark.fall_sd_xy_m)", "ours", {0, 10});
   r.Add("fall_sd_theta_rad", &p.fall_sd_theta_rad, "rad", "after a fall the heading sd is raised to at least this (0: off; the live agent: simspark.fall_sd_theta_rad)", "ours", {0, 4});
-  r.Add("landmarks_while_fallen", &p.landmarks_while_fallen, "correct the pose with landmarks seen while fallen (the live agent: simspark.landmarks_while_fallen)", "ours");
+  r.Add("landmarks_while_fallen", &p.landmarks_while_fallen, "correct the pose with landmarks seen while fallen (the live agent: simspark.landmarks_while_fallen)",
+        "ours: off, a lying robot's camera is not where the upright camera model puts it; was on until 0.6.4, when the embedded robot was blind while down");
   r.Add("relocalize", &p.relocalize, "after a fall or a run of gated frames, the pose is solved anew from two landmarks of one frame (the live agent: simspark.relocalize)", "ours");
   r.Add("relocalize_min_separation_m", &p.relocalize_min_separation_m, "m", "re-localisation: the landmark pair observed at least this far apart", "ours", {0.1, 100});
   r.Add("relocalize_after_gated_frames", &p.relocalize_after_gated_frames, "frames", "re-localisation after this many frames in a row with every landmark gated out", "ours", {1, 1000});

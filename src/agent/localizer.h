@@ -30,9 +30,10 @@ struct LocalizerParams {
   // 0: off (the embedded robot, whose falls move it nowhere); ours
   double fall_sd_xy_m = 0.0;
   double fall_sd_theta_rad = 0.0;
-  // landmarks taken while fallen: the embedded robot's camera stays where an upright one's would,
-  // a real lying robot's does not (its torso estimate is not made for lying); ours
-  bool landmarks_while_fallen = true;
+  // landmarks taken while fallen: off, in both worlds a lying robot's camera is not where the
+  // upright camera model puts it (the embedded robot is down with robot.lying_vision); ours, was on
+  // until 0.6.4, when the embedded robot was blind while down
+  bool landmarks_while_fallen = false;
   // landmarks taken while a kick or a get-up runs: the embedded robot's torso estimate is as good
   // then as when it walks; a real one's, after a get-up's swings, is not yet; ours
   bool landmarks_while_busy = true;

@@ -7,6 +7,7 @@ namespace ka::sim {
 
 Status RobotParams::Validate() const {
   if (kick_contact_s >= kick_duration_s) return Status::Error("robot.kick_contact_s must be below robot.kick_duration_s");
+  if (getup_busy_tail_s >= getup_time_s && getup_time_s > 0) return Status::Error("robot.getup_busy_tail_s must be below robot.getup_time_s");
   if (kick_contact_s + kick_fall_after_contact_s >= kick_duration_s)
     return Status::Error("robot.kick_contact_s plus robot.kick_fall_after_contact_s must be below robot.kick_duration_s");
   if (kick_min_distance_m > kick_max_distance_m) return Status::Error("robot.kick_min_distance_m must not exceed robot.kick_max_distance_m");
@@ -69,6 +70,9 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         "simspark calibrate's kicks from a settled stand: 0 of 131); was 0.0", unit);
   r.Add("kick_fall_after_contact_s", &p.kick_fall_after_contact_s, "s", "a toppling kick falls this long after the ball's contact",
         "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: median 2.21 s into the kick, 164 falls (docs/calibration.md)", {0, 10});
+  r.Add("kick_fall_leaves_ball", &p.kick_fall_leaves_ball, "a toppling kick (robot.kick_fall_probability) leaves the ball where it is",
+        "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 45 of 47 kicks that fell moved the ball less than 1 cm, "
+        "the other two 0.65 m (docs/calibration.md, 0.6.4); was off (the toppling kick kicked the ball) until 0.6.4");
   r.Add("collision_fall_speed_mps", &p.collision_fall_speed_mps, "m/s", "relative speed above which robots may topple on contact", "ours", pos);
   r.Add("collision_fall_probability", &p.collision_fall_probability, "1", "chance each robot topples when such a contact starts", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): no flat part, see robot.collision_fall_per_mps; was 0.25", unit);
   r.Add("collision_fall_per_mps", &p.collision_fall_per_mps, "1/(m/s)", "added to robot.collision_fall_probability per m/s of closing speed (the chance at most 1)", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the robots that fell over their closing speeds, 28 robots meeting at 0.45-0.93 m/s; was 0 (a flat chance)", {0, 100});
@@ -86,7 +90,7 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("back_fall_shift_m", &p.back_fall_shift_m, "m",
         "mean shift backwards along the heading that a fall backwards and its get-up give the body (besides robot.fall_shift_sd_m), unknown to odometry",
         "ours: 0, off; measured 0.13 m (20 back falls, docs/calibration.md), but off as robot.fall_shift_sd_m", {0, 10});
-  r.Add("back_fall_share", &p.back_fall_share, "1", "share of the falls that go backwards (drawn only when robot.back_fall_shift_m > 0)",
+  r.Add("back_fall_share", &p.back_fall_share, "1", "share of the falls that go backwards (drawn for the forms that need it: robot.back_fall_shift_m, robot.lying_*)",
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer: 37 of 42 falls began their get-up on the back (falls_back, seeds 2-5, docs/calibration.md); was 0.5", unit);
   r.Add("beam_noise_xy_m", &p.beam_noise_xy_m, "m", "a beam lands uniformly within +- this of the commanded x and y",
         "simspark-measured.md: +-0.05 m", {0, 1});
@@ -99,6 +103,18 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 0.24 m rms over 61 falls (docs/calibration.md); was 0 (off) until 0.6.3", {0, 2});
   r.Add("kick_torso_shift_m", &p.kick_torso_shift_m, "m", "kicking, the torso leant this far over the support foot at the kick's middle",
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 0.043 m over 246 kicks (docs/calibration.md); was 0 (off) until 0.6.3", {0, 0.5});
+  r.Add("lying_vision", &p.lying_vision, "the camera goes on working while the robot is down, from the lying torso (robot.lying_pitch_*, robot.lying_height_*); off: blind while down",
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: the real robot's camera sees the ball in 49 % of its cycles on the back and 26 % on the front (docs/calibration.md, 0.6.4); was off (blind) until 0.6.4");
+  r.Add("lying_pitch_back_rad", &p.lying_pitch_back_rad, "rad", "down after a fall backwards, the torso's pitch (forward positive)",
+        "measured the same way: the monitor's torso tilt, mean over the first 70 % of 42 back falls' down time (5016 cycles), 74.9 deg (docs/calibration.md, 0.6.4)", {-3.1416, 0});
+  r.Add("lying_pitch_front_rad", &p.lying_pitch_front_rad, "rad", "down after a fall forwards, the torso's pitch (past flat: the front get-up's pike)",
+        "measured the same way: 8 front falls (2408 cycles), 101.8 deg (docs/calibration.md, 0.6.4)", {0, 3.1416});
+  r.Add("lying_height_back_m", &p.lying_height_back_m, "m", "down after a fall backwards, the torso centre's height",
+        "measured the same way: 0.090 m over the 42 back falls (docs/calibration.md, 0.6.4)", {0, 1});
+  r.Add("lying_height_front_m", &p.lying_height_front_m, "m", "down after a fall forwards, the torso centre's height",
+        "measured the same way: 0.134 m over the 8 front falls (docs/calibration.md, 0.6.4)", {0, 1});
+  r.Add("lying_turn_sd_rad", &p.lying_turn_sd_rad, "rad", "down, sd of the lying torso's turn from the walking frame's heading (drawn at the fall, undone by the rise; the IMU estimate and odometry do not see it)",
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: the monitor's torso axis against the belief's heading over the first 60 % of 42 back falls' down time, rms 33.7 deg (docs/calibration.md, 0.6.4); was 0 (off) until 0.6.4", {0, 3.1416});
   r.Add("kick_turn_sd_rad", &p.kick_turn_sd_rad, "rad", "a kick's turn of the body, from the contact to the end: sd of the usual turn",
         "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: rms of the 970 of 1007 kicks ended upright "
         "that turned at most 0.1 rad (scripts/trace-stats.py skills, docs/calibration.md); was 0", {0, 3});
@@ -107,18 +123,37 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("kick_big_turn_sd_rad", &p.kick_big_turn_sd_rad, "rad", "sd of a far turn",
         "measured the same way: the rms of those 37, 0.51 rad; most turned to the right, the model draws either side (docs/calibration.md); was 0", {0, 3});
   r.Add("getup_time_s", &p.getup_time_s, "s", "time lying plus getting up", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls; was 3.5", {0, 60});
+  r.Add("getup_busy_tail_s", &p.getup_busy_tail_s, "s", "the get-up's last part, up enough that the percept's fallen has cleared, the motion still busy",
+        "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 2595 cycles over 50 falls, 1.04 s a fall (docs/calibration.md, 0.6.4); was 0 until 0.6.4", {0, 60});
   r.Add("contact_friction", &p.contact_friction, "1", "share of two touching robots' sliding past each other that the contact stops (1: they stick)",
         "SimSpark: every contact has friction mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)", unit);
 }
 
 bool MotionBusy(const RobotState& s) { return s.kick_timer >= 0 || s.fallen_timer >= 0; }
 
+bool ShowsFallen(const RobotState& s, const RobotParams& p) {
+  return s.fallen_timer >= 0 && s.fallen_timer < p.getup_time_s - p.getup_busy_tail_s;
+}
+
+double GetUpRise(const RobotState& s, const RobotParams& p) {
+  if (s.fallen_timer < 0 || p.getup_time_s <= 0) return 0;
+  return std::clamp((s.fallen_timer / p.getup_time_s - 0.6) / 0.4, 0.0, 1.0);
+}
+
+double TorsoHeight(const RobotState& s, const RobotParams& p, double standing_m) {
+  if (s.fallen_timer < 0 || !p.lying_vision) return standing_m;
+  const double lying = s.fell_back ? p.lying_height_back_m : p.lying_height_front_m;
+  return lying + (standing_m - lying) * GetUpRise(s, p);
+}
+
 Pose2 TorsoPose(const RobotState& s, const RobotParams& p) {
   Vec2 offset;
   if (s.fallen_timer >= 0 && p.getup_time_s > 0) {
     // on the ground, then back over the feet during the last 40 % of the get-up
-    const double u = std::clamp((s.fallen_timer / p.getup_time_s - 0.6) / 0.4, 0.0, 1.0);
-    offset = s.lying_offset * (1.0 - u);
+    const double down = 1.0 - GetUpRise(s, p);
+    offset = s.lying_offset * down;
+    // the lying torso twisted from the walking frame's heading
+    if (s.lying_turn != 0) return {ToGlobal(s.pose, offset), NormalizeAngle(s.pose.theta + s.lying_turn * down)};
   } else if (s.kick_timer >= 0 && p.kick_torso_shift_m > 0 && p.kick_duration_s > 0) {
     // leant over the support foot, the other one's side from the kicking foot
     const double side = s.kick.foot == Foot::kRight ? 1.0 : -1.0;
@@ -229,6 +264,11 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, const Ro
   // the estimate leans against the walk's direction, in proportion to its speed
   s.imu_error.pitch_rad -= p.imu_lean_forward_rad * (s.vel_body.x / p.max_forward_mps);
   s.imu_error.roll_rad -= p.imu_lean_side_rad * (s.vel_body.y / p.max_side_mps);
+  // down: the torso lies pitched back or forward, and the get-up's rise brings it upright
+  if (s.fallen_timer >= 0 && p.lying_vision) {
+    const double lying = s.fell_back ? p.lying_pitch_back_rad : p.lying_pitch_front_rad;
+    s.sway = {0, lying * (1.0 - GetUpRise(s, p)), 0};
+  }
 
   // motion timers
   if (s.kick_timer >= 0) {

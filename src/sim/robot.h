@@ -73,6 +73,11 @@ struct RobotParams {
   // 1, was 0.0; measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 164 of 1372 kicks (docs/calibration.md)
   double kick_fall_probability = 0.12;
   double kick_fall_after_contact_s = 0.87;  // s, a toppling kick falls this long after the contact; measured: median 2.21 s into the kick, 164 falls
+  // a toppling kick leaves the ball where it is (the foot misses it as the body goes over); measured in
+  // play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 45 of 47 kicks
+  // that fell moved the ball less than 1 cm, the other two 0.65 m (docs/calibration.md, 0.6.4); false:
+  // it kicks the ball as any other (until 0.6.4)
+  bool kick_fall_leaves_ball = true;
   // falls
   double collision_fall_speed_mps = 0.3;  // m/s, relative speed above which a robot collision may topple, ours
   double collision_fall_probability = 0.0;  // 1, was 0.25; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): no flat part, the chance grows with the closing speed
@@ -85,7 +90,7 @@ struct RobotParams {
   double fall_shift_sd_m = 0.0;   // m, sd in x and in y of where a fall's get-up leaves the body (moved when it ends), ours: off, though measured (docs/calibration.md): moving the body at once makes contacts the real robots do not show
   double fall_turn_sd_rad = 0.18;  // rad, sd of the heading a fall's get-up turns the body by, was 0; measured on rcssserver3d 0.7.2, type 0, by simspark getup --trace (40 falls) and the back share (docs/calibration.md)
   double back_fall_shift_m = 0.0;  // m, how far a fall backwards and the back get-up move the body back along its heading (mean), ours: off, though measured 0.13 (docs/calibration.md): as robot.fall_shift_sd_m
-  double back_fall_share = 0.88;   // 1, share of the falls that go backwards (with robot.back_fall_shift_m > 0), was 0.5; measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer (37 of 42 falls, docs/calibration.md)
+  double back_fall_share = 0.88;   // 1, share of the falls that go backwards (for robot.back_fall_shift_m and the lying forms), was 0.5; measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer (37 of 42 falls, docs/calibration.md)
   double beam_noise_xy_m = 0.05;      // m, a beam lands uniformly within +-this of the commanded x and y (simspark-measured.md)
   double beam_noise_rad = 0.17453;    // rad, and within +-10 degrees of the commanded heading (simspark-measured.md)
   // where the torso is, besides the walking frame: lying, this far back (a back fall) or ahead of
@@ -94,6 +99,23 @@ struct RobotParams {
   double lying_torso_offset_m = 0.33;   // m, measured in play (61 falls, docs/calibration.md); 0 (off) until 0.6.3
   double lying_torso_side_sd_m = 0.24;  // m, measured rms, the same falls; 0 until 0.6.3
   double kick_torso_shift_m = 0.043;    // m, at the kick's middle, measured (246 kicks); 0 until 0.6.3
+  // the camera goes on working while the robot is down, from a lying torso: pitched this far (back
+  // falls negative) with its centre this high, then back upright during the get-up's last 40 %, as
+  // the lying offset. The IMU estimate reports the lying attitude. Measured in play on rcssserver3d
+  // 0.7.2, type 0, by simspark track --scenario soccer --trace: the torso's tilt from the monitor's
+  // up axis and its height over the first 70 % of the down time (docs/calibration.md, 0.6.4); false:
+  // blind while down (until 0.6.4)
+  bool lying_vision = true;
+  double lying_pitch_back_rad = -1.31;  // rad, -74.9 deg: 42 back falls, 5016 cycles down
+  double lying_pitch_front_rad = 1.78;  // rad, 101.8 deg: 8 front falls, 2408 cycles (past flat: the front get-up's pike)
+  double lying_height_back_m = 0.090;   // m, the torso centre above the ground, the same back falls
+  double lying_height_front_m = 0.134;  // m, the same front falls
+  // rad, sd of the turn of the lying torso from the walking frame's heading, drawn at the fall (the
+  // body twists as it falls), undone by the rise; unknown to the IMU estimate and to odometry (the
+  // get-up's own lasting turn is robot.fall_turn_sd_rad). Measured the same way: the heading of the
+  // monitor's torso axis against the belief's over the first 60 % of 42 back falls' down time, rms
+  // 33.7 deg (mean -13.9; docs/calibration.md, 0.6.4); 0: off
+  double lying_turn_sd_rad = 0.59;
   // a kick turns the body between the ball's contact and the kick's end, by a turn drawn at the
   // contact: usually a few hundredths of a radian, now and then half a radian (a stumble). The walk's
   // odometry reports it when the walk resumes (the live engine's motion.skill_turn_odometry)
@@ -104,6 +126,11 @@ struct RobotParams {
   double kick_big_turn_probability = 0.037; // 1, 37 of the 1007 turned more
   double kick_big_turn_sd_rad = 0.51;       // rad, their rms (most of them to the right)
   double getup_time_s = 3.35;  // s, was 3.5; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls
+  // s, the get-up's last part: up enough that the fall detection has cleared (the percept's fallen off),
+  // the motion still running (motion_busy on); measured in play on rcssserver3d 0.7.2, type 0, by
+  // simspark track --scenario soccer --trace: 2595 cycles over 50 falls, 1.04 s a fall
+  // (docs/calibration.md, 0.6.4); was 0 (fallen until the get-up's end) until 0.6.4
+  double getup_busy_tail_s = 1.04;
   // contact
   double contact_friction = 1.0;      // 1, share of two touching robots' sliding past each other that the contact stops (1: they stick), SimSpark contacts have mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)
 
@@ -135,14 +162,24 @@ struct RobotState {
   Vec2 getup_shift;                // where the get-up will leave the body, field frame (drawn at the fall)
   double getup_turn = 0;           // and how far it turns it
   Vec2 lying_offset;               // where the torso lies from the walking frame, body frame (drawn at the fall)
+  bool fell_back = false;          // the fall went backwards (drawn at the fall, with the forms that need it)
+  double lying_turn = 0;           // the lying torso's turn from the walking frame (drawn at the fall)
   // what the walk engine believes it moved over the last step
   Odometry odometry;
 };
 
 bool MotionBusy(const RobotState& s);
+// What the percept calls fallen: down, before the get-up's busy tail (robot.getup_busy_tail_s).
+bool ShowsFallen(const RobotState& s, const RobotParams& p);
 // The torso's pose: the walking frame's, moved while lying (robot.lying_torso_*) and while kicking
 // (robot.kick_torso_shift_m). The camera and the truth's robot pose follow it; the feet do not.
 Pose2 TorsoPose(const RobotState& s, const RobotParams& p);
+// Down (fallen_timer >= 0): how far the get-up has brought the torso back over the feet, 0 lying to
+// 1 up, over the get-up's last 40 %; 0 when not down.
+double GetUpRise(const RobotState& s, const RobotParams& p);
+// The lying torso's height above the ground while down with robot.lying_vision (the rise brings it
+// to `standing_m`); `standing_m` otherwise.
+double TorsoHeight(const RobotState& s, const RobotParams& p, double standing_m);
 
 // What a step derives from the parameters and the cycle length alone: the
 // decay a = exp(-dt / tau) and innovation scale sqrt(1 - a^2) of the

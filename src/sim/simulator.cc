@@ -105,7 +105,10 @@ void Simulator::PlaceRobot(int i, const Pose2& pose) {
 void Simulator::SenseVision(int i, VisionFrame* out) {
   const RobotTruth& me = world_.robots[i];
   const RobotState& s = me.state;
-  const CameraPose cam = ToField(ComputeCameraPose(params_.camera, s.sway, s.neck_yaw, s.neck_pitch), TorsoPose(s, params_.robot));
+  // down, the torso lies lower (robot.lying_vision)
+  CameraGeometry g = params_.camera;
+  g.torso_height_m = TorsoHeight(s, params_.robot, g.torso_height_m);
+  const CameraPose cam = ToField(ComputeCameraPose(g, s.sway, s.neck_yaw, s.neck_pitch), TorsoPose(s, params_.robot));
   Rng& rng = vision_rngs_[i];
   // the ball
   out->ball = Observe(params_.vision, cam, world_.ball.pos, me.calibration, rng);
@@ -151,11 +154,12 @@ void Simulator::Sense(int i, Percepts* out) {
   out->torso = {s.sway.roll_rad + s.imu_error.roll_rad, s.sway.pitch_rad + s.imu_error.pitch_rad,
                 s.sway.yaw_rad + rp.imu_yaw_error_scale * s.imu_error.yaw_rad};
   out->odometry = s.odometry;
-  out->fallen = s.fallen_timer >= 0;
+  out->fallen = ShowsFallen(s, rp);
   out->motion_busy = MotionBusy(s);
   out->vision.Clear();
-  // the camera fires every interval cycles at this robot's phase; a lying robot sees nothing useful
-  out->has_vision = (world_.cycle + me.vision_phase) % params_.vision.interval_cycles == 0 && !out->fallen;
+  // the camera fires every interval cycles at this robot's phase; down, from the lying torso
+  // (robot.lying_vision) or not at all
+  out->has_vision = (world_.cycle + me.vision_phase) % params_.vision.interval_cycles == 0 && (!out->fallen || rp.lying_vision);
   if (out->has_vision) SenseVision(i, &out->vision);
   out->heard.swap(inbox_[i]);
   inbox_[i].clear();
@@ -192,7 +196,11 @@ void Simulator::ResolveKick(int i) {
   const bool on_ground = ball.pos.z < 2.5 * params_.ball.radius_m;
   const bool in_zone = b.x >= p.kick_zone_min_x_m && b.x <= p.kick_zone_max_x_m &&
                        std::abs(lateral) <= p.kick_zone_half_width_m && on_ground;
-  if (in_zone) {
+  // a kick may topple the kicker, a little after the contact (Step topples it then; at once for 0);
+  // a toppling kick misses the ball (robot.kick_fall_leaves_ball)
+  const bool topples = physics_rng_.Bernoulli(p.kick_fall_probability);
+  if (topples) s.kick_fall_at_s = s.kick_timer + p.kick_fall_after_contact_s;
+  if (in_zone && !(topples && p.kick_fall_leaves_ball)) {
     // an off-centre contact sends the ball off-line and shorter
     const double rel = lateral / p.kick_zone_half_width_m;
     const double depth = (b.x - p.kick_zone_min_x_m) / (p.kick_zone_max_x_m - p.kick_zone_min_x_m);
@@ -214,8 +222,6 @@ void Simulator::ResolveKick(int i) {
     const bool big = p.kick_big_turn_probability > 0 && physics_rng_.Bernoulli(p.kick_big_turn_probability);
     s.kick_turn = (big ? p.kick_big_turn_sd_rad : p.kick_turn_sd_rad) * physics_rng_.Normal();
   }
-  // a kick may topple the kicker, a little after the contact (Step topples it then; at once for 0)
-  if (physics_rng_.Bernoulli(p.kick_fall_probability)) s.kick_fall_at_s = s.kick_timer + p.kick_fall_after_contact_s;
 }
 
 void Simulator::MaybeFallWalking(int i) {
@@ -242,7 +248,9 @@ void Simulator::Topple(RobotState& s) {
   if (p.fall_shift_sd_m > 0) s.getup_shift = Vec2{p.fall_shift_sd_m * physics_rng_.Normal(), p.fall_shift_sd_m * physics_rng_.Normal()};
   // which way it falls, drawn once for the forms that need it
   const bool lying_off_feet = p.lying_torso_offset_m > 0 || p.lying_torso_side_sd_m > 0;
-  const bool back = (p.back_fall_shift_m > 0 || lying_off_feet) && physics_rng_.Bernoulli(p.back_fall_share);
+  const bool back = (p.back_fall_shift_m > 0 || lying_off_feet || p.lying_vision) && physics_rng_.Bernoulli(p.back_fall_share);
+  s.fell_back = back;
+  s.lying_turn = p.lying_turn_sd_rad > 0 ? p.lying_turn_sd_rad * physics_rng_.Normal() : 0.0;
   // a fall backwards: the back get-up brings the feet in under the hips, behind where they stood
   if (p.back_fall_shift_m > 0 && back) s.getup_shift -= FromPolar(p.back_fall_shift_m, s.pose.theta);
   if (p.fall_turn_sd_rad > 0) s.getup_turn = p.fall_turn_sd_rad * physics_rng_.Normal();

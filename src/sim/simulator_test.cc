@@ -472,6 +472,7 @@ TEST(Simulator, ATopplingKickFallsAfterTheContact) {
   SimParams params = Quiet();
   params.robot.kick_fall_probability = 1.0;
   params.robot.kick_fall_after_contact_s = 0.5;
+  params.robot.kick_fall_leaves_ball = false;  // the contact counted as a kick, to time the fall from
   Simulator sim(params, 3);
   sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
   sim.PlaceBall({0.2, -0.045, 0.04027});
@@ -492,6 +493,92 @@ TEST(Simulator, ATopplingKickFallsAfterTheContact) {
   EXPECT_NEAR(fell_at - kicked_at, 0.5, 0.021);
   params.robot.kick_fall_after_contact_s = params.robot.kick_duration_s;  // past the kick's end: refused
   EXPECT_FALSE(params.robot.Validate().ok());
+}
+
+// A toppling kick leaves the ball where it is (robot.kick_fall_leaves_ball); without the form the
+// ball goes off as from any kick.
+TEST(Simulator, ATopplingKickLeavesTheBall) {
+  auto after = [](bool leaves) {
+    SimParams params = Quiet();
+    params.robot.kick_fall_probability = 1.0;
+    params.robot.kick_fall_leaves_ball = leaves;
+    Simulator sim(params, 3);
+    sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+    sim.PlaceBall({0.2, -0.045, 0.04027});
+    Percepts per;
+    Command kick;
+    kick.kick = KickCommand{Foot::kRight, 0.0, 3.0};
+    for (int i = 0; i < 200; ++i) {
+      sim.Sense(0, &per);
+      sim.Act(0, kick);
+      kick.kick.reset();
+      sim.Step();
+    }
+    EXPECT_EQ(sim.truth().falls, 1);
+    return sim.truth();
+  };
+  const WorldTruth left = after(true);
+  EXPECT_EQ(left.kicks, 0);
+  EXPECT_EQ(left.kick_misses, 1);
+  EXPECT_NEAR(left.ball.pos.x, 0.2, 1e-9);
+  const WorldTruth kicked = after(false);
+  EXPECT_EQ(kicked.kicks, 1);
+  EXPECT_GT(kicked.ball.pos.x, 2.0);
+}
+
+// Down, the camera works from the lying torso (robot.lying_vision): frames come, the IMU estimate
+// reports the torso's lying pitch, and the ball is seen from the lying head, not from where an
+// upright camera would be. The percept's fallen clears before the get-up ends, the motion still busy
+// (robot.getup_busy_tail_s). Without the form the robot is blind while down.
+TEST(Simulator, ADownRobotSeesFromItsLyingTorso) {
+  auto down = [](bool lying_vision) {
+    SimParams params = Quiet();
+    params.robot.kick_fall_probability = 1.0;
+    params.robot.kick_fall_after_contact_s = 0.0;
+    params.robot.back_fall_share = 1.0;  // on its back
+    params.robot.lying_torso_side_sd_m = 0;
+    params.robot.lying_turn_sd_rad = 0;
+    params.robot.lying_vision = lying_vision;
+    Simulator sim(params, 5);
+    sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+    sim.PlaceBall({0.2, -0.045, 0.04027});
+    Percepts per;
+    Command kick;
+    kick.kick = KickCommand{Foot::kRight, 0.0, 3.0};
+    kick.neck_pitch_speed_rps = -1;  // looking down as far as the neck goes, as the agents do
+    struct Seen {
+      int frames_down = 0, fallen = 0, busy_not_fallen = 0;
+      double pitch = 0, ball_distance = -1;
+    } seen;
+    for (int i = 0; i < 400; ++i) {
+      sim.Sense(0, &per);
+      sim.Act(0, kick);
+      kick.kick.reset();
+      sim.Step();
+      if (per.fallen) {
+        ++seen.fallen;
+        if (per.has_vision) ++seen.frames_down;
+        if (seen.fallen == 10) seen.pitch = per.torso.pitch_rad;
+        if (per.vision.ball && seen.ball_distance < 0 && seen.fallen > 10) seen.ball_distance = per.vision.ball->distance_m;
+      } else if (per.motion_busy && seen.fallen > 0) {
+        ++seen.busy_not_fallen;
+      }
+    }
+    EXPECT_EQ(sim.truth().falls, 1);
+    return seen;
+  };
+  const RobotParams rp;
+  const auto seen = down(true);
+  const double cycle_s = SimParams{}.timing.cycle_s;
+  EXPECT_NEAR(seen.fallen * cycle_s, rp.getup_time_s - rp.getup_busy_tail_s, 2 * cycle_s);
+  EXPECT_NEAR(seen.busy_not_fallen * cycle_s, rp.getup_busy_tail_s, 2 * cycle_s);
+  EXPECT_NEAR(seen.frames_down, seen.fallen / 3, 1);
+  EXPECT_NEAR(seen.pitch, rp.lying_pitch_back_rad, 0.02);
+  // the ball at the feet, seen from the head lying behind the torso, itself lying behind the feet
+  ASSERT_GT(seen.ball_distance, 0);
+  EXPECT_GT(seen.ball_distance, rp.lying_torso_offset_m + 0.2);
+  const auto blind = down(false);
+  EXPECT_EQ(blind.frames_down, 0);
 }
 
 TEST(Simulator, SameSeedSameWorld) {

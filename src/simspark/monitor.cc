@@ -261,6 +261,7 @@ std::vector<RobotTruth> MonitorScene::Robots() const {
       const Matrix4 h = WorldMatrix(r.head);
       t.has_head = true;
       t.head_forward = {h[4], h[5], h[6]};
+      t.head_up = {h[8], h[9], h[10]};
       t.head_m = Translation(h);
     }
     out.push_back(t);

@@ -40,6 +40,7 @@ struct RobotTruth {
   Vec3 forward{0, 1, 0};  // the torso's own forward axis (its local +Y) in the field frame
   bool has_head = false;  // the scene has the robot's head (models/naohead.obj)
   Vec3 head_forward{0, 1, 0};  // the head's forward axis (its local +Y) in the field frame
+  Vec3 head_up{0, 0, 1};       // the head's up axis (its local +Z) in the field frame
   Vec3 head_m;            // the head's centre (where the camera is), field frame; with has_head
 };
 
