@@ -125,19 +125,27 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("getup_time_s", &p.getup_time_s, "s", "time lying plus getting up", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls; was 3.5", {0, 60});
   r.Add("getup_busy_tail_s", &p.getup_busy_tail_s, "s", "the get-up's last part, up enough that the percept's fallen has cleared, the motion still busy",
         "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 2595 cycles over 50 falls, 1.04 s a fall (docs/calibration.md, 0.6.4); was 0 until 0.6.4", {0, 60});
+  r.Add("getup_retry_probability", &p.getup_retry_probability, "1", "share of the falls whose first get-up fails, down robot.getup_retry_s longer",
+        "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 8 of 50 falls lay face down with the head behind where they stood (back falls rolled over) and stayed down 6.02 s, the other 42 2.39 s (docs/calibration.md, 0.6.4); was 0 until 0.6.4", unit);
+  r.Add("getup_retry_s", &p.getup_retry_s, "s", "how much longer a fall whose first get-up fails stays down",
+        "measured the same way: the difference, 6.02 s down for those 8 against 2.39 s for the other 42 (docs/calibration.md, 0.6.4); was 0 until 0.6.4", {0, 60});
   r.Add("contact_friction", &p.contact_friction, "1", "share of two touching robots' sliding past each other that the contact stops (1: they stick)",
         "SimSpark: every contact has friction mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)", unit);
 }
 
 bool MotionBusy(const RobotState& s) { return s.kick_timer >= 0 || s.fallen_timer >= 0; }
 
+double DownTime(const RobotState& s, const RobotParams& p) { return p.getup_time_s + s.getup_extra_s; }
+
 bool ShowsFallen(const RobotState& s, const RobotParams& p) {
-  return s.fallen_timer >= 0 && s.fallen_timer < p.getup_time_s - p.getup_busy_tail_s;
+  return s.fallen_timer >= 0 && s.fallen_timer < DownTime(s, p) - p.getup_busy_tail_s;
 }
 
 double GetUpRise(const RobotState& s, const RobotParams& p) {
   if (s.fallen_timer < 0 || p.getup_time_s <= 0) return 0;
-  return std::clamp((s.fallen_timer / p.getup_time_s - 0.6) / 0.4, 0.0, 1.0);
+  // the rise is the last 40 % of a get-up that stands at the first attempt
+  const double rise_s = 0.4 * p.getup_time_s;
+  return std::clamp((s.fallen_timer - (DownTime(s, p) - rise_s)) / rise_s, 0.0, 1.0);
 }
 
 double TorsoHeight(const RobotState& s, const RobotParams& p, double standing_m) {
@@ -284,13 +292,14 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, const Ro
   }
   if (s.fallen_timer >= 0) {
     s.fallen_timer += dt_s;
-    if (s.fallen_timer >= p.getup_time_s) {
+    if (s.fallen_timer >= DownTime(s, p)) {
       // up again: the body lay where it fell, and the get-up put its feet elsewhere
       s.fallen_timer = -1;
       s.pose.p += s.getup_shift;
       s.pose.theta = NormalizeAngle(s.pose.theta + s.getup_turn);
       s.getup_shift = {};
       s.getup_turn = 0;
+      s.getup_extra_s = 0;
     }
   }
   if (!MotionBusy(s) && cmd.kick) {

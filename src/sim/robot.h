@@ -131,6 +131,12 @@ struct RobotParams {
   // simspark track --scenario soccer --trace: 2595 cycles over 50 falls, 1.04 s a fall
   // (docs/calibration.md, 0.6.4); was 0 (fallen until the get-up's end) until 0.6.4
   double getup_busy_tail_s = 1.04;
+  // a first get-up that fails (the back get-up stands within 4 s in 80 % of falls, docs/motion.md): the
+  // robot stays down this much longer. Measured in play on rcssserver3d 0.7.2, type 0, by simspark
+  // track --scenario soccer --trace: 8 of 50 falls lay face down with the head behind where they stood
+  // (back falls rolled over), down 6.02 s against 2.39 s (docs/calibration.md, 0.6.4); 0 until 0.6.4
+  double getup_retry_probability = 0.16;  // 1
+  double getup_retry_s = 3.63;            // s
   // contact
   double contact_friction = 1.0;      // 1, share of two touching robots' sliding past each other that the contact stops (1: they stick), SimSpark contacts have mu = dInfinity (simspark-facts.md); added after looking at always-hold episodes (docs/keepaway.md)
 
@@ -164,6 +170,7 @@ struct RobotState {
   Vec2 lying_offset;               // where the torso lies from the walking frame, body frame (drawn at the fall)
   bool fell_back = false;          // the fall went backwards (drawn at the fall, with the forms that need it)
   double lying_turn = 0;           // the lying torso's turn from the walking frame (drawn at the fall)
+  double getup_extra_s = 0;        // this fall's get-up takes this much longer (a failed first attempt; drawn at the fall)
   // what the walk engine believes it moved over the last step
   Odometry odometry;
 };
@@ -174,8 +181,10 @@ bool ShowsFallen(const RobotState& s, const RobotParams& p);
 // The torso's pose: the walking frame's, moved while lying (robot.lying_torso_*) and while kicking
 // (robot.kick_torso_shift_m). The camera and the truth's robot pose follow it; the feet do not.
 Pose2 TorsoPose(const RobotState& s, const RobotParams& p);
+// How long this fall keeps the robot down: robot.getup_time_s, longer when its first get-up failed.
+double DownTime(const RobotState& s, const RobotParams& p);
 // Down (fallen_timer >= 0): how far the get-up has brought the torso back over the feet, 0 lying to
-// 1 up, over the get-up's last 40 %; 0 when not down.
+// 1 up, over the last 40 % of robot.getup_time_s before the down time's end; 0 when not down.
 double GetUpRise(const RobotState& s, const RobotParams& p);
 // The lying torso's height above the ground while down with robot.lying_vision (the rise brings it
 // to `standing_m`); `standing_m` otherwise.

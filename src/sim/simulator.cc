@@ -251,6 +251,7 @@ void Simulator::Topple(RobotState& s) {
   const bool back = (p.back_fall_shift_m > 0 || lying_off_feet || p.lying_vision) && physics_rng_.Bernoulli(p.back_fall_share);
   s.fell_back = back;
   s.lying_turn = p.lying_turn_sd_rad > 0 ? p.lying_turn_sd_rad * physics_rng_.Normal() : 0.0;
+  s.getup_extra_s = p.getup_retry_probability > 0 && physics_rng_.Bernoulli(p.getup_retry_probability) ? p.getup_retry_s : 0.0;
   // a fall backwards: the back get-up brings the feet in under the hips, behind where they stood
   if (p.back_fall_shift_m > 0 && back) s.getup_shift -= FromPolar(p.back_fall_shift_m, s.pose.theta);
   if (p.fall_turn_sd_rad > 0) s.getup_turn = p.fall_turn_sd_rad * physics_rng_.Normal();

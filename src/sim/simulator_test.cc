@@ -529,10 +529,12 @@ TEST(Simulator, ATopplingKickLeavesTheBall) {
 // Down, the camera works from the lying torso (robot.lying_vision): frames come, the IMU estimate
 // reports the torso's lying pitch, and the ball is seen from the lying head, not from where an
 // upright camera would be. The percept's fallen clears before the get-up ends, the motion still busy
-// (robot.getup_busy_tail_s). Without the form the robot is blind while down.
+// (robot.getup_busy_tail_s). Without the form the robot is blind while down; a failed first get-up
+// keeps it down longer.
 TEST(Simulator, ADownRobotSeesFromItsLyingTorso) {
-  auto down = [](bool lying_vision) {
+  auto down = [](bool lying_vision, double retry_probability = 0) {
     SimParams params = Quiet();
+    params.robot.getup_retry_probability = retry_probability;
     params.robot.kick_fall_probability = 1.0;
     params.robot.kick_fall_after_contact_s = 0.0;
     params.robot.back_fall_share = 1.0;  // on its back
@@ -550,7 +552,7 @@ TEST(Simulator, ADownRobotSeesFromItsLyingTorso) {
       int frames_down = 0, fallen = 0, busy_not_fallen = 0;
       double pitch = 0, ball_distance = -1;
     } seen;
-    for (int i = 0; i < 400; ++i) {
+    for (int i = 0; i < 800; ++i) {
       sim.Sense(0, &per);
       sim.Act(0, kick);
       kick.kick.reset();
@@ -579,6 +581,9 @@ TEST(Simulator, ADownRobotSeesFromItsLyingTorso) {
   EXPECT_GT(seen.ball_distance, rp.lying_torso_offset_m + 0.2);
   const auto blind = down(false);
   EXPECT_EQ(blind.frames_down, 0);
+  // a failed first get-up (robot.getup_retry_probability) keeps it down robot.getup_retry_s longer
+  const auto retried = down(true, 1.0);
+  EXPECT_NEAR(retried.fallen * cycle_s, rp.getup_time_s + rp.getup_retry_s - rp.getup_busy_tail_s, 2 * cycle_s);
 }
 
 TEST(Simulator, SameSeedSameWorld) {
