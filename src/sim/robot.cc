@@ -124,7 +124,7 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         "measured the same way: the rms of those 37, 0.51 rad; most turned to the right, the model draws either side (docs/calibration.md); was 0", {0, 3});
   r.Add("getup_time_s", &p.getup_time_s, "s", "time lying plus getting up", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls; was 3.5", {0, 60});
   r.Add("getup_busy_tail_s", &p.getup_busy_tail_s, "s", "the get-up's last part, up enough that the percept's fallen has cleared, the motion still busy",
-        "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 2595 cycles over 50 falls, 1.04 s a fall (docs/calibration.md, 0.6.4); was 0 until 0.6.4", {0, 60});
+        "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: the motion busy for 0.80 s (sd 0.24) after the fall's flag cleared, 49 falls (docs/calibration.md, 0.6.4); was 0 until 0.6.4", {0, 60});
   r.Add("getup_retry_probability", &p.getup_retry_probability, "1", "share of the falls whose first get-up fails, down robot.getup_retry_s longer",
         "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 8 of 50 falls lay face down with the head behind where they stood (back falls rolled over) and stayed down 6.02 s, the other 42 2.39 s (docs/calibration.md, 0.6.4); was 0 until 0.6.4", unit);
   r.Add("getup_retry_s", &p.getup_retry_s, "s", "how much longer a fall whose first get-up fails stays down",

@@ -128,9 +128,9 @@ struct RobotParams {
   double getup_time_s = 3.35;  // s, was 3.5; measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): front and back falls
   // s, the get-up's last part: up enough that the fall detection has cleared (the percept's fallen off),
   // the motion still running (motion_busy on); measured in play on rcssserver3d 0.7.2, type 0, by
-  // simspark track --scenario soccer --trace: 2595 cycles over 50 falls, 1.04 s a fall
+  // simspark track --scenario soccer --trace: the motion busy for 0.80 s (sd 0.24) after the fall's flag cleared, 49 falls
   // (docs/calibration.md, 0.6.4); was 0 (fallen until the get-up's end) until 0.6.4
-  double getup_busy_tail_s = 1.04;
+  double getup_busy_tail_s = 0.80;
   // a first get-up that fails (the back get-up stands within 4 s in 80 % of falls, docs/motion.md): the
   // robot stays down this much longer. Measured in play on rcssserver3d 0.7.2, type 0, by simspark
   // track --scenario soccer --trace: 8 of 50 falls lay face down with the head behind where they stood
