@@ -30,8 +30,9 @@ struct PerceptionParams {
   double walking_speed_mps = 0.05;    // m/s, believed own speed above which the walking sigma applies, ours
   double player_timeout_s = 4.0;      // s, a player not seen for this long is forgotten, ours
   double say_max_age_s = 0.5;         // s, only balls seen this recently are broadcast, ours
-  // the trackers take the ball seen while lying; not a parameter of its own: the embedded robot sees
-  // nothing then, and the live session sets it from simspark.ball_while_fallen
+  // the trackers take the ball seen while lying; not a parameter of its own: on in both worlds (the
+  // embedded robot sees from its lying torso, robot.lying_vision), the live session sets it from
+  // simspark.ball_while_fallen
   bool ball_while_fallen = true;
   // the ball placed by its measured distance and its known height (sim::CameraToWalkAtHeight) rather
   // than along the believed camera's ray: SimSpark's distances are good to 0.1 %, while the ray is
