@@ -20,6 +20,10 @@ the odometry), as docs/calibration.md reports them.
                                              (the ball in view)
   scripts/trace-stats.py falls TRACE...      what each fall began in (a kick, a get-up, walking), when in the
                                              kick, and the walking falls per second of play
+  scripts/trace-stats.py down TRACE...       the robot down (the percept's fallen on): its time down, back
+                                             and front, the torso's tilt, height and heading there, the
+                                             get-up's busy end, the ball a toppled kick leaves, the ball in
+                                             view and the naive estimate's jumps between frames
 
 Only the cycles of play count (stage 2: the run placed, the game on). A TRACE may also be an
 embedded `keepaway3d track --log FILE` (its columns fallen and busy tell what the body does), so
@@ -66,6 +70,10 @@ def rows(paths):
                     continue
                 r = {'t': float(w[1]), 'run': (path, int(w[3])), 'motion': int(w[13]), 'fallen': int(w[15]),
                      'self': (float(w[27]), float(w[28]), float(w[29])), 'true': (float(w[31]), float(w[32]), float(w[33]))}
+                if len(w) >= 26 and w[22] == 'up':
+                    r['est_pitch'] = float(w[19])
+                    r['z'] = float(w[21])
+                    r['up'] = (float(w[23]), float(w[24]), float(w[25]))
                 if len(w) >= 38 and w[34] == 'odo':
                     r['odo'] = (float(w[35]), float(w[36]), float(w[37]))
                 if len(w) >= 46 and w[38] == 'ball':
@@ -291,6 +299,105 @@ def falls(rs, _):
         print(f'a kick that falls, the time into the kick: median {st.median(q):.2f} s, quartiles {q[len(q) // 4]:.2f} and {q[3 * len(q) // 4]:.2f} s')
 
 
+def down_spells(rs):
+    """The spells of consecutive down cycles (fallen on) within a run, each with the cycles before it
+    in its run (its run's cycles up to the spell) and after it."""
+    spells, cur, start = [], None, 0
+    for i, r in enumerate(rs):
+        if i == 0 or r['run'] != rs[i - 1]['run']:
+            start, cur = i, None
+        if r['fallen']:
+            if cur is None:
+                cur = {'first': i, 'run_start': start, 'rows': []}
+                spells.append(cur)
+            cur['rows'].append(r)
+        else:
+            cur = None
+    return spells
+
+
+def mean_sd(v):
+    return (st.mean(v), st.pstdev(v)) if v else (float('nan'), float('nan'))
+
+
+def down(rs, _):
+    """The robot down, as docs/calibration.md (0.6.4) reports it."""
+    spells = [sp for sp in down_spells(rs) if len(sp['rows']) > 20]
+    cycles = sum(len(sp['rows']) for sp in spells)
+    print(f'{len(spells)} falls, {cycles} cycles down of {len(rs)} ({cycles / len(rs):.3f})')
+    # back or front: the estimate's pitch ten cycles into the spell (a live trace only)
+    kinds = collections.defaultdict(list)
+    for sp in spells:
+        r = sp['rows'][min(10, len(sp['rows']) - 1)]
+        kinds['all' if 'est_pitch' not in r else 'back' if r['est_pitch'] < 0 else 'front'].append(sp)
+    for kind, sps in sorted(kinds.items()):
+        d = mean_sd([0.02 * len(sp['rows']) for sp in sps])
+        line = f'{kind}: {len(sps)} falls, down {d[0]:.2f} s (sd {d[1]:.2f})'
+        if 'up' in sps[0]['rows'][0]:
+            tilt, height, turn = [], [], []
+            for sp in sps:
+                n = len(sp['rows'])
+                first = sp['rows'][:max(1, int(0.7 * n))]
+                tilt.append(st.mean(math.degrees(math.acos(max(-1.0, min(1.0, r['up'][2])))) for r in first))
+                height.append(st.mean(r['z'] for r in first))
+                # the lying torso's heading (its up axis points back on the back, ahead on the front)
+                sgn = -1 if kind == 'back' else 1
+                turns = [wrap(math.atan2(sgn * r['up'][1], sgn * r['up'][0]) - r['self'][2])
+                         for r in sp['rows'][:max(1, int(0.6 * n))] if math.hypot(r['up'][0], r['up'][1]) > 0.5]
+                if turns:
+                    turn.append(math.degrees(st.median(turns)))
+            t, h = mean_sd(tilt), mean_sd(height)
+            rms = math.sqrt(st.mean(x * x for x in turn)) if turn else float('nan')
+            line += (f'; over the first 70 %: tilt {t[0]:.1f} deg (sd {t[1]:.1f} over falls), torso height {h[0]:.3f} m '
+                     f'(sd {h[1]:.3f}); heading against the belief (first 60 %): rms {rms:.1f} deg over {len(turn)} falls')
+        print(line)
+    # the get-up's busy end: a skill running on after the fallen flag cleared
+    tails = []
+    for sp in spells:
+        i, n = sp['first'] + len(sp['rows']), 0
+        while i < len(rs) and rs[i]['run'] == sp['rows'][0]['run'] and not rs[i]['fallen'] and rs[i]['motion']:
+            n, i = n + 1, i + 1
+        if n:
+            tails.append(0.02 * n)
+    if tails:
+        m = mean_sd(tails)
+        print(f"the get-up busy after the fall's flag cleared: {m[0]:.2f} s (sd {m[1]:.2f}), {len(tails)} falls")
+    # a fall in a kick: how far the ball went from the kick's start to the flag
+    travel = []
+    for sp in spells:
+        i = sp['first'] - 1
+        if i < sp['run_start'] or not rs[i]['motion'] or 'ball' not in sp['rows'][0]:
+            continue
+        while i > sp['run_start'] and rs[i - 1]['motion'] and not rs[i - 1]['fallen']:
+            i -= 1
+        if 'ball' in rs[i]:
+            b0, b1 = rs[i]['ball'], sp['rows'][0]['ball']
+            travel.append(math.hypot(b1[0] - b0[0], b1[1] - b0[1]))
+    if travel:
+        print(f'falls in a kick: {len(travel)}, the ball moved under 2 cm in {sum(t < 0.02 for t in travel)}, '
+              f'median {st.median(travel):.2f} m')
+    # the ball while down: in view, its distance, the naive estimate's jumps between frames
+    seen = [r for sp in spells for r in sp['rows'] if 'view' in r]
+    if seen:
+        dist = st.median(math.hypot(r['ball'][0] - r['true'][0], r['ball'][1] - r['true'][1]) for r in seen)
+        jumps = []
+        for sp in spells:
+            prev = None
+            for r in sp['rows']:
+                if not r.get('view'):
+                    prev = None
+                    continue
+                if prev is not None and r['est'] != prev:
+                    jumps.append(math.hypot(r['est'][0] - prev[0], r['est'][1] - prev[1]))
+                prev = r['est']
+        line = f"ball in view {sum(r['view'] for r in seen) / len(seen):.2f} of the cycles down, its distance from the torso median {dist:.2f} m"
+        if jumps:
+            q = sorted(jumps)
+            line += (f'; the naive estimate between frames in view: median {st.median(q):.3f} m, mean {st.mean(q):.3f}, '
+                     f'90th percentile {q[int(0.9 * (len(q) - 1))]:.3f} ({len(q)} frames)')
+        print(line)
+
+
 def sway(rs, _):
     h, along, across, n = 12, 0.0, 0.0, 0  # a 0.5 s window
     for i in range(h, len(rs) - h):
@@ -309,7 +416,7 @@ def sway(rs, _):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    ap.add_argument('what', choices=['selfloc', 'speed', 'odometry', 'lag', 'parts', 'skills', 'sway', 'falls'])
+    ap.add_argument('what', choices=['selfloc', 'speed', 'odometry', 'lag', 'parts', 'skills', 'sway', 'falls', 'down'])
     ap.add_argument('traces', nargs='+')
     ap.add_argument('--window', type=int, default=50, help='odometry: cycles per window; lag: cycles of smoothing (docs/calibration.md: 25)')
     args = ap.parse_args()
@@ -321,7 +428,8 @@ def main():
     if not rs:
         print('trace-stats: no cycles of play in the traces (simspark track --scenario soccer --trace)', file=sys.stderr)
         return 2
-    {'selfloc': selfloc, 'speed': speed, 'odometry': odometry, 'lag': lag, 'parts': parts, 'skills': skills, 'sway': sway, 'falls': falls}[args.what](rs, args)
+    {'selfloc': selfloc, 'speed': speed, 'odometry': odometry, 'lag': lag, 'parts': parts, 'skills': skills, 'sway': sway, 'falls': falls,
+     'down': down}[args.what](rs, args)
     return 0
 
 

@@ -71,8 +71,8 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("kick_fall_after_contact_s", &p.kick_fall_after_contact_s, "s", "a toppling kick falls this long after the ball's contact",
         "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: median 2.21 s into the kick, 164 falls (docs/calibration.md)", {0, 10});
   r.Add("kick_fall_leaves_ball", &p.kick_fall_leaves_ball, "a toppling kick (robot.kick_fall_probability) leaves the ball where it is",
-        "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 45 of 47 kicks that fell moved the ball less than 1 cm, "
-        "the other two 0.65 m (docs/calibration.md, 0.6.4); was off (the toppling kick kicked the ball) until 0.6.4");
+        "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 45 of 47 kicks that fell moved the ball under 2 cm, "
+        "the other two 0.64-0.65 m (docs/calibration.md, 0.6.4); was off (the toppling kick kicked the ball) until 0.6.4");
   r.Add("collision_fall_speed_mps", &p.collision_fall_speed_mps, "m/s", "relative speed above which robots may topple on contact", "ours", pos);
   r.Add("collision_fall_probability", &p.collision_fall_probability, "1", "chance each robot topples when such a contact starts", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): no flat part, see robot.collision_fall_per_mps; was 0.25", unit);
   r.Add("collision_fall_per_mps", &p.collision_fall_per_mps, "1/(m/s)", "added to robot.collision_fall_probability per m/s of closing speed (the chance at most 1)", "measured on rcssserver3d 0.7.2, type 0, by simspark calibrate (docs/calibration.md): the robots that fell over their closing speeds, 28 robots meeting at 0.45-0.93 m/s; was 0 (a flat chance)", {0, 100});

@@ -75,7 +75,7 @@ struct RobotParams {
   double kick_fall_after_contact_s = 0.87;  // s, a toppling kick falls this long after the contact; measured: median 2.21 s into the kick, 164 falls
   // a toppling kick leaves the ball where it is (the foot misses it as the body goes over); measured in
   // play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 45 of 47 kicks
-  // that fell moved the ball less than 1 cm, the other two 0.65 m (docs/calibration.md, 0.6.4); false:
+  // that fell moved the ball under 2 cm, the other two 0.64-0.65 m (docs/calibration.md, 0.6.4); false:
   // it kicks the ball as any other (until 0.6.4)
   bool kick_fall_leaves_ball = true;
   // falls
