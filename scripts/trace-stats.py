@@ -53,6 +53,27 @@ def log_rows(path, f):
     return out
 
 
+# The fields of a `simspark track --trace` line, in order, and how many numbers follow each name.
+TRACE_FIELDS = [('t', 1), ('run', 1), ('stage', 1), ('walk', 3), ('kick', 1), ('motion', 1), ('fallen', 1),
+                ('est_roll', 1), ('est_pitch', 1), ('z', 1), ('up', 3), ('self', 3), ('true', 3), ('odo', 3),
+                ('ball', 2), ('view', 1), ('est', 2), ('head', 3), ('cam', 3), ('neck', 1), ('hyaw', 1),
+                ('lm', 3), ('hfwd', 3), ('hup', 3), ('pitch', 1)]
+
+
+def trace_fields(line):
+    """A trace line's fields by name (name -> its numbers), as far as the line has them in order."""
+    w, i, out = line.split(), 0, {}
+    for name, n in TRACE_FIELDS:
+        if i + n >= len(w) or w[i] != name:
+            break
+        try:
+            out[name] = [float(x) for x in w[i + 1:i + 1 + n]]
+        except ValueError:
+            break
+        i += 1 + n
+    return out
+
+
 def rows(paths):
     """The trace's cycles of play, in order, each a dict; a path whose first line is a `track --log`
     header is read as the embedded robot's log."""
@@ -65,21 +86,23 @@ def rows(paths):
                 continue
             f.seek(0)
             for line in f:
-                w = line.split()
-                if not line.startswith('t ') or len(w) < 34 or w[5] != '2':
+                if not line.startswith('t '):
                     continue
-                r = {'t': float(w[1]), 'run': (path, int(w[3])), 'motion': int(w[13]), 'fallen': int(w[15]),
-                     'self': (float(w[27]), float(w[28]), float(w[29])), 'true': (float(w[31]), float(w[32]), float(w[33]))}
-                if len(w) >= 26 and w[22] == 'up':
-                    r['est_pitch'] = float(w[19])
-                    r['z'] = float(w[21])
-                    r['up'] = (float(w[23]), float(w[24]), float(w[25]))
-                if len(w) >= 38 and w[34] == 'odo':
-                    r['odo'] = (float(w[35]), float(w[36]), float(w[37]))
-                if len(w) >= 46 and w[38] == 'ball':
-                    r['ball'] = (float(w[39]), float(w[40]))
-                    r['view'] = int(w[42])
-                    r['est'] = (float(w[44]), float(w[45]))
+                v = trace_fields(line)
+                if len(v.get('self', ())) < 3 or len(v.get('true', ())) < 3 or v.get('stage', [0])[0] != 2:
+                    continue
+                r = {'t': v['t'][0], 'run': (path, int(v['run'][0])), 'motion': int(v['motion'][0]), 'fallen': int(v['fallen'][0]),
+                     'self': tuple(v['self']), 'true': tuple(v['true'])}
+                if len(v.get('up', ())) == 3:
+                    r['est_pitch'] = v['est_pitch'][0]
+                    r['z'] = v['z'][0]
+                    r['up'] = tuple(v['up'])
+                if len(v.get('odo', ())) == 3:
+                    r['odo'] = tuple(v['odo'])
+                if len(v.get('ball', ())) == 2 and len(v.get('est', ())) == 2:
+                    r['ball'] = tuple(v['ball'])
+                    r['view'] = int(v['view'][0])
+                    r['est'] = tuple(v['est'])
                 out.append(r)
     return out
 
