@@ -7,6 +7,8 @@ namespace ka::motion {
 Status GetUpParams::Validate() const {
   if (!(time_scale > 0 && settle_max_s >= 0)) return Status::Error("getup.time_scale must be positive, getup.settle_max_s non-negative");
   if (!(snap_wait_max_s >= 0 && squat_wait_max_s >= 0)) return Status::Error("getup.snap_wait_max_s and getup.squat_wait_max_s must not be negative");
+  if (!(tip_min_rate <= 1 && tip_max_rate >= 1 && tip_max_delay_s >= 0 && tip_lead_s >= 0))
+    return Status::Error("getup.tip_min_rate must be at most 1, getup.tip_max_rate at least 1, getup.tip_max_delay_s and getup.tip_lead_s not negative");
   return Status::Ok();
 }
 
@@ -45,6 +47,25 @@ void Describe(GetUpParams& p, ParamRegistry& r) {
         {-120, 120});
   r.Add("squat_wait_max_s", &p.squat_wait_max_s, "s", "back get-up: the squat waits at most this for rest before the rise (0: none)",
         "ours, after trials on rcssserver3d 0.7.2 (0.4 s: 67 % within 4 s of 60 falls, none: 68 %; docs/motion.md)", {0, 2});
+  r.Add("tip_squat", &p.tip_squat, "back get-up: the tip feedback acts in the squats as well as the rise", "ours");
+  r.Add("tip_lead_s", &p.tip_lead_s, "s", "back get-up, tip feedback: the torso's pitch is predicted this far ahead from the gyro's pitch rate",
+        "ours", {0, 1});
+  r.Add("tip_back_deg", &p.tip_back_deg, "deg", "back get-up, tip feedback: the predicted torso pitch (< 0 backwards) past which it tips back",
+        "ours", {-90, 90});
+  r.Add("tip_back_hip_kp", &p.tip_back_hip_kp, "deg/deg", "back get-up, tip feedback: hip flexion added per degree the torso tips back past tip_back_deg",
+        "ours", {-5, 5});
+  r.Add("tip_back_slow_per_deg", &p.tip_back_slow_per_deg, "1/deg",
+        "back get-up, tip feedback: the rise's clock slows by this per degree the torso tips back past tip_back_deg", "ours", {-1, 1});
+  r.Add("tip_fwd_deg", &p.tip_fwd_deg, "deg", "back get-up, tip feedback: the predicted torso pitch (> 0 forward) past which it tips forward",
+        "ours", {-90, 90});
+  r.Add("tip_fwd_hip_kp", &p.tip_fwd_hip_kp, "deg/deg", "back get-up, tip feedback: hip flexion taken off per degree the torso tips forward past tip_fwd_deg",
+        "ours", {-5, 5});
+  r.Add("tip_fwd_fast_per_deg", &p.tip_fwd_fast_per_deg, "1/deg",
+        "back get-up, tip feedback: the rise's clock runs faster by this per degree the torso tips forward past tip_fwd_deg", "ours", {-1, 1});
+  r.Add("tip_min_rate", &p.tip_min_rate, "", "back get-up, tip feedback: the slowest the rise's clock runs (< 0: backwards, towards the squat)",
+        "ours", {-3, 1});
+  r.Add("tip_max_rate", &p.tip_max_rate, "", "back get-up, tip feedback: the fastest the rise's clock runs", "ours", {1, 5});
+  r.Add("tip_max_delay_s", &p.tip_max_delay_s, "s", "back get-up, tip feedback: the most a frame's end is put off by the slowing", "ours", {0, 3});
 }
 
 PoseDeg StandPose() {
@@ -101,10 +122,12 @@ KeyframeMotion GetUpBackMotion(const GetUpParams& p) {
   const LegDeg snap_legs{.hip_yaw_pitch = -87, .hip_pitch = 99, .knee = -122, .ankle_pitch = 57};
   // a squat: it may wait for rest (getup.squat_wait_max_s) and is balanced unless getup.balance_squat is off
   auto squat = [&](const PoseDeg& pose, double move_s) {
-    const KeyFrame f = Frame(pose, move_s, 0.02, p, p.squat_wait_max_s);
+    KeyFrame f = Frame(pose, move_s, 0.02, p, p.squat_wait_max_s);
+    f.tip_feedback = p.tip_squat;
     return p.balance_squat ? Balanced(f) : f;
   };
-  const KeyFrame stand = Balanced(Frame(StandPose(), 0.67, 0.3, p));
+  KeyFrame stand = Balanced(Frame(StandPose(), 0.67, 0.3, p));
+  stand.tip_feedback = true;
   // 0. on the back: the straight legs raised (a jackknife) with the thighs turned out, the arms
   // above the head: the torso sits up part way
   KeyFrame jackknife = Frame(Symmetric({.shoulder_pitch = 60, .shoulder_roll = 4}, {.hip_yaw_pitch = -39, .hip_pitch = 100, .ankle_pitch = 30}),
@@ -138,6 +161,16 @@ KeyframeMotion GetUpBackMotion(const GetUpParams& p) {
     m.frames.push_back(stand);
   }
   m.balance = {.kp = p.balance_kp, .kd_s = p.balance_kd_s, .max_deg = p.balance_max_deg, .hip_kp = p.balance_hip_kp};
+  m.tip = {.lead_s = p.tip_lead_s,
+           .back_deg = p.tip_back_deg,
+           .back_hip_kp = p.tip_back_hip_kp,
+           .back_slow_per_deg = p.tip_back_slow_per_deg,
+           .fwd_deg = p.tip_fwd_deg,
+           .fwd_hip_kp = p.tip_fwd_hip_kp,
+           .fwd_fast_per_deg = p.tip_fwd_fast_per_deg,
+           .min_rate = p.tip_min_rate,
+           .max_rate = p.tip_max_rate,
+           .max_delay_s = p.tip_max_delay_s};
   return m;
 }
 

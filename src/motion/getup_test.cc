@@ -126,5 +126,39 @@ TEST(GetUp, TheSitUpCatchIsTakenOnlyWhenTheTorsoSitsUpTooFar) {
   EXPECT_EQ(player.branches(), 0);
 }
 
+// The back get-up's tip feedback: off by its gains, on its rise frames (and the squats only with
+// tip_squat); a torso tipped back holds the rise back at most tip_max_delay_s per frame.
+TEST(GetUp, TheTipFeedbackActsOnTheRiseOnly) {
+  GetUpParams p;
+  p.tip_back_hip_kp = p.tip_fwd_hip_kp = p.tip_back_slow_per_deg = p.tip_fwd_fast_per_deg = 0;
+  EXPECT_FALSE(GetUpBackMotion(p).tip.active());
+  p.tip_back_slow_per_deg = 0.1;
+  p.tip_squat = false;
+  const KeyframeMotion m = GetUpBackMotion(p);
+  ASSERT_TRUE(m.tip.active());
+  int marked = 0;
+  for (const KeyFrame& f : m.frames) marked += f.tip_feedback;
+  EXPECT_EQ(marked, p.situp_catch ? 2 : 1);  // the stands
+  EXPECT_TRUE(m.frames[4].tip_feedback);
+  EXPECT_FALSE(m.frames[3].tip_feedback);    // the squat
+  p.tip_squat = true;
+  EXPECT_TRUE(GetUpBackMotion(p).frames[3].tip_feedback);
+  EXPECT_NEAR(m.max_s(), GetUpBackMotion(GetUpParams{.tip_back_slow_per_deg = 0}).max_s() + marked * p.tip_max_delay_s, 1e-9);
+  // lying still on the back it never rises past its squat's pitch: the stand's clock stops and runs
+  // out at tip_max_delay_s
+  KeyframePlayer player(*NaoModel::ForType(0), m);
+  BodySensors b;
+  b.acc_mps2 = {9.81, 0, 0};  // -90 deg: on the back
+  player.Start(b, {});
+  BodyPose t;
+  int n = 1;
+  while (player.Step(b, &t) && n < 10000) ++n;
+  double main_path_s = 0;  // frames 0-4, the path without the catch
+  for (int i = 0; i <= 4; ++i) main_path_s += m.frames[static_cast<std::size_t>(i)].move_s + m.frames[static_cast<std::size_t>(i)].hold_s;
+  EXPECT_GT(n * 0.02, main_path_s + p.tip_max_delay_s - 0.05);
+  EXPECT_LE(n * 0.02, main_path_s + p.tip_max_delay_s + 0.05);
+  EXPECT_LE(n * 0.02, m.max_s() + 0.021);
+}
+
 }  // namespace
 }  // namespace ka::motion

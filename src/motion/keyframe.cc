@@ -68,8 +68,20 @@ double KeyframeMotion::nominal_s() const {
 
 double KeyframeMotion::max_s() const {
   double t = nominal_s();
-  for (const KeyFrame& f : frames) t += f.wait_stable_max_s + f.wait_pitch_max_s;
+  for (const KeyFrame& f : frames) t += f.wait_stable_max_s + f.wait_pitch_max_s + (f.tip_feedback && tip.active() ? tip.max_delay_s : 0.0);
   return t;
+}
+
+double TipFeedback::Rate(double predicted_rad) const {
+  const double back = std::max(0.0, back_deg * kDegToRad - predicted_rad) / kDegToRad;  // deg past back_deg
+  const double fwd = std::max(0.0, predicted_rad - fwd_deg * kDegToRad) / kDegToRad;    // deg past fwd_deg
+  return std::clamp(1.0 - back_slow_per_deg * back + fwd_fast_per_deg * fwd, min_rate, max_rate);
+}
+
+double TipFeedback::Hip(double predicted_rad, double limit_rad) const {
+  const double back = std::max(0.0, back_deg * kDegToRad - predicted_rad);
+  const double fwd = std::max(0.0, predicted_rad - fwd_deg * kDegToRad);
+  return std::clamp(back_hip_kp * back - fwd_hip_kp * fwd, -limit_rad, limit_rad);
 }
 
 KeyframePlayer::KeyframePlayer(const NaoModel& model, KeyframeMotion motion, double cycle_s)
@@ -78,14 +90,17 @@ KeyframePlayer::KeyframePlayer(const NaoModel& model, KeyframeMotion motion, dou
     poses_.push_back(ClampToRanges(ToBodyPose(f.pose), model_));
     balances_ = balances_ || f.balance;
     estimates_ = estimates_ || f.wait_pitch_max_s > 0 || f.branch_to >= 0;
+    tips_ = tips_ || f.tip_feedback;
   }
   balances_ = balances_ && (motion_.balance.kp != 0 || motion_.balance.kd_s != 0 || motion_.balance.hip_kp != 0);
-  estimates_ = estimates_ || balances_;
+  tips_ = tips_ && motion_.tip.active();
+  estimates_ = estimates_ || balances_ || tips_;
 }
 
 void KeyframePlayer::Start(const BodySensors& sensed, const BodyPose& /*last_targets*/) {
   from_ = ClampToRanges(sensed.joints, model_);
-  t_ = frame_t_ = 0;
+  t_ = frame_t_ = lost_s_ = 0;
+  tip_pitch_rad_ = 0;
   frame_ = 0;
   still_cycles_ = 0;
   pitch_wait_from_s_ = -1;
@@ -102,8 +117,17 @@ bool KeyframePlayer::Step(const BodySensors& sensed, BodyPose* targets) {
   const int n = static_cast<int>(poses_.size());
   if (!done_) {
     t_ += cycle_s_;
-    frame_t_ += cycle_s_;
     if (estimates_) torso_.UpdateOurFrame(sensed.gyro_rps, sensed.acc_mps2, cycle_s_);
+    double rate = 1;
+    const TipFeedback& tip = motion_.tip;
+    if (tips_) tip_pitch_rad_ = tip.Predicted(torso_.attitude().pitch_rad, sensed.gyro_rps.y());
+    if (tips_ && frame_ < n && motion_.frames[static_cast<std::size_t>(frame_)].tip_feedback) {
+      rate = tip.Rate(tip_pitch_rad_);
+      if (lost_s_ >= tip.max_delay_s) rate = std::max(rate, 1.0);  // put off long enough: on at least at 1
+    }
+    const double before = frame_t_;
+    frame_t_ = std::max(0.0, frame_t_ + rate * cycle_s_);
+    lost_s_ += cycle_s_ - (frame_t_ - before);
   }
   // the frames whose time is up, a wait for rest ending when the gyro is still
   constexpr double kEps = 1e-9;
@@ -124,6 +148,7 @@ bool KeyframePlayer::Step(const BodySensors& sensed, BodyPose* targets) {
     frame_t_ = f.wait_stable_max_s > 0 || f.wait_pitch_max_s > 0 ? 0 : frame_t_ - end;
     still_cycles_ = 0;
     pitch_wait_from_s_ = -1;
+    lost_s_ = 0;
     branch_from_.reset();
     last_done_ = frame_;
     frame_ = f.ends ? n : frame_ + 1;
@@ -136,6 +161,7 @@ bool KeyframePlayer::Step(const BodySensors& sensed, BodyPose* targets) {
       frame_t_ = cycle_s_;
       still_cycles_ = 0;
       pitch_wait_from_s_ = -1;
+      lost_s_ = 0;
       branch_from_ = last_targets_;
       ++branches_;
     }
@@ -170,6 +196,12 @@ bool KeyframePlayer::Step(const BodySensors& sensed, BodyPose* targets) {
     *targets = ClampToRanges(*targets, model_);
   } else {
     balance_chain_.reset();
+  }
+  // the tip feedback's hips: more flexion for a torso tipping back, less for one tipping forward
+  if (tips_ && f.tip_feedback) {
+    const double h = motion_.tip.Hip(tip_pitch_rad_, b.max_deg * kDegToRad);
+    for (Side s : {Side::kLeft, Side::kRight}) targets->leg(s, kHipPitch) += h;
+    *targets = ClampToRanges(*targets, model_);
   }
   last_targets_ = *targets;
   return true;

@@ -68,6 +68,8 @@ struct KeyFrame {
   double branch_pitch_above_rad = 0;  // rad
   // true: the motion ends after this frame (the frames after it are played only after a branch)
   bool ends = false;
+  // true: while this frame plays, the tip feedback (KeyframeMotion::tip) drives its clock and hips
+  bool tip_feedback = false;
 };
 
 // Ankle feedback for the frames marked `balance`: the feet's pitch from the
@@ -86,6 +88,35 @@ struct AnkleBalance {
   double hip_kp = 0;
 };
 
+// Feedback from the torso's tipping for the frames marked `tip_feedback` (a rise from a squat):
+// the torso's pitch predicted lead_s ahead, e = the estimate (TorsoEstimator's, > 0 forward) +
+// lead_s times the gyro's pitch rate. Past back_deg backwards (e < back_deg) the hips flex
+// back_hip_kp deg more per deg (the torso leant forward over the feet) and the frame's clock slows
+// by back_slow_per_deg per deg (below 0 it runs backwards: the rise goes back towards the squat);
+// past fwd_deg forwards the hips flex fwd_hip_kp deg less per deg and the clock runs
+// fwd_fast_per_deg per deg faster. The clock's rate is kept within [min_rate, max_rate], and once
+// a frame has lost max_delay_s against its nominal time it runs at least at 1, so the frame ends
+// at most max_delay_s late. The hips' change is at most AnkleBalance::max_deg. 0 gains: none.
+struct TipFeedback {
+  double lead_s = 0;              // s
+  double back_deg = -90;          // deg, < 0 backwards
+  double back_hip_kp = 0;         // deg of hip flexion per deg
+  double back_slow_per_deg = 0;   // 1/deg
+  double fwd_deg = 90;            // deg
+  double fwd_hip_kp = 0;          // deg of hip extension per deg
+  double fwd_fast_per_deg = 0;    // 1/deg
+  double min_rate = 0;            // the slowest clock (< 0: backwards)
+  double max_rate = 2;            // the fastest clock
+  double max_delay_s = 0.5;       // s, the most a frame's end is put off
+  bool active() const { return back_hip_kp != 0 || back_slow_per_deg != 0 || fwd_hip_kp != 0 || fwd_fast_per_deg != 0; }
+  // the predicted pitch (rad) for an estimate and a gyro pitch rate (rad, rad/s)
+  double Predicted(double pitch_rad, double rate_rps) const { return pitch_rad + lead_s * rate_rps; }
+  // the frame clock's rate for a predicted pitch (rad), before the delay limit
+  double Rate(double predicted_rad) const;
+  // rad of hip pitch added (> 0 more flexion) for a predicted pitch (rad), within +-limit_rad
+  double Hip(double predicted_rad, double limit_rad) const;
+};
+
 struct KeyframeMotion {
   std::string name;
   std::string source;  // where the angles come from
@@ -93,10 +124,11 @@ struct KeyframeMotion {
   double stable_gyro_rps = 0.35;  // rad/s (20 deg/s), at rest for wait_stable_max_s; ours
   int stable_cycles = 3;          // consecutive cycles at rest; ours
   AnkleBalance balance{};         // for the frames marked `balance`
+  TipFeedback tip{};              // for the frames marked `tip_feedback`
   // s, the motion's length without its waits for rest (with branches or ends: the longest
   // path, every frame; a branch goes only forward)
   double nominal_s() const;
-  // s, the longest it can take (every wait to its end)
+  // s, the longest it can take (every wait to its end, every tip feedback's delay)
   double max_s() const;
 };
 
@@ -118,6 +150,8 @@ class KeyframePlayer : public Skill {
   // rad, the torso's pitch the balance feedback, the waits for a pitch and the branches use
   // (> 0 forward), kept from the start (0 for a motion with none of them)
   double torso_pitch_rad() const { return torso_.attitude().pitch_rad; }
+  // s, how much the current frame's clock lags the time it has played (the tip feedback's slowing)
+  double frame_lost_s() const { return lost_s_; }
 
  private:
   NaoModel model_;
@@ -126,7 +160,9 @@ class KeyframePlayer : public Skill {
   double cycle_s_;
   BodyPose from_;                // the body's pose at the start
   double t_ = 0;                 // s since the start
-  double frame_t_ = 0;           // s into the current frame
+  double frame_t_ = 0;           // s into the current frame (its own clock: the tip feedback may warp it)
+  double lost_s_ = 0;            // s the current frame's clock has lost against the time it has played
+  double tip_pitch_rad_ = 0;     // rad, the tip feedback's predicted pitch this cycle
   int frame_ = 0;
   int still_cycles_ = 0;
   int branches_ = 0;                     // branches taken since the start
@@ -135,7 +171,8 @@ class KeyframePlayer : public Skill {
   std::optional<BodyPose> branch_from_;  // the targets the branch left from: the frame it went to starts there
   double pitch_wait_from_s_ = -1;  // s into the frame its wait for a pitch began; < 0: not yet
   bool balances_ = false;        // a frame is marked and a gain is set
-  bool estimates_ = false;       // the balance, a wait for a pitch or a branch needs the torso's estimate
+  bool tips_ = false;            // a frame is marked tip_feedback and a gain is set
+  bool estimates_ = false;       // the balance, the tip feedback, a wait for a pitch or a branch needs the torso's estimate
   TorsoEstimator torso_;         // from the start: the torso's pitch for the balance, the waits and the branches
   std::optional<double> balance_chain_;  // rad, the legs' pitch chain the balance saw last cycle
   bool done_ = true;

@@ -232,6 +232,72 @@ TEST(Keyframe, BranchesOnlyWhenThePitchPassesItsLimit) {
   EXPECT_EQ(max_frame, 1);
 }
 
+// The tip feedback: a torso tipping back (its pitch, predicted lead_s ahead from the gyro, below
+// back_deg) flexes the frame's hips more and slows its clock, at most max_delay_s in all; one
+// tipping forward past fwd_deg opens the hips and runs the clock faster; an upright torso, or a
+// frame not marked, plays the frames as they are.
+TEST(Keyframe, TheTipFeedbackLeansAndSlowsARiseThatTipsBack) {
+  TipFeedback tip{.lead_s = 0.1, .back_deg = -5, .back_hip_kp = 0.5, .back_slow_per_deg = 0.05,
+                  .fwd_deg = 40, .fwd_hip_kp = 1.0, .fwd_fast_per_deg = 0.1, .min_rate = 0, .max_rate = 2, .max_delay_s = 0.3};
+  EXPECT_TRUE(tip.active());
+  EXPECT_NEAR(tip.Predicted(0.1, -2.0), 0.1 - 0.2, 1e-12);
+  EXPECT_NEAR(tip.Rate(0), 1, 1e-12);
+  EXPECT_NEAR(tip.Rate(-15 * kDegToRad), 0.5, 1e-9);   // 10 deg past -5: 1 - 0.5
+  EXPECT_NEAR(tip.Rate(-60 * kDegToRad), 0, 1e-12);    // at most stopped
+  EXPECT_NEAR(tip.Rate(45 * kDegToRad), 1.5, 1e-9);    // 5 deg past 40
+  EXPECT_NEAR(tip.Rate(80 * kDegToRad), 2, 1e-12);
+  EXPECT_NEAR(tip.Hip(-15 * kDegToRad, 1), 0.5 * 10 * kDegToRad, 1e-9);  // more flexion
+  EXPECT_NEAR(tip.Hip(50 * kDegToRad, 1), -10 * kDegToRad, 1e-9);        // less
+  EXPECT_NEAR(tip.Hip(-90 * kDegToRad, 0.1), 0.1, 1e-12);                // within the limit
+  EXPECT_NEAR(tip.Hip(20 * kDegToRad, 1), 0, 1e-12);
+  EXPECT_FALSE(TipFeedback{}.active());
+
+  const NaoModel model = Model();
+  const PoseDeg squat = Symmetric({.shoulder_pitch = -80}, {.hip_pitch = 64, .knee = -130, .ankle_pitch = 72});
+  KeyframeMotion m{"tip", "test", {}};
+  m.frames.push_back({squat, 0.1, 0.1});
+  m.frames.push_back({StandPose(), 0.6, 0.2});  // the rise
+  m.frames.back().tip_feedback = true;
+  m.tip = tip;
+  EXPECT_NEAR(m.max_s(), m.nominal_s() + 0.3, 1e-12);
+  // the torso held at `pitch_deg`, turning at `rate` deg/s; the hips' and the knees' targets 0.4 s
+  // into the rise and the cycles the motion plays
+  struct Run {
+    double hip, knee;
+    int cycles;
+  };
+  auto play = [&](const KeyframeMotion& motion, double pitch_deg, double rate_dps) {
+    KeyframePlayer p(model, motion);
+    const BodySensors s = Pitched(pitch_deg * kDegToRad, rate_dps * kDegToRad);
+    p.Start(s, {});
+    BodyPose t;
+    Run r{0, 0, 1};
+    for (; r.cycles < 1000 && p.Step(s, &t); ++r.cycles)
+      if (r.cycles == 30) r = {t.leg(Side::kLeft, kHipPitch), t.leg(Side::kLeft, kKnee), r.cycles};
+    return r;
+  };
+  const Run upright = play(m, 0, 0);
+  KeyframeMotion plain = m;
+  plain.frames.back().tip_feedback = false;
+  const Run unmarked = play(plain, -30, 0);
+  EXPECT_NEAR(upright.hip, unmarked.hip, 1e-12);  // upright: as if unmarked
+  EXPECT_EQ(upright.cycles, unmarked.cycles);
+  EXPECT_LE(upright.cycles * 0.02, m.nominal_s() + 0.021);
+  // tipping back: the hips flexed 0.5 deg per deg past -5, the rise's knees held back (its clock
+  // stopped at -30 deg), the motion at most max_delay_s longer
+  const Run back = play(m, -30, 0);
+  EXPECT_GT(back.hip, unmarked.hip + 5 * kDegToRad);
+  EXPECT_LT(back.knee, unmarked.knee - 5 * kDegToRad);  // still nearer the squat's -130
+  EXPECT_GT(back.cycles, upright.cycles + 10);
+  EXPECT_LE(back.cycles * 0.02, m.max_s() + 0.021);
+  // upright but turning back fast (-200 deg/s: -20 deg predicted) reacts the same way
+  EXPECT_GT(play(m, 0, -200).hip, unmarked.hip + 3 * kDegToRad);
+  // tipping forward: the hips opened, the rise faster
+  const Run fwd = play(m, 50, 0);
+  EXPECT_LT(fwd.hip, unmarked.hip - 5 * kDegToRad);
+  EXPECT_LT(fwd.cycles, upright.cycles - 5);
+}
+
 // The branch starts its frame from the targets it left: the targets move by at most one cycle's
 // blend step when it is taken.
 TEST(Keyframe, ABranchIsContinuous) {
