@@ -9,8 +9,10 @@ The motion is the built-in back get-up; each candidate sets the searched numbers
 7: the feedback's lead, its two thresholds and the hips' and the rise clock's gains on either
 side) with `--set getup.<name>=<value>` on `keepaway3d simspark getup --from back --trials F
 --push-jitter 5 --seed S --trace`, one fresh sync rcssserver3d a candidate; S is --seed-base plus
-the generation (the same falls within a generation, new ones each; as getup-cma.py). The search
-starts at x = 0: the feedback off (every gain 0), the lead 0.1 s, the thresholds -5 and 40 deg.
+the generation (the same falls within a generation, new ones each; as getup-cma.py), and every
+candidate also gets the --fixed settings (by default getup.tip_squat=true: the feedback in the
+squats as well as the rise). The search starts at x = 0: the feedback off (every gain 0), the
+lead 0.1 s, the thresholds -5 and 55 deg.
 Fitness, the bounds' penalty, the CMA-ES and the output files (log.jsonl, state.json,
 mean_params.json) are getup-cma.py's; all choices here are ours."""
 import argparse, importlib.util, json, os, shutil, subprocess, sys, tempfile, time
@@ -28,7 +30,7 @@ PARAMS = [
     ('tip_back_deg', -5.0, 6.0, -30.0, 25.0),          # deg
     ('tip_back_hip_kp', 0.0, 0.7, -3.0, 3.0),          # deg/deg
     ('tip_back_slow_per_deg', 0.0, 0.03, -0.2, 0.2),   # 1/deg
-    ('tip_fwd_deg', 40.0, 8.0, 5.0, 70.0),             # deg
+    ('tip_fwd_deg', 55.0, 8.0, 5.0, 80.0),             # deg
     ('tip_fwd_hip_kp', 0.0, 0.7, -3.0, 3.0),           # deg/deg
     ('tip_fwd_fast_per_deg', 0.0, 0.03, -0.2, 0.2),    # 1/deg
 ]
@@ -48,7 +50,7 @@ def params_of(x):
 def run_probe(v, seed, falls, args):
     d = tempfile.mkdtemp(prefix='cand', dir=args.out)
     try:
-        sets = ' '.join(f'--set getup.{k}={val}' for k, val in v.items())
+        sets = ' '.join([f'--set getup.{k}={val}' for k, val in v.items()] + [f'--set {kv}' for kv in args.fixed])
         script = f'''set -u; cd "{ROOT}"
           read pid ap mp < <(scripts/rcssserver3d.sh start --sync --home "{d}/home")
           trap 'scripts/rcssserver3d.sh stop $pid >/dev/null 2>&1' EXIT
@@ -78,6 +80,7 @@ def main():
     ap.add_argument('--seed', type=int, default=1)
     ap.add_argument('--seed-base', type=int, default=4000)
     ap.add_argument('--eval-mean', action='store_true')
+    ap.add_argument('--fixed', nargs='*', default=['getup.tip_squat=true'], help='key=value settings every candidate gets')
     ap.add_argument('--binary', default=os.path.join(ROOT, 'build/src/apps/keepaway3d'))
     args = ap.parse_args()
     args.out = os.path.abspath(args.out)

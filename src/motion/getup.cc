@@ -47,25 +47,30 @@ void Describe(GetUpParams& p, ParamRegistry& r) {
         {-120, 120});
   r.Add("squat_wait_max_s", &p.squat_wait_max_s, "s", "back get-up: the squat waits at most this for rest before the rise (0: none)",
         "ours, after trials on rcssserver3d 0.7.2 (0.4 s: 67 % within 4 s of 60 falls, none: 68 %; docs/motion.md)", {0, 2});
-  r.Add("tip_squat", &p.tip_squat, "back get-up: the tip feedback acts in the squats as well as the rise", "ours");
+  r.Add("tip_squat", &p.tip_squat, "back get-up: the tip feedback acts in the squats as well as the rise",
+        "ours (on, as in the search: the backward falls in the rise start in the squat; docs/motion.md)");
   r.Add("tip_lead_s", &p.tip_lead_s, "s", "back get-up, tip feedback: the torso's pitch is predicted this far ahead from the gyro's pitch rate",
-        "ours", {0, 1});
+        "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)", {0, 1});
   r.Add("tip_back_deg", &p.tip_back_deg, "deg", "back get-up, tip feedback: the predicted torso pitch (< 0 backwards) past which it tips back",
-        "ours", {-90, 90});
+        "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)", {-90, 90});
   r.Add("tip_back_hip_kp", &p.tip_back_hip_kp, "deg/deg", "back get-up, tip feedback: hip flexion added per degree the torso tips back past tip_back_deg",
-        "ours", {-5, 5});
+        "ours; off by default (0) after trials on rcssserver3d 0.7.2: a CMA-ES over the tip feedback (scripts/getup-tip-cma.py) found no setting that stood more falls within 4 s than none (docs/motion.md)", {-5, 5});
   r.Add("tip_back_slow_per_deg", &p.tip_back_slow_per_deg, "1/deg",
-        "back get-up, tip feedback: the rise's clock slows by this per degree the torso tips back past tip_back_deg", "ours", {-1, 1});
+        "back get-up, tip feedback: the rise's clock slows by this per degree the torso tips back past tip_back_deg",
+        "ours; off by default (0) after trials on rcssserver3d 0.7.2: a CMA-ES over the tip feedback (scripts/getup-tip-cma.py) found no setting that stood more falls within 4 s than none (docs/motion.md)", {-1, 1});
   r.Add("tip_fwd_deg", &p.tip_fwd_deg, "deg", "back get-up, tip feedback: the predicted torso pitch (> 0 forward) past which it tips forward",
-        "ours", {-90, 90});
+        "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)", {-90, 90});
   r.Add("tip_fwd_hip_kp", &p.tip_fwd_hip_kp, "deg/deg", "back get-up, tip feedback: hip flexion taken off per degree the torso tips forward past tip_fwd_deg",
-        "ours", {-5, 5});
+        "ours; off by default (0) after trials on rcssserver3d 0.7.2: a CMA-ES over the tip feedback (scripts/getup-tip-cma.py) found no setting that stood more falls within 4 s than none (docs/motion.md)", {-5, 5});
   r.Add("tip_fwd_fast_per_deg", &p.tip_fwd_fast_per_deg, "1/deg",
-        "back get-up, tip feedback: the rise's clock runs faster by this per degree the torso tips forward past tip_fwd_deg", "ours", {-1, 1});
+        "back get-up, tip feedback: the rise's clock runs faster by this per degree the torso tips forward past tip_fwd_deg",
+        "ours; off by default (0) after trials on rcssserver3d 0.7.2: a CMA-ES over the tip feedback (scripts/getup-tip-cma.py) found no setting that stood more falls within 4 s than none (docs/motion.md)", {-1, 1});
   r.Add("tip_min_rate", &p.tip_min_rate, "", "back get-up, tip feedback: the slowest the rise's clock runs (< 0: backwards, towards the squat)",
-        "ours", {-3, 1});
-  r.Add("tip_max_rate", &p.tip_max_rate, "", "back get-up, tip feedback: the fastest the rise's clock runs", "ours", {1, 5});
-  r.Add("tip_max_delay_s", &p.tip_max_delay_s, "s", "back get-up, tip feedback: the most a frame's end is put off by the slowing", "ours", {0, 3});
+        "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)", {-3, 1});
+  r.Add("tip_max_rate", &p.tip_max_rate, "", "back get-up, tip feedback: the fastest the rise's clock runs",
+        "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)", {1, 5});
+  r.Add("tip_max_delay_s", &p.tip_max_delay_s, "s", "back get-up, tip feedback: the most a frame's end is put off by the slowing",
+        "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)", {0, 3});
 }
 
 PoseDeg StandPose() {

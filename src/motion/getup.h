@@ -41,7 +41,7 @@ struct GetUpParams {
   // predicted tip_lead_s ahead; past tip_back_deg backwards the hips flex more and the rise's clock
   // slows (below 0: back towards the squat), past tip_fwd_deg forwards the hips open and the clock
   // runs faster; tip_squat: the squats too
-  bool tip_squat = false;
+  bool tip_squat = true;
   double tip_lead_s = 0.1;             // s
   double tip_back_deg = -5;            // deg, < 0 backwards
   double tip_back_hip_kp = 0;          // deg of hip flexion per deg
