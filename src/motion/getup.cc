@@ -69,6 +69,12 @@ void Describe(GetUpParams& p, ParamRegistry& r) {
         "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)", {-3, 1});
   r.Add("tip_max_rate", &p.tip_max_rate, "", "back get-up, tip feedback: the fastest the rise's clock runs",
         "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)", {1, 5});
+  r.Add("tip_arm_kp", &p.tip_arm_kp, "deg/deg",
+        "back get-up, tip feedback: the arms' shoulder pitch raised forward per degree the torso tips back past tip_back_deg, lowered per degree "
+        "it tips forward past tip_fwd_deg (at most 90 deg)",
+        "ours; off by default (0) after trials on rcssserver3d 0.7.2 (120 back falls each: 1 and 3 stood 81 and 39 within 4 s, -1.5 101 as none did, "
+        "-3 and -5 87 and 79; -1.5 on 300 more: 233, none 244; docs/motion.md)",
+        {-5, 5});
   r.Add("tip_max_delay_s", &p.tip_max_delay_s, "s", "back get-up, tip feedback: the most a frame's end is put off by the slowing",
         "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)", {0, 3});
 }
@@ -175,7 +181,8 @@ KeyframeMotion GetUpBackMotion(const GetUpParams& p) {
            .fwd_fast_per_deg = p.tip_fwd_fast_per_deg,
            .min_rate = p.tip_min_rate,
            .max_rate = p.tip_max_rate,
-           .max_delay_s = p.tip_max_delay_s};
+           .max_delay_s = p.tip_max_delay_s,
+           .arm_kp = p.tip_arm_kp};
   return m;
 }
 

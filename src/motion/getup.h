@@ -52,6 +52,7 @@ struct GetUpParams {
   double tip_min_rate = 0;             // the rise's slowest clock (< 0: backwards)
   double tip_max_rate = 2;             // the fastest
   double tip_max_delay_s = 0.5;        // s, the most a frame's end is put off
+  double tip_arm_kp = 0;               // deg of shoulder pitch forward per deg tipped back (back per deg forward)
   Status Validate() const;
 };
 void Describe(GetUpParams& p, ParamRegistry& r);  // keys "getup.<field>"

@@ -78,6 +78,13 @@ double TipFeedback::Rate(double predicted_rad) const {
   return std::clamp(1.0 - back_slow_per_deg * back + fwd_fast_per_deg * fwd, min_rate, max_rate);
 }
 
+double TipFeedback::Arm(double predicted_rad) const {
+  const double back = std::max(0.0, back_deg * kDegToRad - predicted_rad);
+  const double fwd = std::max(0.0, predicted_rad - fwd_deg * kDegToRad);
+  const double limit = 90 * kDegToRad;
+  return std::clamp(arm_kp * (back - fwd), -limit, limit);
+}
+
 double TipFeedback::Hip(double predicted_rad, double limit_rad) const {
   const double back = std::max(0.0, back_deg * kDegToRad - predicted_rad);
   const double fwd = std::max(0.0, predicted_rad - fwd_deg * kDegToRad);
@@ -201,6 +208,9 @@ bool KeyframePlayer::Step(const BodySensors& sensed, BodyPose* targets) {
   if (tips_ && f.tip_feedback) {
     const double h = motion_.tip.Hip(tip_pitch_rad_, b.max_deg * kDegToRad);
     for (Side s : {Side::kLeft, Side::kRight}) targets->leg(s, kHipPitch) += h;
+    const double arm = motion_.tip.Arm(tip_pitch_rad_);
+    targets->up(kLeftShoulderPitch) += arm;
+    targets->up(kRightShoulderPitch) += arm;
     *targets = ClampToRanges(*targets, model_);
   }
   last_targets_ = *targets;

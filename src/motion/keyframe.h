@@ -96,7 +96,8 @@ struct AnkleBalance {
 // past fwd_deg forwards the hips flex fwd_hip_kp deg less per deg and the clock runs
 // fwd_fast_per_deg per deg faster. The clock's rate is kept within [min_rate, max_rate], and once
 // a frame has lost max_delay_s against its nominal time it runs at least at 1, so the frame ends
-// at most max_delay_s late. The hips' change is at most AnkleBalance::max_deg. 0 gains: none.
+// at most max_delay_s late. The hips' change is at most AnkleBalance::max_deg. The arms swing
+// forward arm_kp deg per deg past back_deg, back as much per deg past fwd_deg. 0 gains: none.
 struct TipFeedback {
   double lead_s = 0;              // s
   double back_deg = -90;          // deg, < 0 backwards
@@ -108,13 +109,18 @@ struct TipFeedback {
   double min_rate = 0;            // the slowest clock (< 0: backwards)
   double max_rate = 2;            // the fastest clock
   double max_delay_s = 0.5;       // s, the most a frame's end is put off
-  bool active() const { return back_hip_kp != 0 || back_slow_per_deg != 0 || fwd_hip_kp != 0 || fwd_fast_per_deg != 0; }
+  // deg of shoulder pitch (both arms, + forward) per deg past back_deg backwards, and taken off
+  // per deg past fwd_deg forwards; at most 90 deg either way
+  double arm_kp = 0;
+  bool active() const { return back_hip_kp != 0 || back_slow_per_deg != 0 || fwd_hip_kp != 0 || fwd_fast_per_deg != 0 || arm_kp != 0; }
   // the predicted pitch (rad) for an estimate and a gyro pitch rate (rad, rad/s)
   double Predicted(double pitch_rad, double rate_rps) const { return pitch_rad + lead_s * rate_rps; }
   // the frame clock's rate for a predicted pitch (rad), before the delay limit
   double Rate(double predicted_rad) const;
   // rad of hip pitch added (> 0 more flexion) for a predicted pitch (rad), within +-limit_rad
   double Hip(double predicted_rad, double limit_rad) const;
+  // rad of shoulder pitch added (> 0 the arms forward) for a predicted pitch (rad), within +-90 deg
+  double Arm(double predicted_rad) const;
 };
 
 struct KeyframeMotion {

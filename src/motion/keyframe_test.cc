@@ -250,6 +250,13 @@ TEST(Keyframe, TheTipFeedbackLeansAndSlowsARiseThatTipsBack) {
   EXPECT_NEAR(tip.Hip(50 * kDegToRad, 1), -10 * kDegToRad, 1e-9);        // less
   EXPECT_NEAR(tip.Hip(-90 * kDegToRad, 0.1), 0.1, 1e-12);                // within the limit
   EXPECT_NEAR(tip.Hip(20 * kDegToRad, 1), 0, 1e-12);
+  EXPECT_NEAR(tip.Arm(-15 * kDegToRad), 0, 1e-12);  // no arm gain
+  TipFeedback arms = tip;
+  arms.arm_kp = 2;
+  EXPECT_NEAR(arms.Arm(-15 * kDegToRad), 20 * kDegToRad, 1e-9);   // forward
+  EXPECT_NEAR(arms.Arm(45 * kDegToRad), -10 * kDegToRad, 1e-9);   // back
+  EXPECT_NEAR(arms.Arm(-90 * kDegToRad), 90 * kDegToRad, 1e-9);   // at most 90 deg
+  EXPECT_TRUE(TipFeedback{.arm_kp = 1}.active());
   EXPECT_FALSE(TipFeedback{}.active());
 
   const NaoModel model = Model();
@@ -260,11 +267,12 @@ TEST(Keyframe, TheTipFeedbackLeansAndSlowsARiseThatTipsBack) {
   m.frames.back().tip_feedback = true;
   m.tip = tip;
   EXPECT_NEAR(m.max_s(), m.nominal_s() + 0.3, 1e-12);
-  // the torso held at `pitch_deg`, turning at `rate` deg/s; the hips' and the knees' targets 0.4 s
-  // into the rise and the cycles the motion plays
+  // the torso held at `pitch_deg`, turning at `rate` deg/s; the hips', the knees' and the arms'
+  // targets 0.2 s into the rise and the cycles the motion plays
   struct Run {
     double hip, knee;
     int cycles;
+    double shoulder = 0;
   };
   auto play = [&](const KeyframeMotion& motion, double pitch_deg, double rate_dps) {
     KeyframePlayer p(model, motion);
@@ -273,7 +281,7 @@ TEST(Keyframe, TheTipFeedbackLeansAndSlowsARiseThatTipsBack) {
     BodyPose t;
     Run r{0, 0, 1};
     for (; r.cycles < 1000 && p.Step(s, &t); ++r.cycles)
-      if (r.cycles == 30) r = {t.leg(Side::kLeft, kHipPitch), t.leg(Side::kLeft, kKnee), r.cycles};
+      if (r.cycles == 20) r = {t.leg(Side::kLeft, kHipPitch), t.leg(Side::kLeft, kKnee), r.cycles, t.up(kRightShoulderPitch)};
     return r;
   };
   const Run upright = play(m, 0, 0);
@@ -296,6 +304,13 @@ TEST(Keyframe, TheTipFeedbackLeansAndSlowsARiseThatTipsBack) {
   const Run fwd = play(m, 50, 0);
   EXPECT_LT(fwd.hip, unmarked.hip - 5 * kDegToRad);
   EXPECT_LT(fwd.cycles, upright.cycles - 5);
+  // the arms: forward for a torso tipped back, back for one tipped forward (against the same
+  // feedback without an arm gain)
+  KeyframeMotion with_arms = m;
+  with_arms.tip.arm_kp = 1;
+  EXPECT_NEAR(play(with_arms, -30, 0).shoulder, back.shoulder + 25 * kDegToRad, 1e-9);
+  EXPECT_NEAR(play(with_arms, 50, 0).shoulder, fwd.shoulder - 10 * kDegToRad, 1e-9);
+  EXPECT_NEAR(play(with_arms, 0, 0).shoulder, upright.shoulder, 1e-12);
 }
 
 // The branch starts its frame from the targets it left: the targets move by at most one cycle's
