@@ -276,7 +276,8 @@ namespace {
 // in view and the naive estimate, the monitor's head in the torso's heading frame and the believed
 // camera, the neck's yaw in the percept and the monitor's, and this cycle's landmarks as the
 // localiser placed them (their number, mean error along the true line of sight, mean distance),
-// the monitor's head axes (forward, up; field frame) and the neck's pitch in the percept.
+// the monitor's head axes (forward, up; field frame), the neck's pitch in the percept and this
+// cycle's ball percept's distance (-1: none).
 void PrintTraceLine(double t, int run, int stage, const live::NaoAgent& agent, const simspark::MonitorScene& scene) {
   const sim::Command& c = agent.command();
   const simspark::RobotTruth robot = scene.Robot(simspark::Side::kLeft, 1).value_or(simspark::RobotTruth{});
@@ -306,7 +307,7 @@ void PrintTraceLine(double t, int run, int stage, const live::NaoAgent& agent, c
                "t %.2f run %d stage %d walk %.2f %.2f %.2f kick %d motion %d fallen %d est_roll %.1f est_pitch %.1f z %.3f up %.2f %.2f %.2f"
                " self %.2f %.2f %.2f true %.2f %.2f %.2f odo %.5f %.5f %.5f ball %.2f %.2f view %d est %.2f %.2f"
                " head %.3f %.3f %.3f cam %.3f %.3f %.3f neck %.4f hyaw %.4f lm %lld %.4f %.4f"
-               " hfwd %.3f %.3f %.3f hup %.3f %.3f %.3f pitch %.4f\n",
+               " hfwd %.3f %.3f %.3f hup %.3f %.3f %.3f pitch %.4f pd %.4f\n",
                t, run, stage, c.walk.vx_mps, c.walk.vy_mps, c.walk.omega_rps, c.kick ? 1 : 0,
                static_cast<int>(agent.motion().state()), agent.motion().fallen() ? 1 : 0, att.roll_rad / kDegToRad,
                att.pitch_rad / kDegToRad, robot.torso_m.z, robot.up.x, robot.up.y, robot.up.z, self.p.x, self.p.y, self.theta,
@@ -316,7 +317,8 @@ void PrintTraceLine(double t, int run, int stage, const live::NaoAgent& agent, c
                NormalizeAngle(Atan2(robot.head_forward.y, robot.head_forward.x) - Atan2(robot.forward.y, robot.forward.x)),
                lm_n, lm_n ? lm_range / static_cast<double>(lm_n) : 0.0, lm_n ? lm_dist / static_cast<double>(lm_n) : 0.0,
                robot.head_forward.x, robot.head_forward.y, robot.head_forward.z, robot.head_up.x, robot.head_up.y,
-               robot.head_up.z, agent.percepts().neck_pitch_rad);
+               robot.head_up.z, agent.percepts().neck_pitch_rad,
+               agent.percepts().has_vision && agent.percepts().vision.ball ? agent.percepts().vision.ball->distance_m : -1.0);
 }
 
 }  // namespace
