@@ -67,11 +67,23 @@ PARAMS = [
     ('balance_kp', 0.5, 0.12, 0.0, 1.5),            # deg/deg
     ('balance_hip_kp', 0.0, 0.3, -1.0, 2.0),        # deg/deg
 ]
+def box(params):
+    """The normalised coordinates of a PARAMS-like list (name, start, step, low, high): a function
+    x -> (a name -> value dict of the clipped parameters, squared distance outside the box)."""
+    names = [q[0] for q in params]
+    start, step = np.array([q[1] for q in params]), np.array([q[2] for q in params])
+    low, high = np.array([q[3] for q in params]), np.array([q[4] for q in params])
+
+    def params_of(x):
+        raw = start + x * step
+        clipped = np.clip(raw, low, high)
+        return {n: round(float(c), 4) for n, c in zip(names, clipped)}, float(np.sum(((raw - clipped) / step) ** 2))
+    return params_of
+
+
 NAMES = [p[0] for p in PARAMS]
 DEFAULT = np.array([p[1] for p in PARAMS])
-STEP = np.array([p[2] for p in PARAMS])
-LOW = np.array([p[3] for p in PARAMS])
-HIGH = np.array([p[4] for p in PARAMS])
+params_of = box(PARAMS)
 
 
 def pose(sp, sr, legs):
@@ -100,14 +112,6 @@ def motion(v):
             'balance': {'kp': v['balance_kp'], 'kd_s': 0.0, 'max_deg': 25.0, 'hip_kp': v['balance_hip_kp']}}
 
 
-def params_of(x):
-    """Normalised x -> (a name -> value dict of the clipped parameters, squared distance outside the box)."""
-    raw = DEFAULT + x * STEP
-    clipped = np.clip(raw, LOW, HIGH)
-    out = float(np.sum(((raw - clipped) / STEP) ** 2))
-    return {n: round(float(c), 4) for n, c in zip(NAMES, clipped)}, out
-
-
 def height_terms(trace_path, falls):
     """getup-search.py's per-fall torso-height term of each first get-up after a push."""
     rows = []
@@ -133,18 +137,23 @@ def height_terms(trace_path, falls):
     return fits[:falls]
 
 
-def run_probe(motion_json, seed, falls, args, keep_trace=None):
-    """One fresh sync server, `falls` jittered back falls; (within 4 s, stood, height terms)."""
+def run_probe(motion_json, seed, falls, args, keep_trace=None, sets=()):
+    """One fresh sync server, `falls` jittered back falls of the motion `motion_json` (None: the
+    built-in back get-up), each `--set key=value` of `sets` given; (within 4 s, stood, falls, height
+    terms)."""
     d = tempfile.mkdtemp(prefix='cand', dir=args.out)
     try:
-        mfile = os.path.join(d, 'm.json')
-        with open(mfile, 'w') as f:
-            json.dump(motion_json, f)
+        extra = ' '.join(f'--set {kv}' for kv in sets)
+        if motion_json is not None:
+            mfile = os.path.join(d, 'm.json')
+            with open(mfile, 'w') as f:
+                json.dump(motion_json, f)
+            extra += f' --motion "{mfile}"'
         script = f'''set -u; cd "{ROOT}"
           read pid ap mp < <(scripts/rcssserver3d.sh start --sync --home "{d}/home")
           trap 'scripts/rcssserver3d.sh stop $pid >/dev/null 2>&1' EXIT
           timeout {int(60 + 15 * falls)} "{args.binary}" simspark getup --sync --port $ap --monitor-port $mp --from back \\
-            --trials {falls} --push-jitter 5 --seed {seed} --motion "{mfile}" --trace --out "{d}/out" 2>"{d}/trace.txt" >/dev/null || true'''
+            --trials {falls} --push-jitter 5 --seed {seed} {extra} --trace --out "{d}/out" 2>"{d}/trace.txt" >/dev/null || true'''
         subprocess.run(['bash', '-c', script], check=False, capture_output=True)
         try:
             with open(os.path.join(d, 'out', 'summary.json')) as f:
@@ -208,6 +217,43 @@ class CMA:
         self.sigma *= math.exp((self.cs / self.damps) * (np.linalg.norm(self.ps) / self.chin - 1))
 
 
+def search(es, params_of, probe, args):
+    """The CMA-ES loop: each generation's candidates (and with --eval-mean the mean) probed on the
+    same falls (push seed --seed-base plus the generation), their fitness told to `es`; one line a
+    candidate in log.jsonl, the state after each generation in state.json; it stops after
+    --generations or when the next generation would pass --max-minutes. `probe(v, seed)` gives
+    (within 4 s, stood, falls, height terms) for the parameters v."""
+    log = open(os.path.join(args.out, 'log.jsonl'), 'a')
+    start, per_gen, history = time.time(), None, []
+    for g in range(args.generations):
+        if per_gen and (time.time() - start + per_gen) / 60 > args.max_minutes:
+            break
+        t0, seed = time.time(), args.seed_base + g
+        xs = es.ask()
+        cands = list(enumerate(xs)) + ([('mean', es.mean.copy())] if args.eval_mean else [])
+        fits = []
+        for k, x in cands:
+            v, outside = params_of(x)
+            tc = time.time()
+            within, stood, n, terms = probe(v, seed)
+            height = sum(terms) / args.falls if terms else 0.0
+            fit = within / args.falls + 0.2 * height - 0.02 * outside
+            rec = {'gen': g, 'k': k, 'seed': seed, 'sigma': round(es.sigma, 4), 'params': v, 'x': [round(float(a), 3) for a in x],
+                   'falls': n, 'stood': stood, 'within4s': within, 'height': round(height, 4), 'outside': round(outside, 3),
+                   'fitness': round(fit, 4), 'wall_s': round(time.time() - tc, 1)}
+            print(json.dumps(rec), file=log, flush=True)
+            print(f'gen {g} {k} seed {seed}: within 4 s {within}/{n}, stood {stood}, height {height:.3f}, fitness {fit:.3f}', flush=True)
+            if k != 'mean':
+                fits.append(fit)
+        es.tell(xs, fits)
+        history.append({'gen': g, 'seed': seed, 'best': max(fits), 'median': float(np.median(fits))})
+        with open(os.path.join(args.out, 'state.json'), 'w') as f:
+            json.dump({'gen': es.gen, 'sigma': es.sigma, 'mean_x': es.mean.tolist(), 'mean_params': params_of(es.mean)[0],
+                       'history': history, 'C_diag': np.diag(es.C).tolist()}, f, indent=1)
+        per_gen = time.time() - t0
+    log.close()
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--out')
@@ -235,41 +281,8 @@ def main():
         ap.error('--out is needed')
     args.out = os.path.abspath(args.out)
     os.makedirs(args.out, exist_ok=True)
-    rng = np.random.default_rng(args.seed)
-    es = CMA(len(PARAMS), args.sigma0, args.popsize, rng)
-    log = open(os.path.join(args.out, 'log.jsonl'), 'a')
-    start = time.time()
-    per_gen = None
-    history = []
-    for g in range(args.generations):
-        if per_gen and (time.time() - start + per_gen) / 60 > args.max_minutes:
-            break
-        t0 = time.time()
-        seed = args.seed_base + g
-        xs = es.ask()
-        cands = list(enumerate(xs))
-        if args.eval_mean:
-            cands.append(('mean', es.mean.copy()))
-        fits = []
-        for k, x in cands:
-            v, outside = params_of(x)
-            tc = time.time()
-            within, stood, n, terms = run_probe(motion(v), seed, args.falls, args)
-            height = sum(terms) / args.falls if terms else 0.0
-            fit = within / args.falls + 0.2 * height - 0.02 * outside
-            rec = {'gen': g, 'k': k, 'seed': seed, 'sigma': round(es.sigma, 4), 'params': v, 'x': [round(float(a), 3) for a in x],
-                   'falls': n, 'stood': stood, 'within4s': within, 'height': round(height, 4), 'outside': round(outside, 3),
-                   'fitness': round(fit, 4), 'wall_s': round(time.time() - tc, 1)}
-            print(json.dumps(rec), file=log, flush=True)
-            print(f'gen {g} {k} seed {seed}: within 4 s {within}/{n}, stood {stood}, height {height:.3f}, fitness {fit:.3f}', flush=True)
-            if k != 'mean':
-                fits.append(fit)
-        es.tell(xs, fits)
-        history.append({'gen': g, 'seed': seed, 'best': max(fits), 'median': float(np.median(fits))})
-        with open(os.path.join(args.out, 'state.json'), 'w') as f:
-            json.dump({'gen': es.gen, 'sigma': es.sigma, 'mean_x': es.mean.tolist(), 'mean_params': params_of(es.mean)[0],
-                       'history': history, 'C_diag': np.diag(es.C).tolist()}, f, indent=1)
-        per_gen = time.time() - t0
+    es = CMA(len(PARAMS), args.sigma0, args.popsize, np.random.default_rng(args.seed))
+    search(es, params_of, lambda v, seed: run_probe(motion(v), seed, args.falls, args), args)
     v = params_of(es.mean)[0]
     with open(os.path.join(args.out, 'mean_params.json'), 'w') as f:
         json.dump(v, f, indent=1)

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Searches the back get-up's tip feedback (getup.tip_*, TipFeedback in src/motion/keyframe.h) on the
-real server with CMA-ES (numpy only; the CMA class and the probe's height term of getup-cma.py).
+real server with CMA-ES (numpy only; getup-cma.py's CMA class, its parameter box, its probe and its
+search loop).
 
   scripts/getup-tip-cma.py --out DIR [--falls 30] [--popsize 8] [--generations 12] [--max-minutes 30]
       [--seed 1] [--seed-base 4000] [--eval-mean] [--binary build/src/apps/keepaway3d]
@@ -15,7 +16,7 @@ squats as well as the rise). The search starts at x = 0: the feedback off (every
 lead 0.1 s, the thresholds -5 and 55 deg.
 Fitness, the bounds' penalty, the CMA-ES and the output files (log.jsonl, state.json,
 mean_params.json) are getup-cma.py's; all choices here are ours."""
-import argparse, importlib.util, json, os, shutil, subprocess, sys, tempfile, time
+import argparse, importlib.util, json, os, sys
 
 import numpy as np
 
@@ -34,39 +35,7 @@ PARAMS = [
     ('tip_fwd_hip_kp', 0.0, 0.7, -3.0, 3.0),           # deg/deg
     ('tip_fwd_fast_per_deg', 0.0, 0.03, -0.2, 0.2),    # 1/deg
 ]
-NAMES = [p[0] for p in PARAMS]
-DEFAULT = np.array([p[1] for p in PARAMS])
-STEP = np.array([p[2] for p in PARAMS])
-LOW = np.array([p[3] for p in PARAMS])
-HIGH = np.array([p[4] for p in PARAMS])
-
-
-def params_of(x):
-    raw = DEFAULT + x * STEP
-    clipped = np.clip(raw, LOW, HIGH)
-    return {n: round(float(c), 4) for n, c in zip(NAMES, clipped)}, float(np.sum(((raw - clipped) / STEP) ** 2))
-
-
-def run_probe(v, seed, falls, args):
-    d = tempfile.mkdtemp(prefix='cand', dir=args.out)
-    try:
-        sets = ' '.join([f'--set getup.{k}={val}' for k, val in v.items()] + [f'--set {kv}' for kv in args.fixed])
-        script = f'''set -u; cd "{ROOT}"
-          read pid ap mp < <(scripts/rcssserver3d.sh start --sync --home "{d}/home")
-          trap 'scripts/rcssserver3d.sh stop $pid >/dev/null 2>&1' EXIT
-          timeout {int(60 + 15 * falls)} "{args.binary}" simspark getup --sync --port $ap --monitor-port $mp --from back \\
-            --trials {falls} --push-jitter 5 --seed {seed} {sets} --trace --out "{d}/out" 2>"{d}/trace.txt" >/dev/null || true'''
-        subprocess.run(['bash', '-c', script], check=False, capture_output=True)
-        try:
-            with open(os.path.join(d, 'out', 'summary.json')) as f:
-                s = json.load(f)
-            within, stood, n = round(s['within_4s_rate'] * s['falls']), s['stood'], s['falls']
-        except (OSError, ValueError, KeyError):
-            within = stood = n = 0
-        terms = cma.height_terms(os.path.join(d, 'trace.txt'), falls) if os.path.exists(os.path.join(d, 'trace.txt')) else []
-        return within, stood, n, terms
-    finally:
-        shutil.rmtree(d, ignore_errors=True)
+params_of = cma.box(PARAMS)
 
 
 def main():
@@ -86,34 +55,9 @@ def main():
     args.out = os.path.abspath(args.out)
     os.makedirs(args.out, exist_ok=True)
     es = cma.CMA(len(PARAMS), args.sigma0, args.popsize, np.random.default_rng(args.seed))
-    log = open(os.path.join(args.out, 'log.jsonl'), 'a')
-    start, per_gen, history = time.time(), None, []
-    for g in range(args.generations):
-        if per_gen and (time.time() - start + per_gen) / 60 > args.max_minutes:
-            break
-        t0, seed = time.time(), args.seed_base + g
-        xs = es.ask()
-        cands = list(enumerate(xs)) + ([('mean', es.mean.copy())] if args.eval_mean else [])
-        fits = []
-        for k, x in cands:
-            v, outside = params_of(x)
-            tc = time.time()
-            within, stood, n, terms = run_probe(v, seed, args.falls, args)
-            height = sum(terms) / args.falls if terms else 0.0
-            fit = within / args.falls + 0.2 * height - 0.02 * outside
-            rec = {'gen': g, 'k': k, 'seed': seed, 'sigma': round(es.sigma, 4), 'params': v, 'x': [round(float(a), 3) for a in x],
-                   'falls': n, 'stood': stood, 'within4s': within, 'height': round(height, 4), 'outside': round(outside, 3),
-                   'fitness': round(fit, 4), 'wall_s': round(time.time() - tc, 1)}
-            print(json.dumps(rec), file=log, flush=True)
-            print(f'gen {g} {k} seed {seed}: within 4 s {within}/{n}, stood {stood}, height {height:.3f}, fitness {fit:.3f}', flush=True)
-            if k != 'mean':
-                fits.append(fit)
-        es.tell(xs, fits)
-        history.append({'gen': g, 'seed': seed, 'best': max(fits), 'median': float(np.median(fits))})
-        with open(os.path.join(args.out, 'state.json'), 'w') as f:
-            json.dump({'gen': es.gen, 'sigma': es.sigma, 'mean_x': es.mean.tolist(), 'mean_params': params_of(es.mean)[0],
-                       'history': history, 'C_diag': np.diag(es.C).tolist()}, f, indent=1)
-        per_gen = time.time() - t0
+    def probe(v, seed):  # the built-in get-up with the candidate's settings
+        return cma.run_probe(None, seed, args.falls, args, sets=[f'getup.{k}={x}' for k, x in v.items()] + args.fixed)
+    cma.search(es, params_of, probe, args)
     with open(os.path.join(args.out, 'mean_params.json'), 'w') as f:
         json.dump(params_of(es.mean)[0], f, indent=1)
     return 0

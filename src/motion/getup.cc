@@ -7,7 +7,7 @@ namespace ka::motion {
 Status GetUpParams::Validate() const {
   if (!(time_scale > 0 && settle_max_s >= 0)) return Status::Error("getup.time_scale must be positive, getup.settle_max_s non-negative");
   if (!(snap_wait_max_s >= 0 && squat_wait_max_s >= 0)) return Status::Error("getup.snap_wait_max_s and getup.squat_wait_max_s must not be negative");
-  if (!(tip_min_rate <= 1 && tip_max_rate >= 1 && tip_max_delay_s >= 0 && tip_lead_s >= 0))
+  if (!(tip.min_rate <= 1 && tip.max_rate >= 1 && tip.max_delay_s >= 0 && tip.lead_s >= 0))
     return Status::Error("getup.tip_min_rate must be at most 1, getup.tip_max_rate at least 1, getup.tip_max_delay_s and getup.tip_lead_s not negative");
   return Status::Ok();
 }
@@ -49,34 +49,30 @@ void Describe(GetUpParams& p, ParamRegistry& r) {
         "ours, after trials on rcssserver3d 0.7.2 (0.4 s: 67 % within 4 s of 60 falls, none: 68 %; docs/motion.md)", {0, 2});
   r.Add("tip_squat", &p.tip_squat, "back get-up: the tip feedback acts in the squats as well as the rise",
         "ours (on, as in the search: the backward falls in the rise start in the squat; docs/motion.md)");
-  r.Add("tip_lead_s", &p.tip_lead_s, "s", "back get-up, tip feedback: the torso's pitch is predicted this far ahead from the gyro's pitch rate",
-        "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)", {0, 1});
-  r.Add("tip_back_deg", &p.tip_back_deg, "deg", "back get-up, tip feedback: the predicted torso pitch (< 0 backwards) past which it tips back",
-        "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)", {-90, 90});
-  r.Add("tip_back_hip_kp", &p.tip_back_hip_kp, "deg/deg", "back get-up, tip feedback: hip flexion added per degree the torso tips back past tip_back_deg",
-        "ours; off by default (0) after trials on rcssserver3d 0.7.2: a CMA-ES over the tip feedback (scripts/getup-tip-cma.py) found no setting that stood more falls within 4 s than none (docs/motion.md)", {-5, 5});
-  r.Add("tip_back_slow_per_deg", &p.tip_back_slow_per_deg, "1/deg",
-        "back get-up, tip feedback: the rise's clock slows by this per degree the torso tips back past tip_back_deg",
-        "ours; off by default (0) after trials on rcssserver3d 0.7.2: a CMA-ES over the tip feedback (scripts/getup-tip-cma.py) found no setting that stood more falls within 4 s than none (docs/motion.md)", {-1, 1});
-  r.Add("tip_fwd_deg", &p.tip_fwd_deg, "deg", "back get-up, tip feedback: the predicted torso pitch (> 0 forward) past which it tips forward",
-        "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)", {-90, 90});
-  r.Add("tip_fwd_hip_kp", &p.tip_fwd_hip_kp, "deg/deg", "back get-up, tip feedback: hip flexion taken off per degree the torso tips forward past tip_fwd_deg",
-        "ours; off by default (0) after trials on rcssserver3d 0.7.2: a CMA-ES over the tip feedback (scripts/getup-tip-cma.py) found no setting that stood more falls within 4 s than none (docs/motion.md)", {-5, 5});
-  r.Add("tip_fwd_fast_per_deg", &p.tip_fwd_fast_per_deg, "1/deg",
-        "back get-up, tip feedback: the rise's clock runs faster by this per degree the torso tips forward past tip_fwd_deg",
-        "ours; off by default (0) after trials on rcssserver3d 0.7.2: a CMA-ES over the tip feedback (scripts/getup-tip-cma.py) found no setting that stood more falls within 4 s than none (docs/motion.md)", {-1, 1});
-  r.Add("tip_min_rate", &p.tip_min_rate, "", "back get-up, tip feedback: the slowest the rise's clock runs (< 0: backwards, towards the squat)",
-        "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)", {-3, 1});
-  r.Add("tip_max_rate", &p.tip_max_rate, "", "back get-up, tip feedback: the fastest the rise's clock runs",
-        "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)", {1, 5});
-  r.Add("tip_arm_kp", &p.tip_arm_kp, "deg/deg",
+  // the feedback's shape: where the search started (it acts only with a gain set); its gains: off
+  const std::string start = "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)";
+  const std::string off =
+      "ours; off by default (0) after trials on rcssserver3d 0.7.2: a CMA-ES over the tip feedback (scripts/getup-tip-cma.py) found no setting "
+      "that stood more falls within 4 s than none (docs/motion.md)";
+  TipFeedback& t = p.tip;
+  r.Add("tip_lead_s", &t.lead_s, "s", "back get-up, tip feedback: the torso's pitch is predicted this far ahead from the gyro's pitch rate", start, {0, 1});
+  r.Add("tip_back_deg", &t.back_deg, "deg", "back get-up, tip feedback: the predicted torso pitch (< 0 backwards) past which it tips back", start, {-90, 90});
+  r.Add("tip_back_hip_kp", &t.back_hip_kp, "deg/deg", "back get-up, tip feedback: hip flexion added per degree the torso tips back past tip_back_deg", off, {-5, 5});
+  r.Add("tip_back_slow_per_deg", &t.back_slow_per_deg, "1/deg",
+        "back get-up, tip feedback: the rise's clock slows by this per degree the torso tips back past tip_back_deg", off, {-1, 1});
+  r.Add("tip_fwd_deg", &t.fwd_deg, "deg", "back get-up, tip feedback: the predicted torso pitch (> 0 forward) past which it tips forward", start, {-90, 90});
+  r.Add("tip_fwd_hip_kp", &t.fwd_hip_kp, "deg/deg", "back get-up, tip feedback: hip flexion taken off per degree the torso tips forward past tip_fwd_deg", off, {-5, 5});
+  r.Add("tip_fwd_fast_per_deg", &t.fwd_fast_per_deg, "1/deg",
+        "back get-up, tip feedback: the rise's clock runs faster by this per degree the torso tips forward past tip_fwd_deg", off, {-1, 1});
+  r.Add("tip_min_rate", &t.min_rate, "", "back get-up, tip feedback: the slowest the rise's clock runs (< 0: backwards, towards the squat)", start, {-3, 1});
+  r.Add("tip_max_rate", &t.max_rate, "", "back get-up, tip feedback: the fastest the rise's clock runs", start, {1, 5});
+  r.Add("tip_arm_kp", &t.arm_kp, "deg/deg",
         "back get-up, tip feedback: the arms' shoulder pitch raised forward per degree the torso tips back past tip_back_deg, lowered per degree "
         "it tips forward past tip_fwd_deg (at most 90 deg)",
         "ours; off by default (0) after trials on rcssserver3d 0.7.2 (120 back falls each: 1 and 3 stood 81 and 39 within 4 s, -1.5 101 as none did, "
         "-3 and -5 87 and 79; -1.5 on 300 more: 233, none 244; docs/motion.md)",
         {-5, 5});
-  r.Add("tip_max_delay_s", &p.tip_max_delay_s, "s", "back get-up, tip feedback: the most a frame's end is put off by the slowing",
-        "ours (the search's start; it acts only with a gain set, and none is by default: docs/motion.md)", {0, 3});
+  r.Add("tip_max_delay_s", &t.max_delay_s, "s", "back get-up, tip feedback: the most a frame's end is put off by the slowing", start, {0, 3});
 }
 
 PoseDeg StandPose() {
@@ -172,17 +168,7 @@ KeyframeMotion GetUpBackMotion(const GetUpParams& p) {
     m.frames.push_back(stand);
   }
   m.balance = {.kp = p.balance_kp, .kd_s = p.balance_kd_s, .max_deg = p.balance_max_deg, .hip_kp = p.balance_hip_kp};
-  m.tip = {.lead_s = p.tip_lead_s,
-           .back_deg = p.tip_back_deg,
-           .back_hip_kp = p.tip_back_hip_kp,
-           .back_slow_per_deg = p.tip_back_slow_per_deg,
-           .fwd_deg = p.tip_fwd_deg,
-           .fwd_hip_kp = p.tip_fwd_hip_kp,
-           .fwd_fast_per_deg = p.tip_fwd_fast_per_deg,
-           .min_rate = p.tip_min_rate,
-           .max_rate = p.tip_max_rate,
-           .max_delay_s = p.tip_max_delay_s,
-           .arm_kp = p.tip_arm_kp};
+  m.tip = p.tip;
   return m;
 }
 

@@ -37,22 +37,12 @@ struct GetUpParams {
   double situp_pitch_deg = -10;           // deg, < 0 backwards
   double situp_shoulder_pitch_deg = -36;  // deg, the arms while the legs snap in (-90 down, 0 forward)
   double squat_wait_max_s = 0;      // s, the back get-up's squat waits at most this for rest before the rise; 0: none
-  // the tip feedback of the back get-up's rise (TipFeedback, keyframe.h): the torso's pitch
-  // predicted tip_lead_s ahead; past tip_back_deg backwards the hips flex more and the rise's clock
-  // slows (below 0: back towards the squat), past tip_fwd_deg forwards the hips open and the clock
-  // runs faster; tip_squat: the squats too
+  // the tip feedback of the back get-up's rise (TipFeedback, keyframe.h; the keys getup.tip_*): the
+  // torso's pitch predicted lead_s ahead; past back_deg backwards the hips flex more and the rise's
+  // clock slows (below 0: back towards the squat), past fwd_deg forwards the hips open and the clock
+  // runs faster; every gain 0 by default (off); tip_squat: the squats too
   bool tip_squat = true;
-  double tip_lead_s = 0.1;             // s
-  double tip_back_deg = -5;            // deg, < 0 backwards
-  double tip_back_hip_kp = 0;          // deg of hip flexion per deg
-  double tip_back_slow_per_deg = 0;    // 1/deg
-  double tip_fwd_deg = 40;             // deg
-  double tip_fwd_hip_kp = 0;           // deg of hip extension per deg
-  double tip_fwd_fast_per_deg = 0;     // 1/deg
-  double tip_min_rate = 0;             // the rise's slowest clock (< 0: backwards)
-  double tip_max_rate = 2;             // the fastest
-  double tip_max_delay_s = 0.5;        // s, the most a frame's end is put off
-  double tip_arm_kp = 0;               // deg of shoulder pitch forward per deg tipped back (back per deg forward)
+  TipFeedback tip{.lead_s = 0.1, .back_deg = -5, .fwd_deg = 40};
   Status Validate() const;
 };
 void Describe(GetUpParams& p, ParamRegistry& r);  // keys "getup.<field>"

@@ -130,9 +130,9 @@ TEST(GetUp, TheSitUpCatchIsTakenOnlyWhenTheTorsoSitsUpTooFar) {
 // tip_squat); a torso tipped back holds the rise back at most tip_max_delay_s per frame.
 TEST(GetUp, TheTipFeedbackActsOnTheRiseOnly) {
   GetUpParams p;
-  p.tip_back_hip_kp = p.tip_fwd_hip_kp = p.tip_back_slow_per_deg = p.tip_fwd_fast_per_deg = 0;
+  p.tip.back_hip_kp = p.tip.fwd_hip_kp = p.tip.back_slow_per_deg = p.tip.fwd_fast_per_deg = 0;
   EXPECT_FALSE(GetUpBackMotion(p).tip.active());
-  p.tip_back_slow_per_deg = 0.1;
+  p.tip.back_slow_per_deg = 0.1;
   p.tip_squat = false;
   const KeyframeMotion m = GetUpBackMotion(p);
   ASSERT_TRUE(m.tip.active());
@@ -143,7 +143,7 @@ TEST(GetUp, TheTipFeedbackActsOnTheRiseOnly) {
   EXPECT_FALSE(m.frames[3].tip_feedback);    // the squat
   p.tip_squat = true;
   EXPECT_TRUE(GetUpBackMotion(p).frames[3].tip_feedback);
-  EXPECT_NEAR(m.max_s(), GetUpBackMotion(GetUpParams{.tip_back_slow_per_deg = 0}).max_s() + marked * p.tip_max_delay_s, 1e-9);
+  EXPECT_NEAR(m.max_s(), GetUpBackMotion(GetUpParams{}).max_s() + marked * p.tip.max_delay_s, 1e-9);
   // lying still on the back it never rises past its squat's pitch: the stand's clock stops and runs
   // out at tip_max_delay_s
   KeyframePlayer player(*NaoModel::ForType(0), m);
@@ -155,8 +155,8 @@ TEST(GetUp, TheTipFeedbackActsOnTheRiseOnly) {
   while (player.Step(b, &t) && n < 10000) ++n;
   double main_path_s = 0;  // frames 0-4, the path without the catch
   for (int i = 0; i <= 4; ++i) main_path_s += m.frames[static_cast<std::size_t>(i)].move_s + m.frames[static_cast<std::size_t>(i)].hold_s;
-  EXPECT_GT(n * 0.02, main_path_s + p.tip_max_delay_s - 0.05);
-  EXPECT_LE(n * 0.02, main_path_s + p.tip_max_delay_s + 0.05);
+  EXPECT_GT(n * 0.02, main_path_s + p.tip.max_delay_s - 0.05);
+  EXPECT_LE(n * 0.02, main_path_s + p.tip.max_delay_s + 0.05);
   EXPECT_LE(n * 0.02, m.max_s() + 0.021);
 }
 

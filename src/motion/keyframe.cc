@@ -72,23 +72,24 @@ double KeyframeMotion::max_s() const {
   return t;
 }
 
+TipFeedback::Past TipFeedback::PastThresholds(double predicted_rad) const {
+  return {std::max(0.0, back_deg * kDegToRad - predicted_rad), std::max(0.0, predicted_rad - fwd_deg * kDegToRad)};
+}
+
 double TipFeedback::Rate(double predicted_rad) const {
-  const double back = std::max(0.0, back_deg * kDegToRad - predicted_rad) / kDegToRad;  // deg past back_deg
-  const double fwd = std::max(0.0, predicted_rad - fwd_deg * kDegToRad) / kDegToRad;    // deg past fwd_deg
-  return std::clamp(1.0 - back_slow_per_deg * back + fwd_fast_per_deg * fwd, min_rate, max_rate);
+  const Past p = PastThresholds(predicted_rad);
+  return std::clamp(1.0 - back_slow_per_deg * p.back_rad / kDegToRad + fwd_fast_per_deg * p.fwd_rad / kDegToRad, min_rate, max_rate);
 }
 
 double TipFeedback::Arm(double predicted_rad) const {
-  const double back = std::max(0.0, back_deg * kDegToRad - predicted_rad);
-  const double fwd = std::max(0.0, predicted_rad - fwd_deg * kDegToRad);
+  const Past p = PastThresholds(predicted_rad);
   const double limit = 90 * kDegToRad;
-  return std::clamp(arm_kp * (back - fwd), -limit, limit);
+  return std::clamp(arm_kp * (p.back_rad - p.fwd_rad), -limit, limit);
 }
 
 double TipFeedback::Hip(double predicted_rad, double limit_rad) const {
-  const double back = std::max(0.0, back_deg * kDegToRad - predicted_rad);
-  const double fwd = std::max(0.0, predicted_rad - fwd_deg * kDegToRad);
-  return std::clamp(back_hip_kp * back - fwd_hip_kp * fwd, -limit_rad, limit_rad);
+  const Past p = PastThresholds(predicted_rad);
+  return std::clamp(back_hip_kp * p.back_rad - fwd_hip_kp * p.fwd_rad, -limit_rad, limit_rad);
 }
 
 KeyframePlayer::KeyframePlayer(const NaoModel& model, KeyframeMotion motion, double cycle_s)

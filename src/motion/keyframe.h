@@ -121,6 +121,12 @@ struct TipFeedback {
   double Hip(double predicted_rad, double limit_rad) const;
   // rad of shoulder pitch added (> 0 the arms forward) for a predicted pitch (rad), within +-90 deg
   double Arm(double predicted_rad) const;
+
+ private:
+  struct Past {
+    double back_rad, fwd_rad;  // how far a predicted pitch lies past back_deg backwards and past fwd_deg forwards (0: not past)
+  };
+  Past PastThresholds(double predicted_rad) const;
 };
 
 struct KeyframeMotion {

@@ -104,7 +104,7 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("kick_torso_shift_m", &p.kick_torso_shift_m, "m", "kicking, the torso leant this far over the support foot at the kick's middle",
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 0.043 m over 246 kicks (docs/calibration.md); was 0 (off) until 0.6.3", {0, 0.5});
   r.Add("lying_vision", &p.lying_vision, "the camera goes on working while the robot is down, from the lying torso (robot.lying_pitch_*, robot.lying_height_*); off: blind while down",
-        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: the real robot's camera sees the ball in 49 % of its cycles on the back and 26 % on the front (docs/calibration.md, 0.6.4); was off (blind) until 0.6.4");
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: the real robot's camera sees the ball in 53 % of its cycles down (lying low, the torso under 0.15 m: 49 % on the back, 26 % on the front; docs/calibration.md, 0.6.4); was off (blind) until 0.6.4");
   r.Add("lying_pitch_back_rad", &p.lying_pitch_back_rad, "rad", "down after a fall backwards, the torso's pitch (forward positive)",
         "measured the same way: the monitor's torso tilt, mean over the first 70 % of 42 back falls' down time (5016 cycles), 74.9 deg (docs/calibration.md, 0.6.4)", {-3.1416, 0});
   r.Add("lying_pitch_front_rad", &p.lying_pitch_front_rad, "rad", "down after a fall forwards, the torso's pitch (past flat: the front get-up's pike)",

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <gtest/gtest.h>
 
 namespace ka::sim {
@@ -348,6 +349,21 @@ TEST(Simulator, AWalkingRobotFallsInProportionToItsEffort) {
   EXPECT_EQ(up_after_1s(0), 1.0);
 }
 
+// Robot 0 kicks once with the right foot (`command` is every cycle's command besides, e.g. a neck
+// speed), then the world steps on, `cycles` cycles in all; after each step `each` gets that cycle's
+// percepts and stops the run by returning false.
+void KickThenStep(Simulator& sim, int cycles, const std::function<bool(const Percepts&)>& each = {}, Command command = {}) {
+  Percepts per;
+  command.kick = KickCommand{Foot::kRight, 0.0, 3.0};
+  for (int i = 0; i < cycles; ++i) {
+    sim.Sense(0, &per);
+    sim.Act(0, command);
+    command.kick.reset();
+    sim.Step();
+    if (each && !each(per)) return;
+  }
+}
+
 // A fall's get-up leaves the body elsewhere, turned (robot.fall_shift_sd_m,
 // robot.fall_turn_sd_rad): the kicker toppled by its kick moves by the sd
 // in x and y and turns by its sd; without the form it stays where it fell.
@@ -356,15 +372,9 @@ TEST(Simulator, AWalkingRobotFallsInProportionToItsEffort) {
 Pose2 PoseAfterTheKicksFall(const SimParams& params, std::uint64_t seed, Pose2 start) {
   Simulator sim(params, seed);
   sim.AddRobot(Team::kLeft, 1, start);
-  Percepts per;
-  Command kick;
-  kick.kick = KickCommand{Foot::kRight, 0.0, 3.0};
-  for (int i = 0; i < 150 && sim.truth().falls == 0; ++i) {
-    sim.Sense(0, &per), sim.Act(0, kick);
-    kick.kick.reset();
-    sim.Step();
-  }
+  KickThenStep(sim, 150, [&](const Percepts&) { return sim.truth().falls == 0; });
   EXPECT_EQ(sim.truth().falls, 1);
+  Percepts per;
   const Pose2 fell = sim.truth().robots[0].state.pose;
   for (int i = 0; i < 400 && sim.truth().robots[0].state.fallen_timer >= 0; ++i) {
     EXPECT_EQ(sim.truth().robots[0].state.pose.p.x, fell.p.x);  // lying where it fell
@@ -476,18 +486,12 @@ TEST(Simulator, ATopplingKickFallsAfterTheContact) {
   Simulator sim(params, 3);
   sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
   sim.PlaceBall({0.2, -0.045, 0.04027});
-  Percepts per;
-  Command kick;
-  kick.kick = KickCommand{Foot::kRight, 0.0, 3.0};
   double fell_at = -1, kicked_at = -1;
-  for (int i = 0; i < 200 && fell_at < 0; ++i) {
-    sim.Sense(0, &per);
-    sim.Act(0, kick);
-    kick.kick.reset();
-    sim.Step();
+  KickThenStep(sim, 200, [&](const Percepts&) {
     if (kicked_at < 0 && sim.truth().kicks > 0) kicked_at = sim.truth().time_s;
     if (sim.truth().falls > 0) fell_at = sim.truth().time_s;
-  }
+    return fell_at < 0;
+  });
   ASSERT_GE(kicked_at, 0);
   ASSERT_GE(fell_at, 0);
   EXPECT_NEAR(fell_at - kicked_at, 0.5, 0.021);
@@ -505,15 +509,7 @@ TEST(Simulator, ATopplingKickLeavesTheBall) {
     Simulator sim(params, 3);
     sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
     sim.PlaceBall({0.2, -0.045, 0.04027});
-    Percepts per;
-    Command kick;
-    kick.kick = KickCommand{Foot::kRight, 0.0, 3.0};
-    for (int i = 0; i < 200; ++i) {
-      sim.Sense(0, &per);
-      sim.Act(0, kick);
-      kick.kick.reset();
-      sim.Step();
-    }
+    KickThenStep(sim, 200);
     EXPECT_EQ(sim.truth().falls, 1);
     return sim.truth();
   };
@@ -544,19 +540,13 @@ TEST(Simulator, ADownRobotSeesFromItsLyingTorso) {
     Simulator sim(params, 5);
     sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
     sim.PlaceBall({0.2, -0.045, 0.04027});
-    Percepts per;
-    Command kick;
-    kick.kick = KickCommand{Foot::kRight, 0.0, 3.0};
-    kick.neck_pitch_speed_rps = -1;  // looking down as far as the neck goes, as the agents do
     struct Seen {
       int frames_down = 0, fallen = 0, busy_not_fallen = 0;
       double pitch = 0, ball_distance = -1;
     } seen;
-    for (int i = 0; i < 800; ++i) {
-      sim.Sense(0, &per);
-      sim.Act(0, kick);
-      kick.kick.reset();
-      sim.Step();
+    Command look_down;
+    look_down.neck_pitch_speed_rps = -1;  // looking down as far as the neck goes, as the agents do
+    KickThenStep(sim, 800, [&](const Percepts& per) {
       if (per.fallen) {
         ++seen.fallen;
         if (per.has_vision) ++seen.frames_down;
@@ -565,7 +555,8 @@ TEST(Simulator, ADownRobotSeesFromItsLyingTorso) {
       } else if (per.motion_busy && seen.fallen > 0) {
         ++seen.busy_not_fallen;
       }
-    }
+      return true;
+    }, look_down);
     EXPECT_EQ(sim.truth().falls, 1);
     return seen;
   };
