@@ -57,7 +57,7 @@ def log_rows(path, f):
 TRACE_FIELDS = [('t', 1), ('run', 1), ('stage', 1), ('walk', 3), ('kick', 1), ('motion', 1), ('fallen', 1),
                 ('est_roll', 1), ('est_pitch', 1), ('z', 1), ('up', 3), ('self', 3), ('true', 3), ('odo', 3),
                 ('ball', 2), ('view', 1), ('est', 2), ('head', 3), ('cam', 3), ('neck', 1), ('hyaw', 1),
-                ('lm', 3), ('hfwd', 3), ('hup', 3), ('pitch', 1), ('pd', 1)]
+                ('lm', 3), ('hfwd', 3), ('hup', 3), ('pitch', 1), ('pd', 1), ('eyaw', 1)]
 
 
 def trace_fields(line):

@@ -22,6 +22,15 @@ void Describe(PerceptionParams& p, ParamRegistry& r) {
   r.Add("ball_by_distance", &p.ball_by_distance,
         "the ball placed at its measured distance and known height, on the percept's horizontal bearing, instead of along the believed camera's ray",
         "ours; measured better in both worlds (docs/calibration.md, 0.6.3); was off");
+  r.Add("lying_camera", &p.lying_camera, "fallen, the believed camera is on a lying torso (on its back or front) instead of a standing one",
+        "ours; measured better on rcssserver3d 0.7.2, type 0 (seeds 1-10, in view lying 0.27 / 0.16 m against 0.36 / 0.25) and in the embedded same-agent track (docs/calibration.md, 0.6.5); was off");
+  const char* lying_src = "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: the monitor's torso against where it last stood, seeds 1-10 (docs/calibration.md, 0.6.5)";
+  r.Add("lying_back_offset_m", &p.lying_back_offset_m, "m", "lying_camera: on its back, the torso centre this far along its up axis from where it stood",
+        lying_src, {0, 1});
+  r.Add("lying_back_height_m", &p.lying_back_height_m, "m", "lying_camera: on its back, the torso centre's height", lying_src, {0, 1});
+  r.Add("lying_front_offset_m", &p.lying_front_offset_m, "m", "lying_camera: on its front, the torso centre this far along its up axis from where it stood",
+        lying_src, {0, 1});
+  r.Add("lying_front_height_m", &p.lying_front_height_m, "m", "lying_camera: on its front, the torso centre's height", lying_src, {0, 1});
   r.Add("by_distance_max_steep", &p.by_distance_max_steep, "1",
         "ball_by_distance and localizer.landmarks_by_distance: a point seen steeper than this (height difference over horizontal distance) is placed along the ray",
         "ours", {0, 100});
@@ -98,7 +107,17 @@ void WorldModel::Update(const sim::Percepts& p) {
   // self: odometry, then landmarks seen with the camera pose the agent believes
   // the believed camera pose, needed to place what the camera saw (head control
   // between frames uses the last one's height)
-  if (p.has_vision) camera_ = sim::ComputeCameraPose(config_.camera, p.torso, p.neck_yaw_rad, p.neck_pitch_rad);
+  if (p.has_vision) {
+    const PerceptionParams& pp = config_.perception;
+    if (p.fallen && pp.lying_camera) {
+      const bool back = p.torso.pitch_rad < 0;
+      camera_ = sim::ComputeLyingCameraPose(config_.camera, p.torso, p.neck_yaw_rad, p.neck_pitch_rad,
+                                            back ? pp.lying_back_offset_m : pp.lying_front_offset_m,
+                                            back ? pp.lying_back_height_m : pp.lying_front_height_m);
+    } else {
+      camera_ = sim::ComputeCameraPose(config_.camera, p.torso, p.neck_yaw_rad, p.neck_pitch_rad);
+    }
+  }
   if (config_.localize) {
     // up again after a fall: where it now is and faces is less certain than odometry says
     const LocalizerParams& lp = config_.localizer;

@@ -307,7 +307,7 @@ void PrintTraceLine(double t, int run, int stage, const live::NaoAgent& agent, c
                "t %.2f run %d stage %d walk %.2f %.2f %.2f kick %d motion %d fallen %d est_roll %.1f est_pitch %.1f z %.3f up %.2f %.2f %.2f"
                " self %.2f %.2f %.2f true %.2f %.2f %.2f odo %.5f %.5f %.5f ball %.2f %.2f view %d est %.2f %.2f"
                " head %.3f %.3f %.3f cam %.3f %.3f %.3f neck %.4f hyaw %.4f lm %lld %.4f %.4f"
-               " hfwd %.3f %.3f %.3f hup %.3f %.3f %.3f pitch %.4f pd %.4f\n",
+               " hfwd %.3f %.3f %.3f hup %.3f %.3f %.3f pitch %.4f pd %.4f eyaw %.4f\n",
                t, run, stage, c.walk.vx_mps, c.walk.vy_mps, c.walk.omega_rps, c.kick ? 1 : 0,
                static_cast<int>(agent.motion().state()), agent.motion().fallen() ? 1 : 0, att.roll_rad / kDegToRad,
                att.pitch_rad / kDegToRad, robot.torso_m.z, robot.up.x, robot.up.y, robot.up.z, self.p.x, self.p.y, self.theta,
@@ -318,7 +318,8 @@ void PrintTraceLine(double t, int run, int stage, const live::NaoAgent& agent, c
                lm_n, lm_n ? lm_range / static_cast<double>(lm_n) : 0.0, lm_n ? lm_dist / static_cast<double>(lm_n) : 0.0,
                robot.head_forward.x, robot.head_forward.y, robot.head_forward.z, robot.head_up.x, robot.head_up.y,
                robot.head_up.z, agent.percepts().neck_pitch_rad,
-               agent.percepts().has_vision && agent.percepts().vision.ball ? agent.percepts().vision.ball->distance_m : -1.0);
+               agent.percepts().has_vision && agent.percepts().vision.ball ? agent.percepts().vision.ball->distance_m : -1.0,
+               agent.percepts().torso.yaw_rad);
 }
 
 }  // namespace

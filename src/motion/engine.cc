@@ -64,6 +64,10 @@ void MotionEngine::StartSkill(std::unique_ptr<Skill> s, const BodySensors& sense
   state_ = State::kSkill;
 }
 
+double MotionEngine::unreported_turn_rad() const {
+  return away_heading_ ? NormalizeAngle(torso_.heading() - *away_heading_) : 0.0;
+}
+
 void MotionEngine::Restart() {
   skill_.reset();
   skill_is_get_up_ = false;

@@ -76,6 +76,10 @@ class MotionEngine {
   // this cycle's: the walk's while walking, zero during a fall or a skill, and on the first
   // upright walking cycle after them the turn the gyro saw meanwhile (skill_turn_odometry)
   const WalkOdometry& odometry() const { return odo_; }
+  // rad, the torso estimate's turn that odometry has not reported yet: its heading now against
+  // the one the walk left at for a kick, a fall or a get-up (0 while walking); with the
+  // estimate's roll and pitch it is the torso's whole orientation in the odometry's frame
+  double unreported_turn_rad() const;
   const TorsoEstimator& torso() const { return torso_; }
   const FallDetector& fall() const { return fall_; }
   State state() const { return state_; }

@@ -217,6 +217,38 @@ TEST(MotionEngine, TheTurnDuringASkillComesBackAsOdometry) {
   }
 }
 
+// Away from the walk the turn the odometry has not reported yet grows with the gyro's turn; the
+// walk's first cycle reports it and it is 0 again; walking it is 0 however the torso turns.
+TEST(MotionEngine, TheUnreportedTurnIsTheGyrosSinceTheWalkWasLeft) {
+  int kicks = 0, get_ups = 0;
+  MotionEngine e = Engine(&kicks, &get_ups, NoSettling());
+  BodySensors turning = Upright();
+  turning.gyro_rps = {0, 0, 0.5};
+  for (int i = 0; i < 20; ++i) {
+    e.Step(turning, {}, 0.02);
+    EXPECT_EQ(e.unreported_turn_rad(), 0.0);
+  }
+  MotionRequest kick;
+  kick.kick = KickRequest{};
+  e.Step(turning, kick, 0.02);
+  ASSERT_TRUE(e.busy());
+  int turned = 1;
+  double reported = 0;
+  while (e.busy()) {
+    EXPECT_NEAR(e.unreported_turn_rad(), 0.5 * 0.02 * turned, 1e-9);
+    reported += e.odometry().dtheta_rad;
+    e.Step(turning, kick, 0.02);
+    ++turned;
+  }
+  // the skill ended: the turn still unreported until the walk's first cycle reports it
+  EXPECT_NEAR(e.unreported_turn_rad(), 0.5 * 0.02 * turned, 1e-9);
+  reported += e.odometry().dtheta_rad;
+  e.Step(Upright(), {}, 0.02);
+  reported += e.odometry().dtheta_rad;
+  EXPECT_EQ(e.unreported_turn_rad(), 0.0);
+  EXPECT_NEAR(reported, 0.5 * 0.02 * turned, 1e-9);
+}
+
 // A get-up's swings leave the gyro's tilt estimate off; when it ends the estimate is levelled
 // from the filtered ACC.
 TEST(MotionEngine, AGetUpEndsWithTheTorsoEstimateLevelled) {

@@ -97,10 +97,12 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("beam_noise_rad", &p.beam_noise_rad, "rad", "a beam lands uniformly within +- this of the commanded heading",
         "simspark-measured.md: +-10 deg", {0, 3.1416});
   r.Add("lying_torso_offset_m", &p.lying_torso_offset_m, "m",
-        "lying, the torso this far back (a back fall, robot.back_fall_share) or ahead of where the robot stood; the camera and the truth's pose follow",
-        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 0.33 m over 61 falls (docs/calibration.md); was 0 (off) until 0.6.3", {0, 2});
-  r.Add("lying_torso_side_sd_m", &p.lying_torso_side_sd_m, "m", "lying, the torso's sideways place, sd",
-        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 0.24 m rms over 61 falls (docs/calibration.md); was 0 (off) until 0.6.3", {0, 2});
+        "lying after a fall backwards, the torso this far behind where the robot stood, along its turned heading (robot.lying_turn_sd_rad); the camera and the truth's pose follow",
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, seeds 1-10: the monitor's torso against where it last stood, 158 back falls, 0.272 m, sd 0.064 (docs/calibration.md, 0.6.5); 0.33 m measured against the belief until 0.6.5, 0 (off) until 0.6.3", {0, 2});
+  r.Add("lying_torso_offset_front_m", &p.lying_torso_offset_front_m, "m", "lying after a fall forwards, the torso this far ahead of where the robot stood",
+        "measured the same way: 29 front falls, 0.098 m, sd 0.177 (docs/calibration.md, 0.6.5); robot.lying_torso_offset_m's until 0.6.5", {0, 2});
+  r.Add("lying_torso_side_sd_m", &p.lying_torso_side_sd_m, "m", "lying, the torso's place across its turned heading, sd",
+        "measured the same way: 0.045 m over the back falls' cycles on the back (docs/calibration.md, 0.6.5); 0.24 m against the belief's heading until 0.6.5, 0 (off) until 0.6.3", {0, 2});
   r.Add("kick_torso_shift_m", &p.kick_torso_shift_m, "m", "kicking, the torso leant this far over the support foot at the kick's middle",
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 0.043 m over 246 kicks (docs/calibration.md); was 0 (off) until 0.6.3", {0, 0.5});
   r.Add("lying_vision", &p.lying_vision, "the camera goes on working while the robot is down, from the lying torso (robot.lying_pitch_*, robot.lying_height_*); off: blind while down",
@@ -115,6 +117,9 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         "measured the same way: 0.134 m over the 8 front falls (docs/calibration.md, 0.6.4)", {0, 1});
   r.Add("lying_turn_sd_rad", &p.lying_turn_sd_rad, "rad", "down, sd of the lying torso's turn from the walking frame's heading (drawn at the fall, undone by the rise; the IMU estimate and odometry do not see it)",
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: the monitor's torso axis against the belief's heading over the first 60 % of 42 back falls' down time, rms 33.7 deg (docs/calibration.md, 0.6.4); was 0 (off) until 0.6.4", {0, 3.1416});
+  r.Add("imu_sees_unreported_turn", &p.imu_sees_unreported_turn,
+        "the IMU estimate's yaw carries the turn odometry has not reported yet: a kick's and the lying torso's (the live agent: simspark.unreported_turn)",
+        "the live agent's form, SimSpark's gyro being noise-free (docs/calibration.md, 0.6.5); was off");
   r.Add("kick_turn_sd_rad", &p.kick_turn_sd_rad, "rad", "a kick's turn of the body, from the contact to the end: sd of the usual turn",
         "measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: rms of the 970 of 1007 kicks ended upright "
         "that turned at most 0.1 rad (scripts/trace-stats.py skills, docs/calibration.md); was 0", {0, 3});
@@ -154,14 +159,18 @@ double TorsoHeight(const RobotState& s, const RobotParams& p, double standing_m)
   return lying + (standing_m - lying) * GetUpRise(s, p);
 }
 
+double LyingTurn(const RobotState& s, const RobotParams& p) {
+  if (s.fallen_timer < 0 || p.getup_time_s <= 0 || s.lying_turn == 0) return 0;
+  return s.lying_turn * (1.0 - GetUpRise(s, p));
+}
+
 Pose2 TorsoPose(const RobotState& s, const RobotParams& p) {
   Vec2 offset;
   if (s.fallen_timer >= 0 && p.getup_time_s > 0) {
     // on the ground, then back over the feet during the last 40 % of the get-up
-    const double down = 1.0 - GetUpRise(s, p);
-    offset = s.lying_offset * down;
+    offset = Rotate(s.lying_offset, LyingTurn(s, p)) * (1.0 - GetUpRise(s, p));
     // the lying torso twisted from the walking frame's heading
-    if (s.lying_turn != 0) return {ToGlobal(s.pose, offset), NormalizeAngle(s.pose.theta + s.lying_turn * down)};
+    if (s.lying_turn != 0) return {ToGlobal(s.pose, offset), NormalizeAngle(s.pose.theta + LyingTurn(s, p))};
   } else if (s.kick_timer >= 0 && p.kick_torso_shift_m > 0 && p.kick_duration_s > 0) {
     // leant over the support foot, the other one's side from the kicking foot
     const double side = s.kick.foot == Foot::kRight ? 1.0 : -1.0;

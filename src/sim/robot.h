@@ -95,9 +95,15 @@ struct RobotParams {
   double beam_noise_rad = 0.17453;    // rad, and within +-10 degrees of the commanded heading (simspark-measured.md)
   // where the torso is, besides the walking frame: lying, this far back (a back fall) or ahead of
   // where the robot stood, and a normal sideways; kicking, leant over the support foot. Moves the
-  // truth's torso pose and the camera, not the feet. 0: off (the torso stays over the feet)
-  double lying_torso_offset_m = 0.33;   // m, measured in play (61 falls, docs/calibration.md); 0 (off) until 0.6.3
-  double lying_torso_side_sd_m = 0.24;  // m, measured rms, the same falls; 0 until 0.6.3
+  // truth's torso pose and the camera, not the feet; the lying offset turns with the lying torso
+  // (robot.lying_turn_sd_rad). 0: off (the torso stays over the feet)
+  // Measured in play on rcssserver3d 0.7.2, type 0 (simspark track --scenario soccer --trace,
+  // seeds 1-10): the monitor's torso against where it last stood upright, along and across the
+  // lying torso's up axis (docs/calibration.md, 0.6.5); 0.33 m (both sides) and 0.24 m, measured
+  // against the belief and not turned with the torso, until 0.6.5
+  double lying_torso_offset_m = 0.27;        // m, on its back: 158 falls, 13057 cycles, 0.272, sd 0.064
+  double lying_torso_offset_front_m = 0.10;  // m, on its front: 29 falls, 5609 cycles, 0.098, sd 0.177
+  double lying_torso_side_sd_m = 0.045;      // m, across, on its back: the same 13057 cycles
   double kick_torso_shift_m = 0.043;    // m, at the kick's middle, measured (246 kicks); 0 until 0.6.3
   // the camera goes on working while the robot is down, from a lying torso: pitched this far (back
   // falls negative) with its centre this high, then back upright during the get-up's last 40 %, as
@@ -111,11 +117,16 @@ struct RobotParams {
   double lying_height_back_m = 0.090;   // m, the torso centre above the ground, the same back falls
   double lying_height_front_m = 0.134;  // m, the same front falls
   // rad, sd of the turn of the lying torso from the walking frame's heading, drawn at the fall (the
-  // body twists as it falls), undone by the rise; unknown to the IMU estimate and to odometry (the
+  // body twists as it falls), undone by the rise; unknown to odometry and, but with
+  // robot.imu_sees_unreported_turn, to the IMU estimate (the
   // get-up's own lasting turn is robot.fall_turn_sd_rad). Measured the same way: the heading of the
   // monitor's torso axis against the belief's over the first 60 % of 42 back falls' down time, rms
   // 33.7 deg (mean -13.9; docs/calibration.md, 0.6.4); 0: off
   double lying_turn_sd_rad = 0.59;
+  // the IMU estimate's yaw carries the turn odometry has not reported yet: a kick's (skill_turn)
+  // and the lying torso's (robot.lying_turn_sd_rad), as the live agent's torso orientation does
+  // with the gyro (simspark.unreported_turn); off: neither is seen
+  bool imu_sees_unreported_turn = true;  // as the live agent's (simspark.unreported_turn); was off until 0.6.5
   // a kick turns the body between the ball's contact and the kick's end, by a turn drawn at the
   // contact: usually a few hundredths of a radian, now and then half a radian (a stumble). The walk's
   // odometry reports it when the walk resumes (the live engine's motion.skill_turn_odometry)
@@ -181,6 +192,9 @@ bool ShowsFallen(const RobotState& s, const RobotParams& p);
 // The torso's pose: the walking frame's, moved while lying (robot.lying_torso_*) and while kicking
 // (robot.kick_torso_shift_m). The camera and the truth's robot pose follow it; the feet do not.
 Pose2 TorsoPose(const RobotState& s, const RobotParams& p);
+// rad, the lying torso's turn from the walking frame's heading now (robot.lying_turn_sd_rad): the
+// turn drawn at the fall while down, undone by the rise; 0 otherwise.
+double LyingTurn(const RobotState& s, const RobotParams& p);
 // How long this fall keeps the robot down: robot.getup_time_s, longer when its first get-up failed.
 double DownTime(const RobotState& s, const RobotParams& p);
 // Down (fallen_timer >= 0): how far the get-up has brought the torso back over the feet, 0 lying to

@@ -152,7 +152,7 @@ void Simulator::Sense(int i, Percepts* out) {
   // agent's yaw is its gyro's, and SimSpark's gyro is noise-free)
   const RobotParams& rp = params_.robot;
   out->torso = {s.sway.roll_rad + s.imu_error.roll_rad, s.sway.pitch_rad + s.imu_error.pitch_rad,
-                s.sway.yaw_rad + rp.imu_yaw_error_scale * s.imu_error.yaw_rad};
+                s.sway.yaw_rad + rp.imu_yaw_error_scale * s.imu_error.yaw_rad + (rp.imu_sees_unreported_turn ? s.skill_turn + LyingTurn(s, rp) : 0.0)};
   out->odometry = s.odometry;
   out->fallen = ShowsFallen(s, rp);
   out->motion_busy = MotionBusy(s);
@@ -247,7 +247,7 @@ void Simulator::Topple(RobotState& s) {
   s.getup_turn = 0;
   if (p.fall_shift_sd_m > 0) s.getup_shift = Vec2{p.fall_shift_sd_m * physics_rng_.Normal(), p.fall_shift_sd_m * physics_rng_.Normal()};
   // which way it falls, drawn once for the forms that need it
-  const bool lying_off_feet = p.lying_torso_offset_m > 0 || p.lying_torso_side_sd_m > 0;
+  const bool lying_off_feet = p.lying_torso_offset_m > 0 || p.lying_torso_offset_front_m > 0 || p.lying_torso_side_sd_m > 0;
   const bool back = (p.back_fall_shift_m > 0 || lying_off_feet || p.lying_vision) && physics_rng_.Bernoulli(p.back_fall_share);
   s.fell_back = back;
   s.lying_turn = p.lying_turn_sd_rad > 0 ? p.lying_turn_sd_rad * physics_rng_.Normal() : 0.0;
@@ -257,7 +257,7 @@ void Simulator::Topple(RobotState& s) {
   if (p.fall_turn_sd_rad > 0) s.getup_turn = p.fall_turn_sd_rad * physics_rng_.Normal();
   s.lying_offset = {};
   if (lying_off_feet)
-    s.lying_offset = {back ? -p.lying_torso_offset_m : p.lying_torso_offset_m, p.lying_torso_side_sd_m * physics_rng_.Normal()};
+    s.lying_offset = {back ? -p.lying_torso_offset_m : p.lying_torso_offset_front_m, p.lying_torso_side_sd_m * physics_rng_.Normal()};
 }
 
 void Simulator::ResolveCollisions() {

@@ -577,6 +577,59 @@ TEST(Simulator, ADownRobotSeesFromItsLyingTorso) {
   EXPECT_NEAR(retried.fallen * cycle_s, rp.getup_time_s + rp.getup_retry_s - rp.getup_busy_tail_s, 2 * cycle_s);
 }
 
+// With robot.imu_sees_unreported_turn, the IMU estimate's yaw is what odometry has not reported
+// of the torso's turn: a kick's turn (a stumble's, robot.kick_big_turn_*) and, down, the lying
+// torso's (robot.lying_turn_sd_rad). The heading summed from odometry plus the yaw's share from
+// the form is the torso's true heading every cycle; without the form the yaw lacks the turn.
+TEST(Simulator, TheImuSeesTheTurnOdometryHasNotReported) {
+  for (bool topples : {false, true}) {
+    struct Run {
+      std::vector<double> yaw, unreported;
+    };
+    auto run = [topples](bool sees) {
+      SimParams params = Quiet();
+      params.robot.kick_big_turn_probability = 1;
+      params.robot.kick_big_turn_sd_rad = 0.5;
+      if (topples) {
+        params.robot.kick_fall_probability = 1;
+        params.robot.kick_fall_after_contact_s = 0;
+        params.robot.lying_turn_sd_rad = 0.8;
+      }
+      params.robot.imu_sees_unreported_turn = sees;
+      Simulator sim(params, 7);
+      sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+      sim.PlaceBall({0.16, -params.robot.kick_foot_y_m, 0.04027});
+      Run r;
+      Percepts per;
+      Command c;
+      c.kick = KickCommand{Foot::kRight, 0.0, 3.0};
+      double odometry_heading = 0;
+      for (int i = 0; i < 400; ++i) {
+        sim.Sense(0, &per);
+        odometry_heading += per.odometry.dtheta_rad;
+        const double torso_heading = TorsoPose(sim.truth().robots[0].state, params.robot).theta;
+        r.yaw.push_back(per.torso.yaw_rad);
+        r.unreported.push_back(NormalizeAngle(torso_heading - odometry_heading));
+        sim.Act(0, c);
+        c.kick.reset();
+        sim.Step();
+      }
+      EXPECT_EQ(sim.truth().kicks + sim.truth().kick_misses, 1);
+      EXPECT_EQ(sim.truth().falls, topples ? 1 : 0);
+      return r;
+    };
+    const Run on = run(true), off = run(false);
+    double largest = 0;
+    for (std::size_t i = 0; i < on.yaw.size(); ++i) {
+      EXPECT_NEAR(on.yaw[i] - off.yaw[i], on.unreported[i], 1e-9) << "cycle " << i << (topples ? ", toppled" : "");
+      largest = std::max(largest, std::abs(on.unreported[i]));
+    }
+    EXPECT_GT(largest, 0.1) << (topples ? "toppled" : "upright");
+    // the walk resumed: odometry has reported the kick's turn
+    EXPECT_NEAR(on.unreported.back(), 0.0, 1e-9);
+  }
+}
+
 TEST(Simulator, SameSeedSameWorld) {
   auto run = [](std::uint64_t seed) {
     Simulator sim(SimParams{}, seed);

@@ -51,6 +51,10 @@ struct PerceptOptions {
   // the live agent's localizer.relocalize: on, a get-up can leave the body anywhere within a
   // metre and facing anywhere, past what the belief's filter can correct; ours (docs/calibration.md)
   bool relocalize = true;
+  // the live agent's torso orientation carries, as its yaw, the turn its odometry has not
+  // reported yet (motion::MotionEngine::unreported_turn_rad): a kick's, or a fall's as the body
+  // twists to the ground, seen by the gyro; off: yaw 0, the torso faces the localizer's heading
+  bool unreported_turn = true;  // measured better on the real server (docs/calibration.md, 0.6.5); was off
   Status Validate() const;
 };
 void Describe(PerceptOptions& p, ParamRegistry& r);  // keys "simspark.<field>"

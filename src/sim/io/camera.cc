@@ -37,6 +37,21 @@ CameraPose ComputeCameraPose(const CameraGeometry& g, const TorsoOrientation& to
   return c;
 }
 
+CameraPose ComputeLyingCameraPose(const CameraGeometry& g, const TorsoOrientation& torso, double neck_yaw_rad,
+                                  double neck_pitch_rad, double offset_m, double height_m) {
+  CameraPose c = ComputeCameraPose(g, torso, neck_yaw_rad, neck_pitch_rad);
+  // the torso's up axis in the walking frame: the third column of Rz(yaw) Ry(pitch) Rx(roll)
+  double sr, cr, sp, cp, sy, cy;
+  SinCos(torso.roll_rad, &sr, &cr);
+  SinCos(torso.pitch_rad, &sp, &cp);
+  SinCos(torso.yaw_rad, &sy, &cy);
+  const Vec2 up{cy * sp * cr + sy * sr, sy * sp * cr - cy * sr};
+  const double n = Norm(up);
+  const Vec2 shift = n > 1e-9 ? up * (offset_m / n) : Vec2{};
+  c.origin = c.origin + Vec3{shift.x, shift.y, height_m - g.torso_height_m};
+  return c;
+}
+
 Spherical WalkToCamera(const CameraPose& cam, Vec3 p_walk) {
   const Vec3 d = p_walk - cam.origin;
   return ToSpherical(Vec3{Dot(d, cam.fwd), Dot(d, cam.left), Dot(d, cam.up)});

@@ -34,6 +34,13 @@ struct CameraPose {
 CameraPose ComputeCameraPose(const CameraGeometry& g, const TorsoOrientation& torso, double neck_yaw_rad,
                              double neck_pitch_rad);
 
+// The same camera on a lying torso: its centre `height_m` above the ground and `offset_m` from the
+// walking frame's origin along the horizontal part of the torso's own up axis (a torso on its back
+// lies behind where it stood, its up axis pointing back), rather than g.torso_height_m straight
+// above the origin. A torso whose up axis is vertical is not moved sideways.
+CameraPose ComputeLyingCameraPose(const CameraGeometry& g, const TorsoOrientation& torso, double neck_yaw_rad,
+                                  double neck_pitch_rad, double offset_m, double height_m);
+
 // A point in the walking frame seen from the camera: spherical coordinates
 // relative to the camera axes (horizontal positive left, vertical positive up).
 Spherical WalkToCamera(const CameraPose& cam, Vec3 p_walk);

@@ -12,6 +12,32 @@ TEST(Camera, StandingCameraHeightMatchesMeasuredNao) {
   EXPECT_NEAR(c.origin.z, 0.537, 1e-9);  // simspark-measured.md: head height 0.537 m
 }
 
+// A torso lying on its back, turned: its centre lies the offset behind, along its own up axis,
+// at the given height, and the camera keeps the same axes and its place on the head; a torso
+// whose up axis is vertical is only lowered.
+TEST(Camera, ALyingCameraSitsOnTheLyingTorso) {
+  const CameraGeometry g;
+  for (double yaw : {0.0, 1.2, -2.5}) {
+    const TorsoOrientation back{0.1, -1.3, yaw};  // on its back, rolled a little, turned
+    const CameraPose up = ComputeCameraPose(g, back, 0.4, -0.3);
+    const CameraPose lying = ComputeLyingCameraPose(g, back, 0.4, -0.3, 0.27, 0.086);
+    const Vec3 shift = lying.origin - up.origin;
+    EXPECT_NEAR(shift.z, 0.086 - g.torso_height_m, 1e-12);
+    EXPECT_NEAR(std::hypot(shift.x, shift.y), 0.27, 1e-12);
+    // along the torso's up axis, horizontally: behind where it faced
+    const Vec3 torso_up{std::cos(yaw) * std::sin(-1.3) * std::cos(0.1) + std::sin(yaw) * std::sin(0.1),
+                        std::sin(yaw) * std::sin(-1.3) * std::cos(0.1) - std::cos(yaw) * std::sin(0.1), 0};
+    EXPECT_GT(shift.x * torso_up.x + shift.y * torso_up.y, 0.2699 * std::hypot(torso_up.x, torso_up.y));
+    EXPECT_LT(shift.x * std::cos(yaw) + shift.y * std::sin(yaw), -0.25);  // behind where it faced
+    EXPECT_NEAR(Dot(lying.fwd, up.fwd), 1.0, 1e-12);
+    EXPECT_NEAR(Dot(lying.up, up.up), 1.0, 1e-12);
+  }
+  const CameraPose upright = ComputeLyingCameraPose(g, {}, 0, 0, 0.27, 0.1);
+  EXPECT_NEAR(upright.origin.x, ComputeCameraPose(g, {}, 0, 0).origin.x, 1e-12);
+  EXPECT_NEAR(upright.origin.y, 0.0, 1e-12);
+  EXPECT_NEAR(upright.origin.z, ComputeCameraPose(g, {}, 0, 0).origin.z - g.torso_height_m + 0.1, 1e-12);
+}
+
 TEST(Camera, LookingDownSeesGroundAhead) {
   const CameraPose c = ComputeCameraPose({}, {}, 0, -0.5);
   const Spherical s = WalkToCamera(c, {1.0, 0, 0});
