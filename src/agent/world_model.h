@@ -38,13 +38,13 @@ struct PerceptionParams {
   // (the torso's estimated pitch below 0) its centre lies lying_back_offset_m along the torso's up
   // axis from where the robot stood, lying_back_height_m high, on its front the front's; off: the
   // camera of a standing torso. Measured on rcssserver3d 0.7.2, type 0, by simspark track
-  // --scenario soccer --trace, the monitor's torso against where it last stood upright
-  // (docs/calibration.md, 0.6.5)
+  // --scenario soccer --trace, seeds 1-10: the monitor's torso against where it last stood
+  // upright (tilted under 10 deg; docs/calibration.md, 0.6.5)
   bool lying_camera = true;  // measured better in both worlds (docs/calibration.md, 0.6.5); was off
-  double lying_back_offset_m = 0.27;   // m, 158 back falls, 13057 cycles on the back: 0.272, sd 0.064
+  double lying_back_offset_m = 0.40;   // m, 148 back falls, 12640 cycles on the back: 0.404, sd 0.076
   double lying_back_height_m = 0.086;  // m, the same cycles
-  double lying_front_offset_m = 0.10;  // m, 29 front falls, 5609 cycles on the front: 0.098, sd 0.177
-  double lying_front_height_m = 0.155; // m, the same cycles
+  double lying_front_offset_m = 0.17;  // m, 29 front falls, 5643 cycles on the front: 0.173, sd 0.208
+  double lying_front_height_m = 0.156; // m, the same cycles
   // the ball placed by its measured distance and its known height (sim::CameraToWalkAtHeight) rather
   // than along the believed camera's ray: SimSpark's distances are good to 0.1 %, while the ray is
   // tilted by the IMU estimate's error (docs/calibration.md, 0.6.3), ours

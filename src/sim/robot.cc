@@ -98,11 +98,11 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         "simspark-measured.md: +-10 deg", {0, 3.1416});
   r.Add("lying_torso_offset_m", &p.lying_torso_offset_m, "m",
         "lying after a fall backwards, the torso this far behind where the robot stood, along its turned heading (robot.lying_turn_sd_rad); the camera and the truth's pose follow",
-        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, seeds 1-10: the monitor's torso against where it last stood, 158 back falls, 0.272 m, sd 0.064 (docs/calibration.md, 0.6.5); 0.33 m measured against the belief until 0.6.5, 0 (off) until 0.6.3", {0, 2});
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, seeds 1-10: the monitor's torso against where it last stood upright (tilted under 10 deg), 148 back falls, 0.404 m, sd 0.076 (docs/calibration.md, 0.6.5); 0.33 m measured against the belief until 0.6.5, 0 (off) until 0.6.3", {0, 2});
   r.Add("lying_torso_offset_front_m", &p.lying_torso_offset_front_m, "m", "lying after a fall forwards, the torso this far ahead of where the robot stood",
-        "measured the same way: 29 front falls, 0.098 m, sd 0.177 (docs/calibration.md, 0.6.5); robot.lying_torso_offset_m's until 0.6.5", {0, 2});
+        "measured the same way: 29 front falls, 0.173 m, sd 0.208 (docs/calibration.md, 0.6.5); robot.lying_torso_offset_m's until 0.6.5", {0, 2});
   r.Add("lying_torso_side_sd_m", &p.lying_torso_side_sd_m, "m", "lying, the torso's place across its turned heading, sd",
-        "measured the same way: 0.045 m over the back falls' cycles on the back (docs/calibration.md, 0.6.5); 0.24 m against the belief's heading until 0.6.5, 0 (off) until 0.6.3", {0, 2});
+        "measured the same way: 0.059 m over the back falls' cycles on the back (docs/calibration.md, 0.6.5); 0.24 m against the belief's heading until 0.6.5, 0 (off) until 0.6.3", {0, 2});
   r.Add("kick_torso_shift_m", &p.kick_torso_shift_m, "m", "kicking, the torso leant this far over the support foot at the kick's middle",
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 0.043 m over 246 kicks (docs/calibration.md); was 0 (off) until 0.6.3", {0, 0.5});
   r.Add("lying_vision", &p.lying_vision, "the camera goes on working while the robot is down, from the lying torso (robot.lying_pitch_*, robot.lying_height_*); off: blind while down",

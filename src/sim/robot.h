@@ -98,12 +98,12 @@ struct RobotParams {
   // truth's torso pose and the camera, not the feet; the lying offset turns with the lying torso
   // (robot.lying_turn_sd_rad). 0: off (the torso stays over the feet)
   // Measured in play on rcssserver3d 0.7.2, type 0 (simspark track --scenario soccer --trace,
-  // seeds 1-10): the monitor's torso against where it last stood upright, along and across the
-  // lying torso's up axis (docs/calibration.md, 0.6.5); 0.33 m (both sides) and 0.24 m, measured
-  // against the belief and not turned with the torso, until 0.6.5
-  double lying_torso_offset_m = 0.27;        // m, on its back: 158 falls, 13057 cycles, 0.272, sd 0.064
-  double lying_torso_offset_front_m = 0.10;  // m, on its front: 29 falls, 5609 cycles, 0.098, sd 0.177
-  double lying_torso_side_sd_m = 0.045;      // m, across, on its back: the same 13057 cycles
+  // seeds 1-10): the monitor's torso against where it last stood upright (tilted under 10 deg),
+  // along and across the lying torso's up axis (docs/calibration.md, 0.6.5); 0.33 m (both sides)
+  // and 0.24 m, measured against the belief and not turned with the torso, until 0.6.5
+  double lying_torso_offset_m = 0.40;        // m, on its back: 148 falls, 12640 cycles, 0.404, sd 0.076
+  double lying_torso_offset_front_m = 0.17;  // m, on its front: 29 falls, 5643 cycles, 0.173, sd 0.208
+  double lying_torso_side_sd_m = 0.059;      // m, across, on its back: the same 12640 cycles
   double kick_torso_shift_m = 0.043;    // m, at the kick's middle, measured (246 kicks); 0 until 0.6.3
   // the camera goes on working while the robot is down, from a lying torso: pitched this far (back
   // falls negative) with its centre this high, then back upright during the get-up's last 40 %, as
