@@ -1,5 +1,8 @@
 #include "motion/getup.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "geometry/geometry.h"
 
 namespace ka::motion {
@@ -9,6 +12,11 @@ Status GetUpParams::Validate() const {
   if (!(snap_wait_max_s >= 0 && squat_wait_max_s >= 0)) return Status::Error("getup.snap_wait_max_s and getup.squat_wait_max_s must not be negative");
   if (!(tip.min_rate <= 1 && tip.max_rate >= 1 && tip.max_delay_s >= 0 && tip.lead_s >= 0))
     return Status::Error("getup.tip_min_rate must be at most 1, getup.tip_max_rate at least 1, getup.tip_max_delay_s and getup.tip_lead_s not negative");
+  if (!(roll_over_time_scale > 0 && roll_over_done_deg >= 0 && roll_over_done_deg <= 90 && roll_over_filter_tau_s >= 0 &&
+        roll_over_front_prep_scale >= 0 && roll_over_settle_max_s >= 0))
+    return Status::Error(
+        "getup.roll_over_time_scale must be positive, getup.roll_over_done_deg within 0-90, getup.roll_over_filter_tau_s, "
+        "getup.roll_over_front_prep_scale and getup.roll_over_settle_max_s not negative");
   return Status::Ok();
 }
 
@@ -73,6 +81,21 @@ void Describe(GetUpParams& p, ParamRegistry& r) {
         "-3 and -5 87 and 79; -1.5 on 300 more: 233, none 244; docs/motion.md)",
         {-5, 5});
   r.Add("tip_max_delay_s", &t.max_delay_s, "s", "back get-up, tip feedback: the most a frame's end is put off by the slowing", start, {0, 3});
+  r.Add("back_roll_over", &p.back_roll_over,
+        "on the back: roll over onto the front first (RollToFrontMotion), then the front get-up (the back get-up if not face down after the roll)",
+        "ours; off by default after trials on rcssserver3d 0.7.2 (300 jittered back falls: none stood within 4 s with it, 81 % without; "
+        "docs/motion.md)");
+  r.Add("roll_over_time_scale", &p.roll_over_time_scale, "", "the roll-over's move and hold times multiplied by this (and by time_scale)", "ours",
+        {0.2, 5});
+  r.Add("roll_over_done_deg", &p.roll_over_done_deg, "deg",
+        "the roll-over ends (the front get-up starts) once the low-passed up direction is this near the torso's -x (face down)", "ours", {0, 90});
+  r.Add("roll_over_filter_tau_s", &p.roll_over_filter_tau_s, "s", "the time constant of the roll-over's ACC low-pass (0: none)", "ours", {0, 1});
+  r.Add("roll_over_front_prep_scale", &p.roll_over_front_prep_scale, "",
+        "after the roll-over, the front get-up's first frame (the body stretched face down) has its move and hold times multiplied by this",
+        "ours, after trials on rcssserver3d 0.7.2 (1 before them; 0.5: 37 of 66 attempts after the roll stood, 1: 20 of 71; docs/motion.md)", {0, 2});
+  r.Add("roll_over_settle_max_s", &p.roll_over_settle_max_s, "s",
+        "after the roll-over, the longest wait for rest in the forward-fall pose before the front get-up (0: none)",
+        "ours, after trials on rcssserver3d 0.7.2 (0 before them; 0.5 s: 49 of 68 attempts after the roll stood, none: 20 of 71; docs/motion.md)", {0, 2});
 }
 
 PoseDeg StandPose() {
@@ -183,16 +206,88 @@ KeyframeMotion RollToBackMotion(Lying side, const GetUpParams& p) {
   return m;
 }
 
+KeyframeMotion RollToFrontMotion(Lying side, const GetUpParams& p) {
+  KeyframeMotion m{"roll_to_front", "ours, a (1+1) search on rcssserver3d 0.7.2 (scripts/getup-roll.py --search)", {}};
+  // written for a roll over the left side (the left side goes down first); mirrored for the right
+  struct Side {
+    ArmDeg down_arm, up_arm;  // the arm on the side it rolls over, the other
+    LegDeg down_leg, up_leg;
+  };
+  const auto frame = [&](const Side& s, double move_s, double hold_s) {
+    PoseDeg pose;
+    const bool left = side != Lying::kRightSide;
+    pose.left_arm = left ? s.down_arm : s.up_arm;
+    pose.right_arm = left ? s.up_arm : s.down_arm;
+    pose.left_leg = left ? s.down_leg : s.up_leg;
+    pose.right_leg = left ? s.up_leg : s.down_leg;
+    const double k = p.roll_over_time_scale;
+    m.frames.push_back(Frame(pose, move_s * k, hold_s * k, p));
+  };
+  // found on rcssserver3d 0.7.2 by a (1+1) evolution strategy over three asymmetric frames, one
+  // back fall each (docs/motion.md), rounded to the degree and 0.01 s; by hand after it: the last
+  // frame's hold shortened (the roll ends as soon as it lies face down)
+  // 0. the upper leg's knee folded under it, the thigh out: the foot set against the ground; the
+  // lower arm above the head, the upper one down along the body; the body tips onto its lower side
+  frame({.down_arm = {.shoulder_pitch = 112, .shoulder_roll = 32, .elbow_yaw = -100, .elbow_roll = 46},
+         .up_arm = {.shoulder_pitch = -59, .shoulder_roll = 8, .elbow_yaw = 44, .elbow_roll = 19},
+         .down_leg = {.hip_roll = -25, .hip_pitch = -1, .knee = -3},
+         .up_leg = {.hip_roll = 45, .hip_pitch = -20, .knee = -130}},
+        0.22, 0.54);
+  // 1. the upper leg kicked straight and across, both legs back: the foot pushes the body over
+  frame({.down_arm = {.shoulder_pitch = -58, .shoulder_roll = 22, .elbow_yaw = -5, .elbow_roll = 23},
+         .up_arm = {.shoulder_pitch = -65, .elbow_yaw = -68, .elbow_roll = 45},
+         .down_leg = {.hip_yaw_pitch = -26, .hip_roll = -25, .hip_pitch = -25, .knee = -22},
+         .up_leg = {.hip_yaw_pitch = -26, .hip_roll = -20, .hip_pitch = -25, .knee = -26}},
+        0.21, 0.0);
+  // 2. the lower arm forward, the upper one's elbow bent: it lies face down
+  frame({.down_arm = {.shoulder_pitch = 64, .shoulder_roll = 25, .elbow_roll = 45},
+         .up_arm = {.shoulder_pitch = -24, .elbow_yaw = -105, .elbow_roll = 90},
+         .down_leg = {.hip_roll = -25, .hip_pitch = -15, .knee = -73},
+         .up_leg = {.hip_roll = 10, .hip_pitch = -25}},
+        0.1, 0.3);
+  return m;
+}
+
 GetUp::GetUp(const NaoModel& model, const GetUpParams& p, double cycle_s) : model_(model), p_(p), cycle_s_(cycle_s) {}
+
+KeyframeMotion GetUpFrontAfterRollMotion(const GetUpParams& p) {
+  KeyframeMotion m = GetUpFrontMotion(p);
+  KeyFrame& f = m.frames.front();
+  f.move_s = std::max(0.04, f.move_s * p.roll_over_front_prep_scale);
+  f.hold_s *= p.roll_over_front_prep_scale;
+  // first the arms out to the sides (arms the roll left above the head or under the chest sweep
+  // round to the body's sides, not under the chest), then the pose a forward fall leaves it in (the
+  // probe's push: arms down, hips and ankles 40 deg), from which the front get-up was found; ours,
+  // after traces on rcssserver3d 0.7.2 (docs/motion.md: from the roll's own end, or the arms out
+  // alone, the snap never tipped the pelvis over the head)
+  m.frames.insert(m.frames.begin(),
+                  {Frame(Symmetric({.shoulder_pitch = -20, .shoulder_roll = 90}, {}), 0.2, 0, p),
+                   Frame(Symmetric({.shoulder_pitch = -90, .shoulder_roll = 8}, {.hip_pitch = 40, .ankle_pitch = 40}), 0.25, 0.1, p,
+                         p.roll_over_settle_max_s)});
+  m.name = "getup_front_after_roll";
+  return m;
+}
+
+void GetUp::ChooseMain(Lying l, bool after_roll_over) {
+  chosen_ = ChooseGetUp(l);
+  const KeyframeMotion front = after_roll_over ? GetUpFrontAfterRollMotion(p_) : GetUpFrontMotion(p_);
+  main_ = std::make_unique<KeyframePlayer>(model_, chosen_ == GetUpFrom::kFront ? front : GetUpBackMotion(p_), cycle_s_);
+  if (l == Lying::kUpright) main_ = std::make_unique<KeyframePlayer>(model_, KeyframeMotion{"stand", "ours", {KeyFrame{StandPose(), 0.5, 0, 0}}}, cycle_s_);
+}
 
 void GetUp::Start(const BodySensors& sensed, const BodyPose& last_targets) {
   lying_ = Classify(sensed.acc_mps2);
-  chosen_ = ChooseGetUp(lying_);
-  rolling_ = lying_ == Lying::kLeftSide || lying_ == Lying::kRightSide;
-  main_ = std::make_unique<KeyframePlayer>(model_, chosen_ == GetUpFrom::kFront ? GetUpFrontMotion(p_) : GetUpBackMotion(p_), cycle_s_);
-  if (lying_ == Lying::kUpright) main_ = std::make_unique<KeyframePlayer>(model_, KeyframeMotion{"stand", "ours", {KeyFrame{StandPose(), 0.5, 0, 0}}}, cycle_s_);
+  ChooseMain(lying_);
+  rolled_over_ = lying_ == Lying::kBack && p_.back_roll_over;
+  rolling_ = rolled_over_ || lying_ == Lying::kLeftSide || lying_ == Lying::kRightSide;
   roll_.reset();
-  if (rolling_) {
+  if (rolled_over_) {
+    // over the side that lies lower (ACC's y: < 0, the left side down)
+    const Lying over = sensed.acc_mps2.y() <= 0 ? Lying::kLeftSide : Lying::kRightSide;
+    roll_ = std::make_unique<KeyframePlayer>(model_, RollToFrontMotion(over, p_), cycle_s_);
+    roll_acc_ = sensed.acc_mps2;
+    roll_->Start(sensed, last_targets);
+  } else if (rolling_) {
     roll_ = std::make_unique<KeyframePlayer>(model_, RollToBackMotion(lying_, p_), cycle_s_);
     roll_->Start(sensed, last_targets);
   } else {
@@ -203,8 +298,17 @@ void GetUp::Start(const BodySensors& sensed, const BodyPose& last_targets) {
 bool GetUp::Step(const BodySensors& sensed, BodyPose* targets) {
   if (!main_) return false;
   if (rolling_) {
-    if (roll_->Step(sensed, targets)) return true;
+    bool face_down = false;
+    if (rolled_over_) {
+      const double a = p_.roll_over_filter_tau_s > 0 ? cycle_s_ / (p_.roll_over_filter_tau_s + cycle_s_) : 1.0;
+      roll_acc_ += a * (sensed.acc_mps2 - roll_acc_);
+      // face down: the up direction near the torso's -x
+      face_down = roll_acc_.norm() > 1e-9 && -roll_acc_.x() / roll_acc_.norm() >= std::cos(p_.roll_over_done_deg * kDegToRad);
+    }
+    if (!face_down && roll_->Step(sensed, targets)) return true;
     rolling_ = false;
+    // after the roll-over: from the front if it lies face down now, else from the back
+    if (rolled_over_) ChooseMain(face_down || Classify(roll_acc_) == Lying::kFront ? Lying::kFront : Lying::kBack, true);
     main_->Start(sensed, *targets);
   }
   return main_->Step(sensed, targets);
@@ -212,6 +316,8 @@ bool GetUp::Step(const BodySensors& sensed, BodyPose* targets) {
 
 double GetUp::max_s() const {
   double t = main_ ? main_->motion().max_s() : 0;
+  // a roll-over goes on with either get-up: the longer
+  if (rolled_over_) t = std::max(GetUpFrontAfterRollMotion(p_).max_s(), GetUpBackMotion(p_).max_s());
   if (roll_) t += roll_->motion().max_s();
   return t;
 }

@@ -160,5 +160,130 @@ TEST(GetUp, TheTipFeedbackActsOnTheRiseOnly) {
   EXPECT_LE(n * 0.02, m.max_s() + 0.021);
 }
 
+// The roll-over's targets are within every hinge's range for every type and both sides, and the
+// roll over the right side is the left's mirror image.
+TEST(GetUp, TheRollOverIsWithinRangeAndMirrored) {
+  const KeyframeMotion left = RollToFrontMotion(Lying::kLeftSide), right = RollToFrontMotion(Lying::kRightSide);
+  ASSERT_FALSE(left.frames.empty());
+  ASSERT_EQ(left.frames.size(), right.frames.size());
+  bool asymmetric = false;
+  for (std::size_t i = 0; i < left.frames.size(); ++i) {
+    const PoseDeg &l = left.frames[i].pose, &r = right.frames[i].pose;
+    EXPECT_EQ(l.left_arm.shoulder_pitch, r.right_arm.shoulder_pitch);
+    EXPECT_EQ(l.left_arm.shoulder_roll, r.right_arm.shoulder_roll);
+    EXPECT_EQ(l.right_leg.hip_pitch, r.left_leg.hip_pitch);
+    EXPECT_EQ(l.right_leg.hip_roll, r.left_leg.hip_roll);
+    EXPECT_EQ(l.left_leg.hip_yaw_pitch, l.right_leg.hip_yaw_pitch) << "the hip yaw-pitch is one joint";
+    asymmetric = asymmetric || l.left_arm.shoulder_pitch != l.right_arm.shoulder_pitch || l.left_leg.hip_pitch != l.right_leg.hip_pitch;
+  }
+  EXPECT_TRUE(asymmetric);
+  // short: with the front get-up it must fit in 4 s (it ends early once face down)
+  EXPECT_LT(left.nominal_s(), 1.5);
+  EXPECT_NEAR(left.nominal_s(), right.nominal_s(), 1e-12);
+  for (int type = 0; type <= 4; ++type) {
+    const NaoModel model = *NaoModel::ForType(type);
+    for (const KeyframeMotion* m : {&left, &right})
+      for (const KeyFrame& f : m->frames) {
+        const BodyPose t = ToBodyPose(f.pose);
+        for (const HingeRef& h : Hinges(model)) {
+          EXPECT_GE(h.in(t), h.spec->min_rad - 1e-12) << "type " << type << " " << h.spec->perceptor;
+          EXPECT_LE(h.in(t), h.spec->max_rad + 1e-12) << "type " << type << " " << h.spec->perceptor;
+        }
+      }
+  }
+}
+
+// A get-up from the back with getup.back_roll_over: the roll runs first; ACC saying face down
+// (from `flip_s` on) ends it and the front get-up runs; lying on the back all along, the roll plays
+// to its end and the back get-up runs. Off, the back get-up runs at once.
+TEST(GetUp, TheRollOverChoosesTheFrontGetUpWhenFaceDown) {
+  const NaoModel model = *NaoModel::ForType(0);
+  GetUpParams on;
+  on.back_roll_over = true;
+  const double roll_s = RollToFrontMotion(Lying::kLeftSide, on).nominal_s();
+  // cycles until the roll ended (-1: it did not run) and the cycles in all; ACC on the back, slightly
+  // rolled to the left (y < 0), until flip_s, then face down
+  auto run = [&](double flip_s, GetUp* g, int* rolled_cycles) {
+    auto sensors = [&](int n) {
+      BodySensors b;
+      b.acc_mps2 = n * 0.02 < flip_s ? Eigen::Vector3d(9.6, -2, 0) : Eigen::Vector3d(-9.81, 0, 0);
+      return b;
+    };
+    g->Start(sensors(0), {});
+    BodyPose t;
+    int n = 1;
+    *rolled_cycles = g->rolling() ? -1 : 0;
+    while (g->Step(sensors(n), &t) && n < 100000) {
+      if (*rolled_cycles == -1 && !g->rolling()) *rolled_cycles = n;
+      ++n;
+      for (const HingeRef& h : Hinges(model)) {
+        EXPECT_GE(h.in(t), h.spec->min_rad - 1e-12) << h.spec->perceptor;
+        EXPECT_LE(h.in(t), h.spec->max_rad + 1e-12) << h.spec->perceptor;
+      }
+    }
+    return n;
+  };
+  int rolled = 0;
+  GetUp g(model, on);
+  // face down half way through the roll: the roll ends within a few cycles of the low-pass, then from the front
+  const int n_flip = run(roll_s / 2, &g, &rolled);
+  EXPECT_EQ(g.lying_at_start(), Lying::kBack);
+  EXPECT_TRUE(g.rolled_over());
+  EXPECT_EQ(g.chosen(), GetUpFrom::kFront);
+  EXPECT_GT(rolled * 0.02, roll_s / 2);
+  EXPECT_LT(rolled * 0.02, roll_s / 2 + 0.3);
+  EXPECT_LE(n_flip * 0.02, roll_s / 2 + 0.3 + GetUpFrontAfterRollMotion(on).nominal_s() + 0.1);
+  EXPECT_LE(n_flip * 0.02, g.max_s() + 0.05);
+  // still on the back after the roll: the roll plays to its end, then from the back
+  const int n_back = run(1e9, &g, &rolled);
+  EXPECT_EQ(g.chosen(), GetUpFrom::kBack);
+  EXPECT_NEAR(rolled * 0.02, roll_s, 0.03);
+  EXPECT_LE(n_back * 0.02, roll_s + GetUpBackMotion(on).nominal_s() + 0.1);
+  EXPECT_LE(n_back * 0.02, g.max_s() + 0.05);
+  // face down only after the roll's end: too late, from the back
+  run(roll_s + 0.2, &g, &rolled);
+  EXPECT_EQ(g.chosen(), GetUpFrom::kBack);
+  // off: no roll, from the back even though it lies face down a moment later
+  GetUp off(model);
+  run(roll_s / 2, &off, &rolled);
+  EXPECT_FALSE(off.rolled_over());
+  EXPECT_EQ(rolled, 0);
+  EXPECT_EQ(off.chosen(), GetUpFrom::kBack);
+  // the roll-over does not touch the other get-ups: face down or on a side, as without it
+  GetUp front(model, on);
+  RunToEnd(front, {-1, 0, 0}, true);
+  EXPECT_FALSE(front.rolled_over());
+  EXPECT_EQ(front.chosen(), GetUpFrom::kFront);
+  RunToEnd(front, {0, 1, 0}, true);
+  EXPECT_FALSE(front.rolled_over());
+  EXPECT_EQ(front.chosen(), GetUpFrom::kBack);
+}
+
+// The roll goes over the side that lies lower at the start.
+TEST(GetUp, TheRollOverGoesOverTheLowerSide) {
+  const NaoModel model = *NaoModel::ForType(0);
+  GetUpParams on;
+  on.back_roll_over = true;
+  for (const double y : {-2.0, 2.0}) {
+    GetUp g(model, on);
+    BodySensors b;
+    b.acc_mps2 = {9.6, y, 0};
+    g.Start(b, {});
+    BodyPose t;
+    ASSERT_TRUE(g.Step(b, &t));
+    KeyframePlayer expected(model, RollToFrontMotion(y < 0 ? Lying::kLeftSide : Lying::kRightSide, on));
+    expected.Start(b, {});
+    BodyPose e;
+    expected.Step(b, &e);
+    for (const HingeRef& h : Hinges(model)) EXPECT_NEAR(h.in(t), h.in(e), 1e-12) << "y " << y << " " << h.spec->perceptor;
+  }
+  GetUpParams bad = on;
+  bad.roll_over_time_scale = 0;
+  EXPECT_FALSE(bad.Validate().ok());
+  bad = on;
+  bad.roll_over_done_deg = 120;
+  EXPECT_FALSE(bad.Validate().ok());
+}
+
 }  // namespace
 }  // namespace ka::motion
