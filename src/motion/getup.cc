@@ -92,10 +92,14 @@ void Describe(GetUpParams& p, ParamRegistry& r) {
   r.Add("roll_over_filter_tau_s", &p.roll_over_filter_tau_s, "s", "the time constant of the roll-over's ACC low-pass (0: none)", "ours", {0, 1});
   r.Add("roll_over_front_prep_scale", &p.roll_over_front_prep_scale, "",
         "after the roll-over, the front get-up's first frame (the body stretched face down) has its move and hold times multiplied by this",
-        "ours, after trials on rcssserver3d 0.7.2 (1 before them; 0.5: 37 of 66 attempts after the roll stood, 1: 20 of 71; docs/motion.md)", {0, 2});
+        "ours, after trials on rcssserver3d 0.7.2 (300 jittered back falls with the roll-over and the 0.5 s wait for rest: 281 stood with 1, "
+        "258 with 0.5; docs/motion.md)",
+        {0, 2});
   r.Add("roll_over_settle_max_s", &p.roll_over_settle_max_s, "s",
         "after the roll-over, the longest wait for rest in the forward-fall pose before the front get-up (0: none)",
-        "ours, after trials on rcssserver3d 0.7.2 (0 before them; 0.5 s: 49 of 68 attempts after the roll stood, none: 20 of 71; docs/motion.md)", {0, 2});
+        "ours, changed after trials on rcssserver3d 0.7.2 (0 before them; 300 jittered back falls with the roll-over: 281 stood with 0.5 s, "
+        "244 with none, none of either within 4 s; docs/motion.md)",
+        {0, 2});
 }
 
 PoseDeg StandPose() {

@@ -55,7 +55,7 @@ struct GetUpParams {
   double roll_over_filter_tau_s = 0.06;  // s, the time constant of the roll's ACC low-pass; ours
   // after the roll: the front get-up's first frame (the body stretched) times this, and the
   // longest wait for rest in the forward-fall pose before it (s; 0: none); ours, after trials (docs/motion.md)
-  double roll_over_front_prep_scale = 0.5;
+  double roll_over_front_prep_scale = 1.0;
   double roll_over_settle_max_s = 0.5;
   Status Validate() const;
 };
