@@ -20,6 +20,11 @@ the odometry), as docs/calibration.md reports them.
                                              (the ball in view)
   scripts/trace-stats.py falls TRACE...      what each fall began in (a kick, a get-up, walking), when in the
                                              kick, and the walking falls per second of play
+  scripts/trace-stats.py camera TRACE...     the believed camera's forward axis against the monitor's head
+                                             (frames with the ball seen, down and not), and where a lying
+                                             torso lies from where it last stood upright (--upright-deg
+                                             of tilt, 10 by default): along and across its up axis, its
+                                             height, and the belief's error at that moment
   scripts/trace-stats.py down TRACE...       the robot down (the percept's fallen on): its time down, back
                                              and front, the torso's tilt, height and heading there, the
                                              get-up's busy end, the ball a toppled kick leaves, the ball in
@@ -95,10 +100,17 @@ def rows(paths):
                      'self': tuple(v['self']), 'true': tuple(v['true'])}
                 if len(v.get('up', ())) == 3:
                     r['est_pitch'] = v['est_pitch'][0]
+                    r['est_roll'] = v['est_roll'][0]
                     r['z'] = v['z'][0]
                     r['up'] = tuple(v['up'])
                 if len(v.get('odo', ())) == 3:
                     r['odo'] = tuple(v['odo'])
+                # the believed camera's parts and the monitor's head (0.6.4 on; eyaw 0.6.5 on)
+                if len(v.get('hfwd', ())) == 3 and 'pd' in v:
+                    r['neck'] = (v['neck'][0], v['pitch'][0])
+                    r['hfwd'] = tuple(v['hfwd'])
+                    r['pd'] = v['pd'][0]
+                    r['eyaw'] = v['eyaw'][0] if 'eyaw' in v else 0.0
                 if len(v.get('ball', ())) == 2 and len(v.get('est', ())) == 2:
                     r['ball'] = tuple(v['ball'])
                     r['view'] = int(v['view'][0])
@@ -421,6 +433,89 @@ def down(rs, _):
         print(line)
 
 
+def rot(roll, pitch, yaw):
+    """Rz(yaw) Ry(pitch) Rx(roll) as rows, the torso in the walking frame (sim/io/camera.cc)."""
+    sr, cr, sp, cp, sy, cy = math.sin(roll), math.cos(roll), math.sin(pitch), math.cos(pitch), math.sin(yaw), math.cos(yaw)
+    return ((cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr),
+            (sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr),
+            (-sp, cp * sr, cp * cr))
+
+
+def believed_camera_forward(r):
+    """The believed camera's forward axis in the field: the belief's heading, the torso estimate's
+    roll, pitch and yaw (eyaw), then the neck's yaw and pitch, as the agent composes it."""
+    t = rot(math.radians(r['est_roll']), math.radians(r['est_pitch']), r['self'][2] + r['eyaw'])
+    ny, npitch = r['neck']
+    h = (math.cos(ny) * math.cos(-npitch), math.sin(ny) * math.cos(-npitch), -math.sin(-npitch))
+    return tuple(sum(t[i][k] * h[k] for k in range(3)) for i in range(3))
+
+
+def pct(v, q):
+    v = sorted(v)
+    return v[min(len(v) - 1, int(q * len(v)))] if v else float('nan')
+
+
+def camera(rs, args):
+    """The believed camera and the lying torso, as docs/calibration.md (0.6.5) reports them."""
+    seen = [r for r in rs if 'hfwd' in r and r['pd'] >= 0]
+    if not seen:
+        print('trace-stats: camera needs a live trace with hfwd and pd (0.6.4 on)', file=sys.stderr)
+        return
+    for name, down in (('walking, kicking', 0), ('down', 1)):
+        ang, az, el = [], [], []
+        for r in seen:
+            if r['fallen'] != down:
+                continue
+            f, h = believed_camera_forward(r), r['hfwd']
+            dot = sum(a * b for a, b in zip(f, h)) / math.sqrt(sum(a * a for a in f) * sum(b * b for b in h))
+            ang.append(math.degrees(math.acos(max(-1.0, min(1.0, dot)))))
+            az.append(math.degrees(wrap(math.atan2(f[1], f[0]) - math.atan2(h[1], h[0]))))
+            el.append(math.degrees(math.asin(max(-1.0, min(1.0, f[2]))) - math.asin(max(-1.0, min(1.0, h[2])))))
+        if ang:
+            rms = lambda v: math.sqrt(st.mean(x * x for x in v))
+            print(f'{name}: the believed camera axis against the head, {len(ang)} frames with the ball seen: median '
+                  f'{st.median(ang):.1f} deg, 90th percentile {pct(ang, 0.9):.1f}; azimuth rms {rms(az):.1f}, elevation rms {rms(el):.1f}')
+    # the lying torso against where it last stood upright
+    cos_up = math.cos(math.radians(args.upright_deg))
+    place = collections.defaultdict(lambda: [[], [], []])  # (fall, now) -> along, across, height
+    falls = collections.Counter()
+    belief_xy, belief_th = [], []
+    last, kind = None, None
+    for i, r in enumerate(rs):
+        if i and r['run'] != rs[i - 1]['run']:
+            last, kind = None, None
+        if 'up' not in r:
+            continue
+        if not r['fallen']:
+            # a fall lasts until the torso is upright again (a get-up that falls again is the same fall)
+            if r['up'][2] >= cos_up:
+                last, kind = r, None
+            continue
+        if last is None:
+            continue
+        if kind is None:
+            kind = 'back' if r['est_pitch'] < 0 else 'front'
+            falls[kind] += 1
+            belief_xy.append(math.hypot(last['self'][0] - last['true'][0], last['self'][1] - last['true'][1]))
+            belief_th.append(abs(math.degrees(wrap(last['self'][2] + last.get('eyaw', 0.0) - last['true'][2]))))
+        ux, uy = r['up'][0], r['up'][1]
+        n = math.hypot(ux, uy)
+        if n < 0.5:
+            continue
+        dx, dy = r['true'][0] - last['true'][0], r['true'][1] - last['true'][1]
+        p = place[(kind, 'back' if r['est_pitch'] < 0 else 'front')]
+        p[0].append((dx * ux + dy * uy) / n)
+        p[1].append((-dx * uy + dy * ux) / n)
+        p[2].append(r['z'])
+    print(f'the lying torso against the last cycle tilted under {args.upright_deg:g} deg: {falls["back"]} back falls, {falls["front"]} front')
+    for (fall, now), (al, ac, z) in sorted(place.items()):
+        a, c = mean_sd(al), mean_sd(ac)
+        print(f'  a {fall} fall, the estimate now {"on its back" if now == "back" else "pitched forward"}: {len(al)} cycles, '
+              f'along the up axis {a[0]:.3f} m (sd {a[1]:.3f}), across {c[0]:.3f} (sd {c[1]:.3f}), height {st.mean(z):.3f} m')
+    if belief_xy:
+        print(f'the belief at that cycle: {st.median(belief_xy):.3f} m off (median), heading with the torso yaw {st.median(belief_th):.1f} deg')
+
+
 def sway(rs, _):
     h, along, across, n = 12, 0.0, 0.0, 0  # a 0.5 s window
     for i in range(h, len(rs) - h):
@@ -439,9 +534,10 @@ def sway(rs, _):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    ap.add_argument('what', choices=['selfloc', 'speed', 'odometry', 'lag', 'parts', 'skills', 'sway', 'falls', 'down'])
+    ap.add_argument('what', choices=['selfloc', 'speed', 'odometry', 'lag', 'parts', 'skills', 'sway', 'falls', 'down', 'camera'])
     ap.add_argument('traces', nargs='+')
     ap.add_argument('--window', type=int, default=50, help='odometry: cycles per window; lag: cycles of smoothing (docs/calibration.md: 25)')
+    ap.add_argument('--upright-deg', type=float, default=10.0, help='camera: the tilt under which the torso counts as upright (deg)')
     args = ap.parse_args()
     try:
         rs = rows(args.traces)
@@ -452,7 +548,7 @@ def main():
         print('trace-stats: no cycles of play in the traces (simspark track --scenario soccer --trace)', file=sys.stderr)
         return 2
     {'selfloc': selfloc, 'speed': speed, 'odometry': odometry, 'lag': lag, 'parts': parts, 'skills': skills, 'sway': sway, 'falls': falls,
-     'down': down}[args.what](rs, args)
+     'down': down, 'camera': camera}[args.what](rs, args)
     return 0
 
 

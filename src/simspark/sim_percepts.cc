@@ -47,7 +47,7 @@ void Describe(PerceptOptions& p, ParamRegistry& r) {
         "ours, after live soccer runs on rcssserver3d 0.7.2: off, landmarks taken during the get-up moved the belief 1 m off (docs/calibration.md)");
   r.Add("unreported_turn", &p.unreported_turn,
         "the live agent's torso orientation carries the turn its odometry has not reported yet (a kick's, a fall's), from the gyro",
-        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, seeds 1-10: the believed camera's axis 25 deg off the monitor's head while lying without it, 2.8 deg with it (docs/calibration.md, 0.6.5); was off");
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, the believed camera's axis 24 deg off the monitor's head while lying without it (seeds 1-10), 2.8 deg with it (seeds 1-5; scripts/trace-stats.py camera) (docs/calibration.md, 0.6.5); was off");
 }
 
 sim::TorsoOrientation TiltFromAccelerometer(Vec3 a) {
