@@ -355,6 +355,12 @@ def mean_sd(v):
     return (st.mean(v), st.pstdev(v)) if v else (float('nan'), float('nan'))
 
 
+def pct(v, q):
+    """The q-quantile of v, the value at rank q (n - 1) of the sorted values."""
+    v = sorted(v)
+    return v[int(q * (len(v) - 1))] if v else float('nan')
+
+
 def down(rs, _):
     """The robot down, as docs/calibration.md (0.6.4) reports it."""
     spells = [sp for sp in down_spells(rs) if len(sp['rows']) > 20]
@@ -427,9 +433,8 @@ def down(rs, _):
                 prev = r['est']
         line = f"ball in view {sum(r['view'] for r in seen) / len(seen):.2f} of the cycles down, its distance from the torso median {dist:.2f} m"
         if jumps:
-            q = sorted(jumps)
-            line += (f'; the naive estimate between frames in view: median {st.median(q):.3f} m, mean {st.mean(q):.3f}, '
-                     f'90th percentile {q[int(0.9 * (len(q) - 1))]:.3f} ({len(q)} frames)')
+            line += (f'; the naive estimate between frames in view: median {st.median(jumps):.3f} m, mean {st.mean(jumps):.3f}, '
+                     f'90th percentile {pct(jumps, 0.9):.3f} ({len(jumps)} frames)')
         print(line)
 
 
@@ -450,17 +455,12 @@ def believed_camera_forward(r):
     return tuple(sum(t[i][k] * h[k] for k in range(3)) for i in range(3))
 
 
-def pct(v, q):
-    v = sorted(v)
-    return v[min(len(v) - 1, int(q * len(v)))] if v else float('nan')
-
-
 def camera(rs, args):
     """The believed camera and the lying torso, as docs/calibration.md (0.6.5) reports them."""
     seen = [r for r in rs if 'hfwd' in r and r['pd'] >= 0]
     if not seen:
         print('trace-stats: camera needs a live trace with hfwd and pd (0.6.4 on)', file=sys.stderr)
-        return
+        return 2
     for name, down in (('walking, kicking', 0), ('down', 1)):
         ang, az, el = [], [], []
         for r in seen:
@@ -547,9 +547,9 @@ def main():
     if not rs:
         print('trace-stats: no cycles of play in the traces (simspark track --scenario soccer --trace)', file=sys.stderr)
         return 2
-    {'selfloc': selfloc, 'speed': speed, 'odometry': odometry, 'lag': lag, 'parts': parts, 'skills': skills, 'sway': sway, 'falls': falls,
-     'down': down, 'camera': camera}[args.what](rs, args)
-    return 0
+    # a statistic returns 2 when the traces lack what it needs
+    return {'selfloc': selfloc, 'speed': speed, 'odometry': odometry, 'lag': lag, 'parts': parts, 'skills': skills, 'sway': sway,
+            'falls': falls, 'down': down, 'camera': camera}[args.what](rs, args) or 0
 
 
 if __name__ == '__main__':

@@ -23,7 +23,7 @@ void Describe(PerceptionParams& p, ParamRegistry& r) {
         "the ball placed at its measured distance and known height, on the percept's horizontal bearing, instead of along the believed camera's ray",
         "ours; measured better in both worlds (docs/calibration.md, 0.6.3); was off");
   r.Add("lying_camera", &p.lying_camera, "fallen, the believed camera is on a lying torso (on its back or front) instead of a standing one",
-        "ours; measured better on rcssserver3d 0.7.2, type 0 (seeds 1-10, in view lying 0.27 / 0.16 m against 0.36 / 0.25) and in the embedded same-agent track (docs/calibration.md, 0.6.5); was off");
+        "ours; measured better on rcssserver3d 0.7.2, type 0 (seeds 1-10, naive in view while lying 0.22 / 0.15 m against 0.36 / 0.25 without it) and in the embedded same-agent track (docs/calibration.md, 0.6.5); was off");
   const char* lying_src = "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: the monitor's torso against where it last stood upright (tilted under 10 deg), seeds 1-10 (docs/calibration.md, 0.6.5)";
   r.Add("lying_back_offset_m", &p.lying_back_offset_m, "m", "lying_camera: on its back, the torso centre this far along its up axis from where it stood",
         lying_src, {0, 1});

@@ -137,9 +137,8 @@ Status NaoAgent::OnMessage(std::string_view message) {
   if (walks) {
     // the body's own estimates: the engine's torso orientation, its odometry for the last cycle
     const motion::TorsoAttitude a = engine_.torso().attitude();
-    percepts_.torso = {a.roll_rad, a.pitch_rad, 0.0};
-    // away from the walk, the turn the odometry has not reported yet
-    if (setup_.percepts.unreported_turn) percepts_.torso.yaw_rad = engine_.unreported_turn_rad();
+    // its yaw: away from the walk, the turn the odometry has not reported yet
+    percepts_.torso = {a.roll_rad, a.pitch_rad, setup_.percepts.unreported_turn ? engine_.unreported_turn_rad() : 0.0};
     const motion::WalkOdometry& o = engine_.odometry();
     percepts_.odometry = {o.dx_m, o.dy_m, o.dtheta_rad};
     percepts_.fallen = engine_.fallen();

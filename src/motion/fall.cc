@@ -60,8 +60,7 @@ double FallDetector::tilt_deg() const {
 
 void FallDetector::Update(const Eigen::Vector3d& acc, const Eigen::Vector3d& gyro) {
   // low-pass: a walking torso's accelerations average out, gravity stays
-  const double k = p_.filter_tau_s > 0 ? cycle_s_ / (p_.filter_tau_s + cycle_s_) : 1.0;
-  filtered_ += k * (acc - filtered_);
+  LowPassAcc(acc, p_.filter_tau_s, cycle_s_, &filtered_);
   const double tilt = tilt_deg();
   // hysteresis: tilted past fallen_tilt_deg for confirm_s to fall, within upright_tilt_deg for clear_s to rise
   tilted_s_ = tilt > p_.fallen_tilt_deg ? tilted_s_ + cycle_s_ : 0;

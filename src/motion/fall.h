@@ -40,6 +40,13 @@ const char* LyingName(Lying l);
 // side), +y (right side), or upright when z is the most up.
 Lying Classify(const Eigen::Vector3d& up_in_torso);
 
+// One step of the first-order low-pass FallDetector filters ACC with: `filtered` moves towards
+// `acc` by dt_s / (tau_s + dt_s) (tau_s 0: onto it).
+inline void LowPassAcc(const Eigen::Vector3d& acc, double tau_s, double dt_s, Eigen::Vector3d* filtered) {
+  const double k = tau_s > 0 ? dt_s / (tau_s + dt_s) : 1.0;
+  *filtered += k * (acc - *filtered);
+}
+
 class FallDetector {
  public:
   explicit FallDetector(const FallParams& p = {}, double cycle_s = 0.02) : p_(p), cycle_s_(cycle_s) {}

@@ -274,9 +274,11 @@ KeyframeMotion GetUpFrontAfterRollMotion(const GetUpParams& p) {
 
 void GetUp::ChooseMain(Lying l, bool after_roll_over) {
   chosen_ = ChooseGetUp(l);
-  const KeyframeMotion front = after_roll_over ? GetUpFrontAfterRollMotion(p_) : GetUpFrontMotion(p_);
-  main_ = std::make_unique<KeyframePlayer>(model_, chosen_ == GetUpFrom::kFront ? front : GetUpBackMotion(p_), cycle_s_);
-  if (l == Lying::kUpright) main_ = std::make_unique<KeyframePlayer>(model_, KeyframeMotion{"stand", "ours", {KeyFrame{StandPose(), 0.5, 0, 0}}}, cycle_s_);
+  KeyframeMotion m = l == Lying::kUpright             ? KeyframeMotion{"stand", "ours", {KeyFrame{StandPose(), 0.5, 0, 0}}}
+                     : chosen_ == GetUpFrom::kBack    ? GetUpBackMotion(p_)
+                     : after_roll_over                ? GetUpFrontAfterRollMotion(p_)
+                                                      : GetUpFrontMotion(p_);
+  main_ = std::make_unique<KeyframePlayer>(model_, std::move(m), cycle_s_);
 }
 
 void GetUp::Start(const BodySensors& sensed, const BodyPose& last_targets) {
@@ -304,8 +306,7 @@ bool GetUp::Step(const BodySensors& sensed, BodyPose* targets) {
   if (rolling_) {
     bool face_down = false;
     if (rolled_over_) {
-      const double a = p_.roll_over_filter_tau_s > 0 ? cycle_s_ / (p_.roll_over_filter_tau_s + cycle_s_) : 1.0;
-      roll_acc_ += a * (sensed.acc_mps2 - roll_acc_);
+      LowPassAcc(sensed.acc_mps2, p_.roll_over_filter_tau_s, cycle_s_, &roll_acc_);
       // face down: the up direction near the torso's -x
       face_down = roll_acc_.norm() > 1e-9 && -roll_acc_.x() / roll_acc_.norm() >= std::cos(p_.roll_over_done_deg * kDegToRad);
     }

@@ -115,7 +115,7 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         "measured the same way: 0.090 m over the 42 back falls (docs/calibration.md, 0.6.4)", {0, 1});
   r.Add("lying_height_front_m", &p.lying_height_front_m, "m", "down after a fall forwards, the torso centre's height",
         "measured the same way: 0.134 m over the 8 front falls (docs/calibration.md, 0.6.4)", {0, 1});
-  r.Add("lying_turn_sd_rad", &p.lying_turn_sd_rad, "rad", "down, sd of the lying torso's turn from the walking frame's heading (drawn at the fall, undone by the rise; the IMU estimate and odometry do not see it)",
+  r.Add("lying_turn_sd_rad", &p.lying_turn_sd_rad, "rad", "down, sd of the lying torso's turn from the walking frame's heading (drawn at the fall, undone by the rise; odometry does not see it, the IMU estimate only with robot.imu_sees_unreported_turn)",
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: the monitor's torso axis against the belief's heading over the first 60 % of 42 back falls' down time, rms 33.7 deg (docs/calibration.md, 0.6.4); was 0 (off) until 0.6.4", {0, 3.1416});
   r.Add("imu_sees_unreported_turn", &p.imu_sees_unreported_turn,
         "the IMU estimate's yaw carries the turn odometry has not reported yet: a kick's and the lying torso's (the live agent: simspark.unreported_turn)",
@@ -168,9 +168,11 @@ Pose2 TorsoPose(const RobotState& s, const RobotParams& p) {
   Vec2 offset;
   if (s.fallen_timer >= 0 && p.getup_time_s > 0) {
     // on the ground, then back over the feet during the last 40 % of the get-up
-    offset = Rotate(s.lying_offset, LyingTurn(s, p)) * (1.0 - GetUpRise(s, p));
-    // the lying torso twisted from the walking frame's heading
-    if (s.lying_turn != 0) return {ToGlobal(s.pose, offset), NormalizeAngle(s.pose.theta + LyingTurn(s, p))};
+    const double down = 1.0 - GetUpRise(s, p);
+    // the lying torso twisted from the walking frame's heading, its offset turned with it
+    const double turn = s.lying_turn * down;
+    offset = Rotate(s.lying_offset, turn) * down;
+    if (s.lying_turn != 0) return {ToGlobal(s.pose, offset), NormalizeAngle(s.pose.theta + turn)};
   } else if (s.kick_timer >= 0 && p.kick_torso_shift_m > 0 && p.kick_duration_s > 0) {
     // leant over the support foot, the other one's side from the kicking foot
     const double side = s.kick.foot == Foot::kRight ? 1.0 : -1.0;

@@ -4,8 +4,12 @@
 
 namespace ka::sim {
 
-CameraPose ComputeCameraPose(const CameraGeometry& g, const TorsoOrientation& torso, double neck_yaw_rad,
-                             double neck_pitch_rad) {
+namespace {
+
+// The camera of a torso whose centre is `centre_z` above the walking frame's origin; `torso_up`
+// gets the torso's up axis in the walking frame.
+CameraPose OnTorso(const CameraGeometry& g, const TorsoOrientation& torso, double neck_yaw_rad, double neck_pitch_rad,
+                   double centre_z, Vec3* torso_up) {
   // torso relative to the walking frame: T = Rz(yaw) Ry(pitch) Rx(roll) (a
   // torso-frame vector is rolled first), written out
   double sr, cr, sp, cp, sy, cy;
@@ -33,22 +37,28 @@ CameraPose ComputeCameraPose(const CameraGeometry& g, const TorsoOrientation& to
   const double a = g.pitch_axis_below_head_m;
   const Vec3 head{h02 * a, h12 * a, g.neck_offset_z_m + g.head_offset_z_m - a + h22 * a};
   c.origin = {t00 * head.x + t01 * head.y + t02 * head.z, t10 * head.x + t11 * head.y + t12 * head.z,
-              g.torso_height_m + t20 * head.x + t21 * head.y + t22 * head.z};
+              centre_z + t20 * head.x + t21 * head.y + t22 * head.z};
+  *torso_up = {t02, t12, t22};
   return c;
+}
+
+}  // namespace
+
+CameraPose ComputeCameraPose(const CameraGeometry& g, const TorsoOrientation& torso, double neck_yaw_rad,
+                             double neck_pitch_rad) {
+  Vec3 up;
+  return OnTorso(g, torso, neck_yaw_rad, neck_pitch_rad, g.torso_height_m, &up);
 }
 
 CameraPose ComputeLyingCameraPose(const CameraGeometry& g, const TorsoOrientation& torso, double neck_yaw_rad,
                                   double neck_pitch_rad, double offset_m, double height_m) {
-  CameraPose c = ComputeCameraPose(g, torso, neck_yaw_rad, neck_pitch_rad);
-  // the torso's up axis in the walking frame: the third column of Rz(yaw) Ry(pitch) Rx(roll)
-  double sr, cr, sp, cp, sy, cy;
-  SinCos(torso.roll_rad, &sr, &cr);
-  SinCos(torso.pitch_rad, &sp, &cp);
-  SinCos(torso.yaw_rad, &sy, &cy);
-  const Vec2 up{cy * sp * cr + sy * sr, sy * sp * cr - cy * sr};
-  const double n = Norm(up);
-  const Vec2 shift = n > 1e-9 ? up * (offset_m / n) : Vec2{};
-  c.origin = c.origin + Vec3{shift.x, shift.y, height_m - g.torso_height_m};
+  Vec3 up;
+  CameraPose c = OnTorso(g, torso, neck_yaw_rad, neck_pitch_rad, height_m, &up);
+  // the torso centre offset_m along the horizontal part of its up axis
+  const double n = std::hypot(up.x, up.y);
+  const double k = n > 1e-9 ? offset_m / n : 0.0;
+  c.origin.x += up.x * k;
+  c.origin.y += up.y * k;
   return c;
 }
 
