@@ -82,6 +82,34 @@ def box(params):
 
 
 NAMES = [p[0] for p in PARAMS]
+# --stage early: the frames the first search kept, from the built-in's values (rounded, as
+# src/motion/getup.cc has them); the squats, the catch and the rise stay at the built-in's
+EARLY = [
+    ('jack_sp', 60.0, 10.0, -30.0, 119.0),     # deg, the jackknife's shoulder pitch (arms above the head)
+    ('jack_hyp', -39.0, 8.0, -90.0, 0.0),      # deg, its hip yaw-pitch (the thighs turned out)
+    ('jack_hp', 100.0, 5.0, 60.0, 100.0),      # deg, its hip pitch (the raised legs)
+    ('jack_ap', 30.0, 8.0, -45.0, 52.0),       # deg, its ankle pitch
+    ('jack_move', 0.52, 0.06, 0.2, 0.9),       # s
+    ('jack_hold', 0.28, 0.06, 0.0, 0.6),       # s
+    ('down_sp', -82.0, 10.0, -119.0, 0.0),     # deg, the legs thrown down: shoulder pitch
+    ('down_hyp', -15.0, 8.0, -90.0, 0.0),      # deg
+    ('down_ap', 4.0, 8.0, -45.0, 52.0),        # deg
+    ('down_move', 0.12, 0.03, 0.04, 0.3),      # s
+    ('down_hold', 0.16, 0.04, 0.0, 0.4),       # s
+    ('snap_sp', -60.0, 10.0, -119.0, 30.0),    # deg, the main snap: shoulder pitch
+    ('snap_hyp', -87.0, 5.0, -90.0, -40.0),    # deg
+    ('snap_hp', 99.0, 4.0, 60.0, 100.0),       # deg
+    ('snap_kn', -122.0, 4.0, -130.0, -90.0),   # deg
+    ('snap_ap', 57.0, 6.0, 20.0, 75.0),        # deg
+    ('snap_move', 0.12, 0.03, 0.04, 0.3),      # s
+    ('snap_hold', 0.24, 0.05, 0.0, 0.5),       # s
+]
+# the built-in's later frames and gains (src/motion/getup.cc, docs/parameters.md), for --stage early
+BUILT_IN = {'catch_snap_sp': -36.0, 'catch_snap_hp': 97.0, 'catch_snap_kn': -119.0, 'catch_snap_ap': 32.0,
+            'catch_snap_move': 0.17, 'catch_snap_hold': 0.40, 'catch_squat_sp': -72.0, 'catch_squat_hp': 60.0,
+            'catch_squat_ap': 75.0, 'catch_squat_move': 0.46, 'squat_hp': 64.0, 'squat_ap': 72.0, 'squat_move': 0.42,
+            'stand_move': 0.67, 'balance_kp': 0.66, 'balance_hip_kp': 0.57, 'squat_sp': -79.0}
+EARLY_START = {q[0]: q[1] for q in EARLY}
 DEFAULT = np.array([p[1] for p in PARAMS])
 params_of = box(PARAMS)
 
@@ -92,15 +120,17 @@ def pose(sp, sr, legs):
 
 def motion(v):
     """The back get-up of parameters v (a name -> value dict), as GetUpBackMotion builds it."""
-    snap_legs = {'hip_yaw_pitch': -87, 'hip_pitch': 99, 'knee': -122, 'ankle_pitch': 57}
+    e = dict(EARLY_START, **{k: x for k, x in v.items() if k in EARLY_START})
+    snap_legs = {'hip_yaw_pitch': e['snap_hyp'], 'hip_pitch': e['snap_hp'], 'knee': e['snap_kn'], 'ankle_pitch': e['snap_ap']}
     catch_legs = {'hip_yaw_pitch': -87, 'hip_pitch': v['catch_snap_hp'], 'knee': v['catch_snap_kn'], 'ankle_pitch': v['catch_snap_ap']}
     stand = {'pose': pose(-90, 8, {'hip_pitch': 20, 'knee': -40, 'ankle_pitch': 20}), 'move_s': v['stand_move'], 'hold_s': 0.3, 'balance': True}
     frames = [
-        {'pose': pose(60, 4, {'hip_yaw_pitch': -39, 'hip_pitch': 100, 'ankle_pitch': 30}), 'move_s': 0.52, 'hold_s': 0.28,
-         'branch_to': 5, 'branch_pitch_above_deg': -10},
-        {'pose': pose(-82, 1, {'hip_yaw_pitch': -15, 'ankle_pitch': 4}), 'move_s': 0.12, 'hold_s': 0.16},
-        {'pose': pose(-60, 2, snap_legs), 'move_s': 0.12, 'hold_s': 0.24},
-        {'pose': pose(-79, 7, {'hip_pitch': v['squat_hp'], 'knee': -130, 'ankle_pitch': v['squat_ap']}), 'move_s': v['squat_move'],
+        {'pose': pose(e['jack_sp'], 4, {'hip_yaw_pitch': e['jack_hyp'], 'hip_pitch': e['jack_hp'], 'ankle_pitch': e['jack_ap']}),
+         'move_s': e['jack_move'], 'hold_s': e['jack_hold'], 'branch_to': 5, 'branch_pitch_above_deg': -10},
+        {'pose': pose(e['down_sp'], 1, {'hip_yaw_pitch': e['down_hyp'], 'ankle_pitch': e['down_ap']}), 'move_s': e['down_move'],
+         'hold_s': e['down_hold']},
+        {'pose': pose(e['snap_sp'], 2, snap_legs), 'move_s': e['snap_move'], 'hold_s': e['snap_hold']},
+        {'pose': pose(v.get('squat_sp', -79), 7, {'hip_pitch': v['squat_hp'], 'knee': -130, 'ankle_pitch': v['squat_ap']}), 'move_s': v['squat_move'],
          'hold_s': 0.02, 'balance': True},
         dict(stand, ends=True),
         {'pose': pose(v['catch_snap_sp'], 2, catch_legs), 'move_s': v['catch_snap_move'], 'hold_s': v['catch_snap_hold']},
@@ -153,7 +183,7 @@ def run_probe(motion_json, seed, falls, args, keep_trace=None, sets=()):
           read pid ap mp < <(scripts/rcssserver3d.sh start --sync --home "{d}/home")
           trap 'scripts/rcssserver3d.sh stop $pid >/dev/null 2>&1' EXIT
           timeout {int(60 + 15 * falls)} "{args.binary}" simspark getup --sync --port $ap --monitor-port $mp --from back \\
-            --trials {falls} --push-jitter 5 --seed {seed} {extra} --trace --out "{d}/out" 2>"{d}/trace.txt" >/dev/null || true'''
+            --trials {falls} --push-jitter 5 --seed {seed} --trial-timeout {args.trial_timeout} {extra} --trace --out "{d}/out" 2>"{d}/trace.txt" >/dev/null || true'''
         subprocess.run(['bash', '-c', script], check=False, capture_output=True)
         try:
             with open(os.path.join(d, 'out', 'summary.json')) as f:
@@ -262,15 +292,24 @@ def main():
     ap.add_argument('--generations', type=int, default=30)
     ap.add_argument('--max-minutes', type=float, default=60)
     ap.add_argument('--sigma0', type=float, default=0.8)
+    ap.add_argument('--trial-timeout', type=float, default=10, help='s, simspark getup --trial-timeout (a failed trial ends this long after its fall)')
     ap.add_argument('--seed', type=int, default=1, help="the search's own random numbers")
     ap.add_argument('--seed-base', type=int, default=1000, help="the probe's push seed is this plus the generation")
     ap.add_argument('--eval-mean', action='store_true', help="also run the distribution's mean each generation")
     ap.add_argument('--binary', default=os.path.join(ROOT, 'build/src/apps/keepaway3d'))
     ap.add_argument('--print-motion', action='store_true')
+    ap.add_argument('--stage', choices=['late', 'early'], default='late',
+                    help="late: the squats, the catch, the rise and the balance (PARAMS); early: the jackknife, the legs thrown down "
+                         "and the main snap (EARLY), the rest as the built-in now has it")
     ap.add_argument('--params', help='a params.json (name -> value) for --print-motion; missing names keep their defaults')
     args = ap.parse_args()
+    global PARAMS, DEFAULT, NAMES, params_of
+    base = {}
+    if args.stage == 'early':
+        PARAMS, base = EARLY, dict(BUILT_IN)
+        DEFAULT, NAMES, params_of = np.array([q[1] for q in PARAMS]), [q[0] for q in PARAMS], box(PARAMS)
     if args.print_motion:
-        v = dict(zip(NAMES, DEFAULT.tolist()))
+        v = dict(base, **dict(zip(NAMES, DEFAULT.tolist())))
         if args.params:
             with open(args.params) as f:
                 v.update(json.load(f))
@@ -282,8 +321,8 @@ def main():
     args.out = os.path.abspath(args.out)
     os.makedirs(args.out, exist_ok=True)
     es = CMA(len(PARAMS), args.sigma0, args.popsize, np.random.default_rng(args.seed))
-    search(es, params_of, lambda v, seed: run_probe(motion(v), seed, args.falls, args), args)
-    v = params_of(es.mean)[0]
+    search(es, params_of, lambda v, seed: run_probe(motion(dict(base, **v)), seed, args.falls, args), args)
+    v = dict(base, **params_of(es.mean)[0])
     with open(os.path.join(args.out, 'mean_params.json'), 'w') as f:
         json.dump(v, f, indent=1)
     with open(os.path.join(args.out, 'mean_motion.json'), 'w') as f:

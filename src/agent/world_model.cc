@@ -31,6 +31,14 @@ void Describe(PerceptionParams& p, ParamRegistry& r) {
   r.Add("lying_front_offset_m", &p.lying_front_offset_m, "m", "lying_camera: on its front, the torso centre this far along its up axis from where it stood",
         lying_src, {0, 1});
   r.Add("lying_front_height_m", &p.lying_front_height_m, "m", "lying_camera: on its front, the torso centre's height", lying_src, {0, 1});
+  r.Add("feet_camera", &p.feet_camera,
+        "lying_camera, fallen but on its feet (tilted under feet_camera_max_tilt_deg, a foot on the ground): the believed camera on a torso as high as the legs hold it (the percept's torso_height_m), straight above where it stood",
+        "ours");
+  r.Add("feet_camera_max_tilt_deg", &p.feet_camera_max_tilt_deg, "deg", "feet_camera: the torso's largest tilt from upright (IMU estimate) for it", "ours", {0, 90});
+  r.Add("feet_camera_back_offset_m", &p.feet_camera_back_offset_m, "m",
+        "feet_camera after a back fall (the torso's estimated pitch below 0 when the fall was noticed): the torso this far behind where it stood",
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, seeds 1-10 (0.6.5 agent): 74 back falls, the monitor's torso along the heading it stood with while over its feet, median -0.173 m (docs/calibration.md, 0.6.6)",
+        {0, 1});
   r.Add("by_distance_max_steep", &p.by_distance_max_steep, "1",
         "ball_by_distance and localizer.landmarks_by_distance: a point seen steeper than this (height difference over horizontal distance) is placed along the ray",
         "ours", {0, 100});
@@ -52,7 +60,7 @@ track::BallMeasurement MakeBallMeasurement(Vec2 pos, const sim::Odometry& odo, c
 }
 
 WorldModel::WorldModel(const WorldModel& o)
-    : config_(o.config_), localizer_(o.localizer_), was_fallen_(o.was_fallen_), fallback_(o.fallback_),
+    : config_(o.config_), localizer_(o.localizer_), was_fallen_(o.was_fallen_), fell_back_(o.fell_back_), fallback_(o.fallback_),
       control_(o.control_), time_s_(o.time_s_), last_seen_s_(o.last_seen_s_), last_heard_s_(o.last_heard_s_),
       cycle_(o.cycle_), camera_(o.camera_), self_frame_(o.self_frame_), odometry_(o.odometry_),
       measurement_(o.measurement_), heard_(o.heard_), players_(o.players_) {
@@ -87,6 +95,7 @@ void WorldModel::Reset(const Pose2& start, double time_s) {
   camera_ = sim::ComputeCameraPose(config_.camera, {}, 0, 0);
   localizer_.Reset(start, config_.start_sd_xy_m, config_.start_sd_theta_rad);
   was_fallen_ = false;
+  fell_back_ = false;
   self_frame_ = Frame2(localizer_.pose());
   for (auto& t : trackers_) t->Reset();
   time_s_ = time_s;
@@ -107,9 +116,15 @@ void WorldModel::Update(const sim::Percepts& p) {
   // self: odometry, then landmarks seen with the camera pose the agent believes
   // the believed camera pose, needed to place what the camera saw (head control
   // between frames uses the last one's height)
+  if (p.fallen && !was_fallen_) fell_back_ = p.torso.pitch_rad < 0;
   if (p.has_vision) {
     const PerceptionParams& pp = config_.perception;
-    if (p.fallen && pp.lying_camera) {
+    // the torso's tilt from upright, by the IMU estimate
+    const double tilt = std::acos(std::clamp(std::cos(p.torso.roll_rad) * std::cos(p.torso.pitch_rad), -1.0, 1.0));
+    if (p.fallen && pp.lying_camera && pp.feet_camera && p.torso_height_m >= 0 && tilt < pp.feet_camera_max_tilt_deg * kDegToRad) {
+      camera_ = sim::ComputeLyingCameraPose(config_.camera, p.torso, p.neck_yaw_rad, p.neck_pitch_rad, 0.0, p.torso_height_m);
+      if (fell_back_) camera_.origin.x -= pp.feet_camera_back_offset_m;
+    } else if (p.fallen && pp.lying_camera) {
       const bool back = p.torso.pitch_rad < 0;
       camera_ = sim::ComputeLyingCameraPose(config_.camera, p.torso, p.neck_yaw_rad, p.neck_pitch_rad,
                                             back ? pp.lying_back_offset_m : pp.lying_front_offset_m,

@@ -45,6 +45,16 @@ struct PerceptionParams {
   double lying_back_height_m = 0.086;  // m, the same cycles
   double lying_front_offset_m = 0.17;  // m, 29 front falls, 5643 cycles on the front: 0.173, sd 0.208
   double lying_front_height_m = 0.156; // m, the same cycles
+  // fallen but on its feet (a get-up's squat and rise): with the torso tilted less than
+  // feet_camera_max_tilt_deg and a foot on the ground (the percept's torso_height_m), the believed
+  // camera sits on a torso that high straight above where it stood, not on a lying one, ours
+  bool feet_camera = true;
+  double feet_camera_max_tilt_deg = 60;  // deg, ours
+  // m, feet_camera after a back fall: the torso over feet this far behind where it stood (the back
+  // get-up's feet land behind). Measured on rcssserver3d 0.7.2, type 0, seeds 1-10 (0.6.5 agent):
+  // 74 back falls, the cycles from the torso's estimated pitch passing -20 deg to standing, the
+  // monitor's torso along the heading it stood with: median -0.173 m (10 % -0.34, 90 % +0.23)
+  double feet_camera_back_offset_m = 0.17;
   // the ball placed by its measured distance and its known height (sim::CameraToWalkAtHeight) rather
   // than along the believed camera's ray: SimSpark's distances are good to 0.1 %, while the ray is
   // tilted by the IMU estimate's error (docs/calibration.md, 0.6.3), ours
@@ -153,6 +163,7 @@ class WorldModel {
   Config config_;
   Localizer localizer_;
   bool was_fallen_ = false;  // the last percepts said fallen
+  bool fell_back_ = false;   // the fall now (or the last one) began with the torso pitched back
   std::vector<std::unique_ptr<track::BallTracker>> trackers_;
   track::CommFallback fallback_;  // the paper's 3 s communication fallback
   int control_ = 0;

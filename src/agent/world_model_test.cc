@@ -47,6 +47,51 @@ TEST(WorldModel, MeasurementLandsWhereTheBallIs) {
   for (int k = 0; k < wm.num_trackers(); ++k) EXPECT_TRUE(wm.tracker(k).Estimate().valid);
 }
 
+TEST(WorldModel, DownOnItsFeetTheCameraSitsAsHighAsTheLegsHoldIt) {
+  WorldModel wm(Cfg(), Trackers(), 2);
+  wm.Reset({{0, 0}, 0}, 0);
+  const PerceptionParams pp = Cfg().perception;
+  sim::Percepts p;
+  p.has_vision = true;
+  p.fallen = true;
+  // the fall noticed on its back, no foot on the ground: the lying camera, behind where it stood
+  p.torso = {0.0, -1.3, 0.0};
+  wm.Update(p);
+  EXPECT_LT(wm.camera().origin.z, 0.2);
+  EXPECT_LT(wm.camera().origin.x, -0.3);
+  // the back get-up's squat: leaning forward on its feet, the legs holding the torso 0.2 m up
+  p.torso = {0.0, 0.35, 0.0};
+  p.torso_height_m = 0.2;
+  wm.Update(p);
+  const sim::CameraPose squat = sim::ComputeLyingCameraPose({}, p.torso, 0, 0, 0.0, 0.2);
+  EXPECT_NEAR(wm.camera().origin.z, squat.origin.z, 1e-9);
+  EXPECT_NEAR(wm.camera().origin.x, squat.origin.x - pp.feet_camera_back_offset_m, 1e-9);
+  EXPECT_NEAR(wm.camera().origin.y, squat.origin.y, 1e-9);
+  // the legs' height unknown (no foot down), or the torso tilted past the limit: the lying camera again
+  p.torso_height_m = -1;
+  wm.Update(p);
+  EXPECT_NEAR(wm.camera().origin.z, sim::ComputeLyingCameraPose({}, p.torso, 0, 0, 0, pp.lying_front_height_m).origin.z, 1e-9);
+  p.torso_height_m = 0.2;
+  p.torso.pitch_rad = (pp.feet_camera_max_tilt_deg + 5) * kDegToRad;
+  wm.Update(p);
+  EXPECT_NEAR(wm.camera().origin.z, sim::ComputeLyingCameraPose({}, p.torso, 0, 0, 0, pp.lying_front_height_m).origin.z, 1e-9);
+  // a fall noticed pitched forward: on its feet again, straight above where it stood
+  WorldModel front(Cfg(), Trackers(), 2);
+  front.Reset({{0, 0}, 0}, 0);
+  p.torso = {0.0, 1.5, 0.0};
+  p.torso_height_m = -1;
+  front.Update(p);
+  p.torso = {0.0, 0.35, 0.0};
+  p.torso_height_m = 0.2;
+  front.Update(p);
+  EXPECT_NEAR(front.camera().origin.x, squat.origin.x, 1e-9);
+  // standing, the legs' height plays no part
+  p.fallen = false;
+  p.torso = {};
+  front.Update(p);
+  EXPECT_NEAR(front.camera().origin.z, sim::ComputeCameraPose({}, {}, 0, 0).origin.z, 1e-9);
+}
+
 TEST(WorldModel, HeardBallIsUsedOnlyAfterTheFallbackTimeout) {
   WorldModel wm(Cfg(), Trackers(), 0);
   wm.Reset({{0, 0}, 0}, 0);

@@ -143,8 +143,11 @@ Status NaoAgent::OnMessage(std::string_view message) {
     percepts_.odometry = {o.dx_m, o.dy_m, o.dtheta_rad};
     percepts_.fallen = engine_.fallen();
     percepts_.motion_busy = engine_.busy();
+    // down: how high the legs hold the torso, if a foot is on the ground
+    percepts_.torso_height_m = percepts_.fallen ? motion::TorsoHeightOnFeet(model_, sensed_, a.roll_rad, a.pitch_rad) : -1;
   } else {
     percepts_.odometry = {};
+    percepts_.torso_height_m = -1;
   }
   if (percepts_.fallen) {
     ++counts_.fallen_cycles;

@@ -1,6 +1,23 @@
 #include "motion/body.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace ka::motion {
+
+double TorsoHeightOnFeet(const NaoModel& model, const BodySensors& sensed, double roll_rad, double pitch_rad) {
+  // the world's up axis in the torso frame, for a torso turned Ry(pitch) Rx(roll) from level (as
+  // sim::ComputeCameraPose turns it): the third row of that rotation
+  const Eigen::Vector3d up{-std::sin(pitch_rad), std::cos(pitch_rad) * std::sin(roll_rad), std::cos(pitch_rad) * std::cos(roll_rad)};
+  double height = -1;
+  for (Side s : {Side::kLeft, Side::kRight}) {
+    if (!sensed.foot_contact[static_cast<std::size_t>(s)]) continue;
+    const LegGeometry& g = model.leg(s);
+    const Eigen::Vector3d sole = SoleCentre(g, LegForward(g, sensed.joints.legs[static_cast<std::size_t>(s)]));
+    height = std::max(height, -up.dot(sole));
+  }
+  return height;
+}
 
 BodyPose Blend(const BodyPose& a, const BodyPose& b, double w) {
   BodyPose out;

@@ -42,6 +42,12 @@ struct BodySensors {
   std::array<bool, 2> foot_contact{};         // a force on the sole (FRP), Side order
 };
 
+// m, the torso centre's height above the ground by the legs' kinematics: of the soles with a
+// force on them (`sensed.foot_contact`), the lowest under a torso rolled and pitched as
+// `roll_rad`, `pitch_rad` say (the IMU's estimate; ours: pitch + tips forward), from the sensed
+// joint angles. Negative when no sole touches. The torso of zero joints standing upright: 0.385.
+double TorsoHeightOnFeet(const NaoModel& model, const BodySensors& sensed, double roll_rad, double pitch_rad);
+
 // One hinge of the body: its spec and where its angle sits in a BodyPose.
 struct HingeRef {
   const JointSpec* spec = nullptr;

@@ -79,10 +79,24 @@ void MotionEngine::Restart() {
   walk_heading_.reset();
   away_heading_.reset();
   started_ = false;  // the next Step eases into the stance from the sensed pose
+  relevel_ = true;
+  calm_cycles_ = 0;
+  last_acc_.setZero();
 }
 
 void MotionEngine::Step(const BodySensors& sensed, const MotionRequest& request, double dt) {
   torso_.UpdateOurFrame(sensed.gyro_rps, sensed.acc_mps2, dt);
+  if (relevel_) {
+    const double g = torso_.params().gravity_mps2, n = sensed.acc_mps2.norm(), m = last_acc_.norm();
+    const bool steady = m > 0 && sensed.acc_mps2.dot(last_acc_) > std::cos(5 * kDegToRad) * n * m;
+    const bool calm = std::abs(n - g) < 0.1 * g && steady && sensed.gyro_rps.cwiseAbs().maxCoeff() < 20 * kDegToRad;
+    calm_cycles_ = calm ? calm_cycles_ + 1 : 0;
+    last_acc_ = sensed.acc_mps2;
+    if (calm_cycles_ >= kRelevelCycles) {
+      torso_.ResetFromAcc(sensed.acc_mps2);
+      relevel_ = false;
+    }
+  }
   odo_ = {};
   fall_.Update(sensed);
   // the start: ease from the pose the body has into the stance, nothing else

@@ -71,6 +71,8 @@ class MotionEngine {
   // `settle_s` the body only eases into the stance, as at the start. The
   // counts are kept.
   void Restart();
+  // after Restart, this many cycles in a row of a still body set the torso estimate from ACC
+  static constexpr int kRelevelCycles = 3;
 
   const BodyPose& targets() const { return targets_; }
   // this cycle's: the walk's while walking, zero during a fall or a skill, and on the first
@@ -110,6 +112,13 @@ class MotionEngine {
   WalkOdometry odo_;
   double blend_left_s_ = 0, blend_total_s_ = 0, lying_s_ = 0, settle_left_s_ = 0;
   bool started_ = false;
+  // after Restart: the torso estimate is set again from ACC once the body is still (a body placed
+  // anew, by the trainer between runs, was turned without the gyro seeing it): kRelevelCycles
+  // cycles in a row of ACC within 10 % of 1 g, turned less than 5 deg from the cycle before, and
+  // every gyro axis under 20 deg/s (ours)
+  bool relevel_ = false;
+  int calm_cycles_ = 0;
+  Eigen::Vector3d last_acc_ = Eigen::Vector3d::Zero();
   bool fallen_ = false, skill_is_get_up_ = false;
   bool first_get_up_ = false;  // the fall being lain has not had its get-up yet
   // rad, the gyro's heading at the last upright walking cycle, and (while a fall or a skill

@@ -173,6 +173,31 @@ TEST(MotionEngine, ARestartDropsTheKickAndTheFallAndEasesIntoTheStance) {
   EXPECT_LT(e.odometry().dx_m, 0.3 * 0.02);
 }
 
+TEST(MotionEngine, ARestartSetsTheTorsoEstimateFromAccOnceTheBodyIsStill) {
+  int kicks = 0, get_ups = 0;
+  MotionEngine e = Engine(&kicks, &get_ups);
+  MotionRequest stand;
+  // lying on its back long enough for the estimate to know it
+  for (int i = 0; i < 200; ++i) e.Step(LyingOnTheBack(), stand, 0.02);
+  ASSERT_LT(e.torso().attitude().pitch_rad, -1.2);
+  // placed upright by the trainer: the gyro saw no turn; one jolted reading, then still
+  e.Restart();
+  BodySensors jolt = Upright();
+  jolt.acc_mps2 = {3, 0, 14};
+  e.Step(jolt, stand, 0.02);
+  // still: each reading within 5 deg of the one before, the first upright one is not
+  for (int i = 0; i < MotionEngine::kRelevelCycles; ++i) e.Step(Upright(), stand, 0.02);
+  EXPECT_LT(e.torso().attitude().pitch_rad, -0.8);  // not yet
+  e.Step(Upright(), stand, 0.02);
+  EXPECT_NEAR(e.torso().attitude().pitch_rad, 0.0, 1e-9);
+  EXPECT_NEAR(e.torso().attitude().roll_rad, 0.0, 1e-9);
+  // without a restart the estimate comes round only slowly
+  MotionEngine slow = Engine(&kicks, &get_ups);
+  for (int i = 0; i < 200; ++i) slow.Step(LyingOnTheBack(), stand, 0.02);
+  for (int i = 0; i < 3; ++i) slow.Step(Upright(), stand, 0.02);
+  EXPECT_LT(slow.torso().attitude().pitch_rad, -0.8);
+}
+
 TEST(MotionEngine, WithoutSkillsAKickIsIgnored) {
   auto model = NaoModel::ForType(0);
   MotionEngine e(*model, WalkParams{}, ImuParams{}, FallParams{}, NoSettling());

@@ -47,6 +47,7 @@ class TorsoEstimator {
   // The same in our frame and units: GYR in rad/s and ACC in m/s^2, as BodySensors holds them.
   void UpdateOurFrame(const Eigen::Vector3d& gyro_rps, const Eigen::Vector3d& acc_mps2, double dt);
   TorsoAttitude attitude() const;
+  const ImuParams& params() const { return p_; }
   // The torso's up axis, in the world frame.
   Eigen::Vector3d up() const { return q_ * Eigen::Vector3d::UnitZ(); }
   const Eigen::Quaterniond& rotation() const { return q_; }

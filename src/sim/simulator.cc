@@ -155,6 +155,8 @@ void Simulator::Sense(int i, Percepts* out) {
                 s.sway.yaw_rad + rp.imu_yaw_error_scale * s.imu_error.yaw_rad + (rp.imu_sees_unreported_turn ? s.skill_turn + LyingTurn(s, rp) : 0.0)};
   out->odometry = s.odometry;
   out->fallen = ShowsFallen(s, rp);
+  // down, the legs' kinematics tell the torso's height once the get-up's rise has the feet under it
+  out->torso_height_m = out->fallen && GetUpRise(s, rp) > 0 ? TorsoHeight(s, rp, params_.camera.torso_height_m) : -1;
   out->motion_busy = MotionBusy(s);
   out->vision.Clear();
   // the camera fires every interval cycles at this robot's phase; down, from the lying torso

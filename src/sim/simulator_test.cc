@@ -581,6 +581,39 @@ TEST(Simulator, ADownRobotSeesFromItsLyingTorso) {
 // of the torso's turn: a kick's turn (a stumble's, robot.kick_big_turn_*) and, down, the lying
 // torso's (robot.lying_turn_sd_rad). The heading summed from odometry plus the yaw's share from
 // the form is the torso's true heading every cycle; without the form the yaw lacks the turn.
+TEST(Simulator, DownTheLegsTellTheTorsoHeightOnlyOnceTheRiseHasTheFeetUnderIt) {
+  SimParams params = Quiet();
+  params.robot.kick_fall_probability = 1;
+  params.robot.kick_fall_after_contact_s = 0;
+  Simulator sim(params, 3);
+  sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+  sim.PlaceBall({0.16, -params.robot.kick_foot_y_m, 0.04027});
+  Percepts per;
+  Command c;
+  c.kick = KickCommand{Foot::kRight, 0.0, 3.0};
+  int lying = 0, rising = 0;
+  for (int i = 0; i < 600; ++i) {
+    sim.Sense(0, &per);
+    const RobotState& st = sim.truth().robots[0].state;
+    if (!per.fallen) {
+      EXPECT_LT(per.torso_height_m, 0) << i;
+    } else if (GetUpRise(st, params.robot) > 0) {
+      ++rising;
+      EXPECT_NEAR(per.torso_height_m, TorsoHeight(st, params.robot, params.camera.torso_height_m), 1e-12) << i;
+      EXPECT_GT(per.torso_height_m, params.robot.lying_height_back_m - 1e-9);
+    } else {
+      ++lying;
+      EXPECT_LT(per.torso_height_m, 0) << i;
+    }
+    sim.Act(0, c);
+    c.kick.reset();
+    sim.Step();
+  }
+  EXPECT_EQ(sim.truth().falls, 1);
+  EXPECT_GT(lying, 20);
+  EXPECT_GT(rising, 10);
+}
+
 TEST(Simulator, TheImuSeesTheTurnOdometryHasNotReported) {
   for (bool topples : {false, true}) {
     struct Run {
