@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Searches the back get-up's squat and sit-up catch on the real server with CMA-ES (numpy only).
 
-  scripts/getup-cma.py --out DIR [--falls 10] [--popsize 7] [--generations 30] [--max-minutes 60]
-      [--seed 1] [--seed-base 1000] [--eval-mean] [--binary build/src/apps/keepaway3d]
+  scripts/getup-cma.py --out DIR [--stage late|early] [--falls 10] [--popsize 7] [--generations 30]
+      [--max-minutes 60] [--sigma0 0.8] [--trial-timeout 10] [--seed 1] [--seed-base 1000] [--eval-mean]
+      [--binary build/src/apps/keepaway3d]
   scripts/getup-cma.py --print-motion [--params FILE]     the motion of the defaults (or of a
                                                           params.json) in the --motion format
 
@@ -19,7 +20,9 @@ the catch's snap (shoulder pitch, hip pitch, knee, ankle pitch, move and hold ti
 squat (shoulder pitch, hip pitch, ankle pitch, move time), the main path's squat (hip pitch,
 ankle pitch, move time), the rise's move time (both paths), and the ankle balance's gains
 (getup.balance_kp, getup.balance_hip_kp). The jackknife, the legs thrown down and the main snap
-stay as they are (ours: they are what makes the main path stand 85 % within 4 s).
+stay as they are (ours: they are what makes the main path stand 85 % within 4 s). `--stage early`
+searches those instead (EARLY below, 18 numbers, from the built-in's values), with the later
+frames and the balance as the built-in now has them (BUILT_IN).
 
 Each candidate is --falls back falls on one fresh sync rcssserver3d (`simspark getup --from back
 --trials F --push-jitter 5 --seed S --trace`); S is --seed-base plus the generation, so every
