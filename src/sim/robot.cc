@@ -105,6 +105,13 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         "measured the same way: 0.059 m over the back falls' cycles on the back (docs/calibration.md, 0.6.5); 0.24 m against the belief's heading until 0.6.5, 0 (off) until 0.6.3", {0, 2});
   r.Add("kick_torso_shift_m", &p.kick_torso_shift_m, "m", "kicking, the torso leant this far over the support foot at the kick's middle",
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 0.043 m over 246 kicks (docs/calibration.md); was 0 (off) until 0.6.3", {0, 0.5});
+  const char* topple_src = "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, seeds 1-10 twice (0.6.6 agent): 165 falls, all in kicks, the monitor's torso at the last cycle tilted under 10 deg against the belief, in its heading (robust sds less walking's in quadrature; docs/calibration.md, 0.6.6); 0 (off) until 0.6.6";
+  r.Add("topple_torso_shift_m", &p.topple_torso_shift_m, "m",
+        "a toppling kick: the torso over the support foot's side by this much when the fall begins (mean); the lying torso's offset starts from there",
+        topple_src, {0, 1});
+  r.Add("topple_torso_along_sd_m", &p.topple_torso_along_sd_m, "m", "a toppling kick: the torso's place along the heading when the fall begins, sd", topple_src, {0, 1});
+  r.Add("topple_torso_across_sd_m", &p.topple_torso_across_sd_m, "m", "a toppling kick: the torso's place across the heading when the fall begins, sd (about robot.topple_torso_shift_m)",
+        topple_src, {0, 1});
   r.Add("lying_vision", &p.lying_vision, "the camera goes on working while the robot is down, from the lying torso (robot.lying_pitch_*, robot.lying_height_*); off: blind while down",
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: the real robot's camera sees the ball in 53 % of its cycles down (lying low, the torso under 0.15 m: 49 % on the back, 26 % on the front; docs/calibration.md, 0.6.4); was off (blind) until 0.6.4");
   r.Add("lying_pitch_back_rad", &p.lying_pitch_back_rad, "rad", "down after a fall backwards, the torso's pitch (forward positive)",

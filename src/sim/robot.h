@@ -105,6 +105,16 @@ struct RobotParams {
   double lying_torso_offset_front_m = 0.17;  // m, on its front: 29 falls, 5643 cycles, 0.173, sd 0.208
   double lying_torso_side_sd_m = 0.059;      // m, across, on its back: the same 12640 cycles
   double kick_torso_shift_m = 0.043;    // m, at the kick's middle, measured (246 kicks); 0 until 0.6.3
+  // a toppling kick: when the fall begins the torso has gone this far over the support foot (mean)
+  // and this much further (sd, along and across the heading); the lying torso's offset starts
+  // from there. Measured in play on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer
+  // --trace, seeds 1-10 twice (0.6.6 agent): 165 falls, every one in a kick, the monitor's torso at
+  // the last cycle under 10 deg of tilt against the belief, in its heading: across median +0.078 m,
+  // robust sd 0.073, along as walking (median -0.041 against -0.038) with robust sd 0.051; the sds
+  // less walking's (0.016 across, 0.021 along) in quadrature (docs/calibration.md, 0.6.6); 0 until 0.6.6
+  double topple_torso_shift_m = 0.078;     // m
+  double topple_torso_along_sd_m = 0.046;  // m
+  double topple_torso_across_sd_m = 0.071; // m
   // the camera goes on working while the robot is down, from a lying torso: pitched this far (back
   // falls negative) with its centre this high, then back upright during the get-up's last 40 %, as
   // the lying offset. The IMU estimate reports the lying attitude. Measured in play on rcssserver3d

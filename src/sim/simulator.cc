@@ -240,6 +240,9 @@ void Simulator::MaybeFallWalking(int i) {
 void Simulator::Topple(RobotState& s) {
   const RobotParams& p = params_.robot;
   s.fallen_timer = 0;
+  // a toppling kick has leant the torso over the support foot (the kicking foot's other side)
+  const bool in_kick = s.kick_timer >= 0;
+  const double support_side = s.kick.foot == Foot::kRight ? 1.0 : -1.0;
   s.kick_timer = -1;
   ++world_.falls;
   // where it ends up: the body lies where it fell, and the get-up moves and turns it when it
@@ -260,6 +263,12 @@ void Simulator::Topple(RobotState& s) {
   s.lying_offset = {};
   if (lying_off_feet)
     s.lying_offset = {back ? -p.lying_torso_offset_m : p.lying_torso_offset_front_m, p.lying_torso_side_sd_m * physics_rng_.Normal()};
+  // from where the toppling kick had the torso when the fall began (no draw without the form)
+  if (in_kick && (p.topple_torso_shift_m > 0 || p.topple_torso_along_sd_m > 0 || p.topple_torso_across_sd_m > 0)) {
+    const double along = p.topple_torso_along_sd_m * physics_rng_.Normal();
+    const double across = support_side * p.topple_torso_shift_m + p.topple_torso_across_sd_m * physics_rng_.Normal();
+    s.lying_offset += Vec2{along, across};
+  }
 }
 
 void Simulator::ResolveCollisions() {

@@ -614,6 +614,39 @@ TEST(Simulator, DownTheLegsTellTheTorsoHeightOnlyOnceTheRiseHasTheFeetUnderIt) {
   EXPECT_GT(rising, 10);
 }
 
+TEST(Simulator, AToppledKickersTorsoLiesFromOverItsSupportFoot) {
+  // the lying torso across the walking frame's heading, a cycle after the fall
+  auto lying_across = [](Foot foot, double shift) {
+    SimParams params = Quiet();
+    params.robot.kick_fall_probability = 1;
+    params.robot.kick_fall_after_contact_s = 0;
+    params.robot.lying_turn_sd_rad = 0;
+    params.robot.lying_torso_side_sd_m = 0;
+    params.robot.topple_torso_shift_m = shift;
+    params.robot.topple_torso_along_sd_m = 0;
+    params.robot.topple_torso_across_sd_m = 0;
+    Simulator sim(params, 5);
+    sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+    const double foot_y = foot == Foot::kLeft ? params.robot.kick_foot_y_m : -params.robot.kick_foot_y_m;
+    sim.PlaceBall({0.2, foot_y, 0.04027});
+    Command c;
+    c.kick = KickCommand{foot, 0.0, 3.0};
+    for (int i = 0; i < 400; ++i) {
+      sim.Act(0, c);
+      c.kick.reset();
+      sim.Step();
+      const RobotState& st = sim.truth().robots[0].state;
+      if (st.fallen_timer > 0) return ToLocal(st.pose, TorsoPose(st, params.robot).p).y;
+    }
+    ADD_FAILURE() << "no fall";
+    return 0.0;
+  };
+  // a right-footed kick leans over the left foot (+y), a left-footed one over the right
+  EXPECT_NEAR(lying_across(Foot::kRight, 0.1), 0.1, 1e-3);
+  EXPECT_NEAR(lying_across(Foot::kLeft, 0.1), -0.1, 1e-3);
+  EXPECT_NEAR(lying_across(Foot::kRight, 0.0), 0.0, 1e-9);
+}
+
 TEST(Simulator, TheImuSeesTheTurnOdometryHasNotReported) {
   for (bool topples : {false, true}) {
     struct Run {
