@@ -17,6 +17,8 @@ void Describe(PerceptionParams& p, ParamRegistry& r) {
   r.Add("sigma_cross_standing_rad", &p.sigma_cross_standing_rad, "rad", "believed cross-range angle sd, standing", "ours: 0.148 deg noise + IMU", {1e-5, 1});
   r.Add("sigma_cross_walking_rad", &p.sigma_cross_walking_rad, "rad", "believed cross-range angle sd, walking", "ours: sway the IMU misses", {1e-5, 1});
   r.Add("walking_speed_mps", &p.walking_speed_mps, "m/s", "own speed above which the walking sd applies", "ours", {0, 10});
+  r.Add("sigma_fallen_m", &p.sigma_fallen_m, "m", "down (fallen flag), added in quadrature to the ball measurement's believed sds",
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, seeds 1-10 twice (0.6.7 agent): 3571 ball percepts while fallen, median miss 0.153 m, a Rayleigh per-axis sd of 0.13 m (docs/calibration.md, 0.6.7); 0 until 0.6.7", {0, 10});
   r.Add("player_timeout_s", &p.player_timeout_s, "s", "a player unseen this long is forgotten", "ours", {0, 1e3});
   r.Add("say_max_age_s", &p.say_max_age_s, "s", "only balls seen this recently are broadcast", "ours", {0, 100});
   r.Add("ball_by_distance", &p.ball_by_distance,
@@ -32,11 +34,11 @@ void Describe(PerceptionParams& p, ParamRegistry& r) {
         lying_src, {0, 1});
   r.Add("lying_front_height_m", &p.lying_front_height_m, "m", "lying_camera: on its front, the torso centre's height", lying_src, {0, 1});
   r.Add("feet_camera", &p.feet_camera,
-        "lying_camera, fallen but on its feet (tilted under feet_camera_max_tilt_deg, a foot on the ground): the believed camera on a torso as high as the legs hold it (the percept's torso_height_m), straight above where it stood",
+        "lying_camera, fallen or in the get-up's busy tail, on its feet (tilted under feet_camera_max_tilt_deg, a foot on the ground): the believed camera on a torso as high as the legs hold it (the percept's torso_height_m), straight above the believed body",
         "ours");
   r.Add("feet_camera_max_tilt_deg", &p.feet_camera_max_tilt_deg, "deg", "feet_camera: the torso's largest tilt from upright (IMU estimate) for it", "ours", {0, 90});
-  r.Add("feet_camera_back_offset_m", &p.feet_camera_back_offset_m, "m",
-        "feet_camera after a back fall (the torso's estimated pitch below 0 when the fall was noticed): the torso this far behind where it stood",
+  r.Add("feet_camera_back_shift_m", &p.feet_camera_back_shift_m, "m",
+        "feet_camera after a back fall (the torso's estimated pitch below 0 when the fall was noticed): the first cycle on its feet moves the believed body this far back along its heading (added to that cycle's odometry)",
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, seeds 1-10 (0.6.5 agent): 74 back falls, the monitor's torso along the heading it stood with while over its feet, median -0.173 m (docs/calibration.md, 0.6.6)",
         {0, 1});
   r.Add("by_distance_max_steep", &p.by_distance_max_steep, "1",
@@ -45,7 +47,7 @@ void Describe(PerceptionParams& p, ParamRegistry& r) {
 }
 
 track::BallMeasurement MakeBallMeasurement(Vec2 pos, const sim::Odometry& odo, const PerceptionParams& pp,
-                                           double cycle_s) {
+                                           double cycle_s, bool fallen) {
   track::BallMeasurement z;
   z.pos_m = pos;
   z.range_m = Norm(pos);
@@ -56,11 +58,17 @@ track::BallMeasurement MakeBallMeasurement(Vec2 pos, const sim::Odometry& odo, c
   const double cross = moving ? pp.sigma_cross_walking_rad : pp.sigma_cross_standing_rad;
   z.sigma_range_m = pp.sigma_range_floor_m + pp.sigma_range_rel * z.range_m;
   z.sigma_cross_m = pp.sigma_range_floor_m + cross * z.range_m;
+  // down, the camera's pose is barely known
+  if (fallen && pp.sigma_fallen_m > 0) {
+    z.sigma_range_m = std::hypot(z.sigma_range_m, pp.sigma_fallen_m);
+    z.sigma_cross_m = std::hypot(z.sigma_cross_m, pp.sigma_fallen_m);
+  }
   return z;
 }
 
 WorldModel::WorldModel(const WorldModel& o)
-    : config_(o.config_), localizer_(o.localizer_), was_fallen_(o.was_fallen_), fell_back_(o.fell_back_), fallback_(o.fallback_),
+    : config_(o.config_), localizer_(o.localizer_), was_fallen_(o.was_fallen_), fell_back_(o.fell_back_), getting_up_(o.getting_up_),
+      back_shifted_(o.back_shifted_), fallback_(o.fallback_),
       control_(o.control_), time_s_(o.time_s_), last_seen_s_(o.last_seen_s_), last_heard_s_(o.last_heard_s_),
       cycle_(o.cycle_), camera_(o.camera_), self_frame_(o.self_frame_), odometry_(o.odometry_),
       measurement_(o.measurement_), heard_(o.heard_), players_(o.players_) {
@@ -96,6 +104,8 @@ void WorldModel::Reset(const Pose2& start, double time_s) {
   localizer_.Reset(start, config_.start_sd_xy_m, config_.start_sd_theta_rad);
   was_fallen_ = false;
   fell_back_ = false;
+  getting_up_ = false;
+  back_shifted_ = false;
   self_frame_ = Frame2(localizer_.pose());
   for (auto& t : trackers_) t->Reset();
   time_s_ = time_s;
@@ -109,21 +119,37 @@ void WorldModel::Reset(const Pose2& start, double time_s) {
 void WorldModel::Update(const sim::Percepts& p) {
   time_s_ = p.time_s;
   cycle_ = p.cycle;
-  odometry_ = p.odometry;
   measurement_.reset();
   heard_.reset();
+
+  // a fall and the motion that follows it (its get-up, busy past the fallen flag)
+  if (p.fallen && !was_fallen_) {
+    fell_back_ = p.torso.pitch_rad < 0;
+    getting_up_ = true;
+    back_shifted_ = false;
+  }
+  if (!p.fallen && !p.motion_busy) getting_up_ = false;
+  const PerceptionParams& pp = config_.perception;
+  // on its feet while getting up: the torso's tilt from upright by the IMU estimate, and the legs'
+  // height under it
+  const double tilt = std::acos(std::clamp(std::cos(p.torso.roll_rad) * std::cos(p.torso.pitch_rad), -1.0, 1.0));
+  const bool on_feet = getting_up_ && pp.lying_camera && pp.feet_camera && p.torso_height_m >= 0 &&
+                       tilt < pp.feet_camera_max_tilt_deg * kDegToRad;
+  // the back get-up's feet land behind where it stood: the body's belief moves back once, the
+  // first cycle on its feet, with the trackers' frame
+  sim::Odometry odo = p.odometry;
+  if (on_feet && fell_back_ && !back_shifted_) {
+    odo.dx_m -= pp.feet_camera_back_shift_m;
+    back_shifted_ = true;
+  }
+  odometry_ = odo;
 
   // self: odometry, then landmarks seen with the camera pose the agent believes
   // the believed camera pose, needed to place what the camera saw (head control
   // between frames uses the last one's height)
-  if (p.fallen && !was_fallen_) fell_back_ = p.torso.pitch_rad < 0;
   if (p.has_vision) {
-    const PerceptionParams& pp = config_.perception;
-    // the torso's tilt from upright, by the IMU estimate
-    const double tilt = std::acos(std::clamp(std::cos(p.torso.roll_rad) * std::cos(p.torso.pitch_rad), -1.0, 1.0));
-    if (p.fallen && pp.lying_camera && pp.feet_camera && p.torso_height_m >= 0 && tilt < pp.feet_camera_max_tilt_deg * kDegToRad) {
+    if (on_feet) {
       camera_ = sim::ComputeLyingCameraPose(config_.camera, p.torso, p.neck_yaw_rad, p.neck_pitch_rad, 0.0, p.torso_height_m);
-      if (fell_back_) camera_.origin.x -= pp.feet_camera_back_offset_m;
     } else if (p.fallen && pp.lying_camera) {
       const bool back = p.torso.pitch_rad < 0;
       camera_ = sim::ComputeLyingCameraPose(config_.camera, p.torso, p.neck_yaw_rad, p.neck_pitch_rad,
@@ -138,7 +164,7 @@ void WorldModel::Update(const sim::Percepts& p) {
     const LocalizerParams& lp = config_.localizer;
     if (was_fallen_ && !p.fallen && (lp.fall_sd_xy_m > 0 || lp.fall_sd_theta_rad > 0))
       localizer_.Inflate(lp.fall_sd_xy_m, lp.fall_sd_theta_rad);
-    localizer_.Predict(p.odometry);
+    localizer_.Predict(odo);
     if (p.has_vision && (lp.landmarks_while_fallen || !p.fallen) && (lp.landmarks_while_busy || !p.motion_busy))
       localizer_.Correct(p.vision, camera_);
   }
@@ -146,7 +172,7 @@ void WorldModel::Update(const sim::Percepts& p) {
   self_frame_ = Frame2(localizer_.pose());
 
   // trackers move with the torso frame every cycle
-  const track::Motion motion{p.odometry.dx_m, p.odometry.dy_m, p.odometry.dtheta_rad};
+  const track::Motion motion{odo.dx_m, odo.dy_m, odo.dtheta_rad};
   for (auto& t : trackers_) t->Predict(motion, config_.cycle_s);
 
   // the ball percept, turned into the torso frame with the believed camera pose
@@ -155,7 +181,7 @@ void WorldModel::Update(const sim::Percepts& p) {
     const PerceptionParams& pp = config_.perception;
     const Vec3 w = pp.ball_by_distance ? sim::CameraToWalkAtHeight(camera_, sph, config_.ball_radius_m, pp.by_distance_max_steep)
                                        : sim::CameraToWalk(camera_, sph);
-    const track::BallMeasurement z = MakeBallMeasurement({w.x, w.y}, p.odometry, config_.perception, config_.cycle_s);
+    const track::BallMeasurement z = MakeBallMeasurement({w.x, w.y}, odo, config_.perception, config_.cycle_s, p.fallen);
     measurement_ = z;
     last_seen_s_ = time_s_;
     for (auto& t : trackers_) t->Update(z);

@@ -28,6 +28,12 @@ struct PerceptionParams {
   double sigma_cross_standing_rad = 0.004;  // rad, believed cross-range angle sd standing: 0.148 deg noise + IMU (ours)
   double sigma_cross_walking_rad = 0.02;    // rad, walking: torso sway the IMU misses (~1.1 deg), ours
   double walking_speed_mps = 0.05;    // m/s, believed own speed above which the walking sigma applies, ours
+  // m, down (the percept's fallen flag) a ball seen is placed through a camera whose pose the body
+  // hardly knows: this sd, added in quadrature to both of the measurement's. Measured on
+  // rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, seeds 1-10 twice (0.6.7
+  // agent): 3571 ball percepts while fallen, placed with the belief against the monitor's ball,
+  // median 0.153 m (walking 0.022), a per-axis sd of 0.13 m for a Rayleigh-distributed miss
+  double sigma_fallen_m = 0.13;
   double player_timeout_s = 4.0;      // s, a player not seen for this long is forgotten, ours
   double say_max_age_s = 0.5;         // s, only balls seen this recently are broadcast, ours
   // the trackers take the ball seen while lying; not a parameter of its own: on in both worlds (the
@@ -45,16 +51,18 @@ struct PerceptionParams {
   double lying_back_height_m = 0.086;  // m, the same cycles
   double lying_front_offset_m = 0.17;  // m, 29 front falls, 5643 cycles on the front: 0.173, sd 0.208
   double lying_front_height_m = 0.156; // m, the same cycles
-  // fallen but on its feet (a get-up's squat and rise): with the torso tilted less than
-  // feet_camera_max_tilt_deg and a foot on the ground (the percept's torso_height_m), the believed
-  // camera sits on a torso that high straight above where it stood, not on a lying one, ours
+  // fallen but on its feet (a get-up's squat and rise, and the get-up's busy tail once the fallen
+  // flag has cleared): with the torso tilted less than feet_camera_max_tilt_deg and a foot on the
+  // ground (the percept's torso_height_m), the believed camera sits on a torso that high straight
+  // above the believed body, not on a lying one, ours
   bool feet_camera = true;
   double feet_camera_max_tilt_deg = 60;  // deg, ours
-  // m, feet_camera after a back fall: the torso over feet this far behind where it stood (the back
-  // get-up's feet land behind). Measured on rcssserver3d 0.7.2, type 0, seeds 1-10 (0.6.5 agent):
-  // 74 back falls, the cycles from the torso's estimated pitch passing -20 deg to standing, the
-  // monitor's torso along the heading it stood with: median -0.173 m (10 % -0.34, 90 % +0.23)
-  double feet_camera_back_offset_m = 0.17;
+  // m, feet_camera after a back fall: the first cycle on its feet moves the believed body this far
+  // back along its heading (the back get-up's feet land behind where it stood; the get-up's own
+  // odometry). Measured on rcssserver3d 0.7.2, type 0, seeds 1-10 (0.6.5 agent): 74 back falls, the
+  // cycles from the torso's estimated pitch passing -20 deg to standing, the monitor's torso along
+  // the heading it stood with: median -0.173 m (10 % -0.34, 90 % +0.23)
+  double feet_camera_back_shift_m = 0.17;
   // the ball placed by its measured distance and its known height (sim::CameraToWalkAtHeight) rather
   // than along the believed camera's ray: SimSpark's distances are good to 0.1 %, while the ray is
   // tilted by the IMU estimate's error (docs/calibration.md, 0.6.3), ours
@@ -70,7 +78,7 @@ void Describe(PerceptionParams& p, ParamRegistry& r);
 // frame), with the noise model it believes: shared by the live world model
 // and by offline replay, so both hand the trackers identical inputs.
 track::BallMeasurement MakeBallMeasurement(Vec2 pos_local, const sim::Odometry& odo, const PerceptionParams& p,
-                                           double cycle_s);
+                                           double cycle_s, bool fallen = false);
 
 struct PlayerBelief {
   bool teammate = false;
@@ -164,6 +172,8 @@ class WorldModel {
   Localizer localizer_;
   bool was_fallen_ = false;  // the last percepts said fallen
   bool fell_back_ = false;   // the fall now (or the last one) began with the torso pitched back
+  bool getting_up_ = false;  // fallen, or still busy in the motion that followed the fall (its get-up)
+  bool back_shifted_ = false;  // this fall's feet_camera_back_shift_m has been applied
   std::vector<std::unique_ptr<track::BallTracker>> trackers_;
   track::CommFallback fallback_;  // the paper's 3 s communication fallback
   int control_ = 0;

@@ -2,7 +2,7 @@
 // binary was built from (recorded in every summary.json and REPORT.md).
 #pragma once
 namespace ka {
-inline constexpr const char* kVersion = "0.6.6";
+inline constexpr const char* kVersion = "0.6.7";
 // git's HEAD at build time ("unknown" outside a git checkout).
 const char* SourceRevision();
 // Whether tracked files differed from that revision at build time.

@@ -20,7 +20,7 @@ void LogRow(CsvBuilder& csv, int run, const sim::Percepts& per, Vec3 ball, const
   csv.Field(ball.x).Field(ball.y);
   csv.Field(truth_pose.p.x).Field(truth_pose.p.y).Field(truth_pose.theta);
   csv.Field(wm.self().p.x).Field(wm.self().p.y).Field(wm.self().theta);
-  csv.Field(per.odometry.dx_m).Field(per.odometry.dy_m).Field(per.odometry.dtheta_rad);
+  csv.Field(wm.odometry().dx_m).Field(wm.odometry().dy_m).Field(wm.odometry().dtheta_rad);  // as the world model took it
   const auto& z = wm.measurement();
   const bool seen = z && !z->from_teammate;
   csv.Field(seen ? 1 : 0);

@@ -92,7 +92,8 @@ Result<TrackResult> ReplayTrackLog(const Config& c, const std::string& text, con
     if (get("seen") != 0) {
       if (!has("meas_x") || !has("meas_y"))
         return Status::Error(name + ": row " + std::to_string(row_no) + ": seen but no measurement");
-      const auto z = agent::MakeBallMeasurement({get("meas_x"), get("meas_y")}, odo, c.perception, dt);
+      const auto z = agent::MakeBallMeasurement({get("meas_x"), get("meas_y")}, odo, c.perception, dt,
+                                                has_activity && has("fallen") && get("fallen") != 0);
       for (auto& t : trackers) t->Update(z);
       measured = true;
     } else if (get("heard") != 0) {

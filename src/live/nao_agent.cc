@@ -143,8 +143,8 @@ Status NaoAgent::OnMessage(std::string_view message) {
     percepts_.odometry = {o.dx_m, o.dy_m, o.dtheta_rad};
     percepts_.fallen = engine_.fallen();
     percepts_.motion_busy = engine_.busy();
-    // down: how high the legs hold the torso, if a foot is on the ground
-    percepts_.torso_height_m = percepts_.fallen ? motion::TorsoHeightOnFeet(model_, sensed_, a.roll_rad, a.pitch_rad) : -1;
+    // down or in a motion: how high the legs hold the torso, if a foot is on the ground
+    percepts_.torso_height_m = percepts_.fallen || percepts_.motion_busy ? motion::TorsoHeightOnFeet(model_, sensed_, a.roll_rad, a.pitch_rad) : -1;
   } else {
     percepts_.odometry = {};
     percepts_.torso_height_m = -1;

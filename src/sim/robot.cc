@@ -83,13 +83,14 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: 18 falls began while walking in 16437 s of play, "
         "0.0011 per s, which the embedded soccer runs show at this rate (0.0152 per s at 0.03; docs/calibration.md); the other 164 began in kicks "
         "(robot.kick_fall_probability); was 0.027, every fall in play counted as a walking fall", {0, 100});
-  r.Add("fall_shift_sd_m", &p.fall_shift_sd_m, "m", "sd in x and in y of the shift a fall's get-up gives the body when it ends, unknown to odometry",
-        "ours: 0, off; measured 0.09 m for back falls (docs/calibration.md), but moving the body at the get-up's end makes contacts with an impact that the real robots do not show in keepaway (impact falls per contact 0.24-0.45 against 0.10-0.14 live)", {0, 10});
+  const char* getup_src = "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, seeds 1-10 (0.6.7 agent): the monitor's torso on the first walking cycle after a get-up against its place at the last cycle under 10 deg of tilt, along and across its heading (docs/calibration.md, 0.6.7)";
+  r.Add("fall_shift_sd_m", &p.fall_shift_sd_m, "m", "sd in x and in y of the shift a fall's get-up gives the body, carried over the get-up's rise (its last 40 %), unknown to odometry",
+        std::string(getup_src) + ": 71 falls, sd 0.087 m along (back falls), 0.090 across; was 0 (off) until 0.6.7, when the body moved at the get-up's end and made contacts with an impact the real robots do not show", {0, 10});
   r.Add("fall_turn_sd_rad", &p.fall_turn_sd_rad, "rad", "sd of the turn a fall's get-up gives the body, unknown to odometry",
         "measured on rcssserver3d 0.7.2, type 0, by simspark getup --trials 20 --trace: rms 10.9 deg backwards, 0.6 deg forwards, weighted by robot.back_fall_share (docs/calibration.md); was 0", {0, 3.1416});
   r.Add("back_fall_shift_m", &p.back_fall_shift_m, "m",
-        "mean shift backwards along the heading that a fall backwards and its get-up give the body (besides robot.fall_shift_sd_m), unknown to odometry",
-        "ours: 0, off; measured 0.13 m (20 back falls, docs/calibration.md), but off as robot.fall_shift_sd_m", {0, 10});
+        "mean shift backwards along the heading that a fall backwards and its get-up give the body (besides robot.fall_shift_sd_m), carried over the get-up's rise, unknown to odometry",
+        std::string(getup_src) + ": 60 back falls, median 0.159 m back, mean 0.146; was 0 (off) until 0.6.7", {0, 10});
   r.Add("back_fall_share", &p.back_fall_share, "1", "share of the falls that go backwards (drawn for the forms that need it: robot.back_fall_shift_m, robot.lying_*)",
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer: 37 of 42 falls began their get-up on the back (falls_back, seeds 2-5, docs/calibration.md); was 0.5", unit);
   r.Add("beam_noise_xy_m", &p.beam_noise_xy_m, "m", "a beam lands uniformly within +- this of the commanded x and y",
@@ -112,6 +113,9 @@ void Describe(RobotParams& p, ParamRegistry& r) {
   r.Add("topple_torso_along_sd_m", &p.topple_torso_along_sd_m, "m", "a toppling kick: the torso's place along the heading when the fall begins, sd", topple_src, {0, 1});
   r.Add("topple_torso_across_sd_m", &p.topple_torso_across_sd_m, "m", "a toppling kick: the torso's place across the heading when the fall begins, sd (about robot.topple_torso_shift_m)",
         topple_src, {0, 1});
+  r.Add("getup_at_topple", &p.getup_at_topple,
+        "a toppling kick's get-up stands the body where its torso began to fall (robot.topple_torso_*), besides robot.back_fall_shift_m and robot.fall_shift_sd_m",
+        std::string(getup_src) + ": 71 falls, across median +0.016 m from there, +0.082 from the stand before the kick; off until 0.6.7");
   r.Add("lying_vision", &p.lying_vision, "the camera goes on working while the robot is down, from the lying torso (robot.lying_pitch_*, robot.lying_height_*); off: blind while down",
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: the real robot's camera sees the ball in 53 % of its cycles down (lying low, the torso under 0.15 m: 49 % on the back, 26 % on the front; docs/calibration.md, 0.6.4); was off (blind) until 0.6.4");
   r.Add("lying_pitch_back_rad", &p.lying_pitch_back_rad, "rad", "down after a fall backwards, the torso's pitch (forward positive)",
@@ -309,15 +313,19 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, const Ro
     if (s.kick_timer >= p.kick_duration_s) s.kick_timer = -1, s.kick_contact_done = false;
   }
   if (s.fallen_timer >= 0) {
+    // the get-up's rise carries the body, slowly, to where the get-up puts its feet
+    const double rise_before = GetUpRise(s, p);
     s.fallen_timer += dt_s;
     if (s.fallen_timer >= DownTime(s, p)) {
       // up again: the body lay where it fell, and the get-up put its feet elsewhere
+      s.pose.p += s.getup_shift * (1.0 - rise_before);
       s.fallen_timer = -1;
-      s.pose.p += s.getup_shift;
       s.pose.theta = NormalizeAngle(s.pose.theta + s.getup_turn);
       s.getup_shift = {};
       s.getup_turn = 0;
       s.getup_extra_s = 0;
+    } else {
+      s.pose.p += s.getup_shift * (GetUpRise(s, p) - rise_before);
     }
   }
   if (!MotionBusy(s) && cmd.kick) {

@@ -87,9 +87,9 @@ struct RobotParams {
   // counted as a walking fall); measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer
   // --trace: 18 falls while walking in 16437 s of play, the other 164 began in kicks (docs/calibration.md)
   double walk_fall_rate_per_s = 0.0022;
-  double fall_shift_sd_m = 0.0;   // m, sd in x and in y of where a fall's get-up leaves the body (moved when it ends), ours: off, though measured (docs/calibration.md): moving the body at once makes contacts the real robots do not show
+  double fall_shift_sd_m = 0.09;   // m, sd in x and in y of where a fall's get-up leaves the body (carried there over the get-up's rise), was 0 (off); measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace (71 falls, docs/calibration.md, 0.6.7)
   double fall_turn_sd_rad = 0.18;  // rad, sd of the heading a fall's get-up turns the body by, was 0; measured on rcssserver3d 0.7.2, type 0, by simspark getup --trace (40 falls) and the back share (docs/calibration.md)
-  double back_fall_shift_m = 0.0;  // m, how far a fall backwards and the back get-up move the body back along its heading (mean), ours: off, though measured 0.13 (docs/calibration.md): as robot.fall_shift_sd_m
+  double back_fall_shift_m = 0.15;  // m, how far a fall backwards and the back get-up move the body back along its heading (mean), was 0 (off); measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace (60 back falls, docs/calibration.md, 0.6.7)
   double back_fall_share = 0.88;   // 1, share of the falls that go backwards (for robot.back_fall_shift_m and the lying forms), was 0.5; measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer (37 of 42 falls, docs/calibration.md)
   double beam_noise_xy_m = 0.05;      // m, a beam lands uniformly within +-this of the commanded x and y (simspark-measured.md)
   double beam_noise_rad = 0.17453;    // rad, and within +-10 degrees of the commanded heading (simspark-measured.md)
@@ -115,6 +115,13 @@ struct RobotParams {
   double topple_torso_shift_m = 0.078;     // m
   double topple_torso_along_sd_m = 0.046;  // m
   double topple_torso_across_sd_m = 0.071; // m
+  // the get-up stands the body where the toppling kick's torso began to fall (the place above,
+  // besides robot.back_fall_shift_m and robot.fall_shift_sd_m). Measured in play on rcssserver3d
+  // 0.7.2, type 0, by simspark track --scenario soccer --trace, seeds 1-10 (0.6.7 agent): 71 falls,
+  // the monitor's torso on the first walking cycle after the get-up against its place at the last
+  // cycle under 10 deg of tilt, across its heading: median +0.016 m (sd 0.090), where against the
+  // stand before the kick +0.082 (docs/calibration.md, 0.6.7); off until 0.6.7
+  bool getup_at_topple = true;
   // the camera goes on working while the robot is down, from a lying torso: pitched this far (back
   // falls negative) with its centre this high, then back upright during the get-up's last 40 %, as
   // the lying offset. The IMU estimate reports the lying attitude. Measured in play on rcssserver3d
@@ -186,7 +193,7 @@ struct RobotState {
   double kick_fall_at_s = -1;      // the running kick topples the kicker at this kick_timer (drawn at contact; < 0: it does not)
   double skill_turn = 0;           // turned while a motion ran, for the odometry once the walk resumes
   double fallen_timer = -1;        // >= 0 while lying / getting up
-  Vec2 getup_shift;                // where the get-up will leave the body, field frame (drawn at the fall)
+  Vec2 getup_shift;                // where the get-up will leave the body, field frame (drawn at the fall; carried there over the rise)
   double getup_turn = 0;           // and how far it turns it
   Vec2 lying_offset;               // where the torso lies from the walking frame, body frame (drawn at the fall)
   bool fell_back = false;          // the fall went backwards (drawn at the fall, with the forms that need it)

@@ -155,8 +155,9 @@ void Simulator::Sense(int i, Percepts* out) {
                 s.sway.yaw_rad + rp.imu_yaw_error_scale * s.imu_error.yaw_rad + (rp.imu_sees_unreported_turn ? s.skill_turn + LyingTurn(s, rp) : 0.0)};
   out->odometry = s.odometry;
   out->fallen = ShowsFallen(s, rp);
-  // down, the legs' kinematics tell the torso's height once the get-up's rise has the feet under it
-  out->torso_height_m = out->fallen && GetUpRise(s, rp) > 0 ? TorsoHeight(s, rp, params_.camera.torso_height_m) : -1;
+  // down, the legs' kinematics tell the torso's height once the get-up's rise has the feet under
+  // it, through the get-up's busy tail
+  out->torso_height_m = s.fallen_timer >= 0 && GetUpRise(s, rp) > 0 ? TorsoHeight(s, rp, params_.camera.torso_height_m) : -1;
   out->motion_busy = MotionBusy(s);
   out->vision.Clear();
   // the camera fires every interval cycles at this robot's phase; down, from the lying torso
@@ -268,6 +269,8 @@ void Simulator::Topple(RobotState& s) {
     const double along = p.topple_torso_along_sd_m * physics_rng_.Normal();
     const double across = support_side * p.topple_torso_shift_m + p.topple_torso_across_sd_m * physics_rng_.Normal();
     s.lying_offset += Vec2{along, across};
+    // and the get-up stands it up there
+    if (p.getup_at_topple) s.getup_shift += Rotate(Vec2{along, across}, s.pose.theta);
   }
 }
 

@@ -19,6 +19,9 @@ SimParams Quiet() {
   p.robot.kick_direction_sd_rad = 0;
   p.robot.walk_fall_rate_per_s = 0;  // no fall unless a test asks for one
   p.robot.fall_turn_sd_rad = 0;
+  p.robot.fall_shift_sd_m = 0;
+  p.robot.back_fall_shift_m = 0;
+  p.robot.getup_at_topple = false;
   p.robot.kick_turn_sd_rad = 0;
   p.robot.kick_big_turn_probability = 0;
   p.vision.noise = false;
@@ -376,14 +379,23 @@ Pose2 PoseAfterTheKicksFall(const SimParams& params, std::uint64_t seed, Pose2 s
   EXPECT_EQ(sim.truth().falls, 1);
   Percepts per;
   const Pose2 fell = sim.truth().robots[0].state.pose;
+  // lying where it fell until the get-up's rise, which carries it evenly to where it ends
+  const double rise_s = 0.4 * params.robot.getup_time_s;
+  double largest_step = 0;
   for (int i = 0; i < 400 && sim.truth().robots[0].state.fallen_timer >= 0; ++i) {
-    EXPECT_EQ(sim.truth().robots[0].state.pose.p.x, fell.p.x);  // lying where it fell
-    EXPECT_EQ(sim.truth().robots[0].state.pose.theta, fell.theta);
+    const RobotState& st = sim.truth().robots[0].state;
+    if (GetUpRise(st, params.robot) == 0) EXPECT_EQ(st.pose.p.x, fell.p.x) << i;
+    const bool last = st.fallen_timer + params.timing.cycle_s >= DownTime(st, params.robot);
+    if (!last) EXPECT_EQ(st.pose.theta, fell.theta);  // the turn comes with the end
+    const Vec2 before = st.pose.p;
     sim.Sense(0, &per), sim.Act(0, Command{});
     sim.Step();
+    largest_step = std::max(largest_step, Norm(sim.truth().robots[0].state.pose.p - before));
   }
   EXPECT_LT(sim.truth().robots[0].state.fallen_timer, 0);
-  return sim.truth().robots[0].state.pose;
+  const Pose2 up = sim.truth().robots[0].state.pose;
+  EXPECT_LE(largest_step, Norm(up.p - fell.p) * params.timing.cycle_s / rise_s * 1.001 + 1e-12);
+  return up;
 }
 
 TEST(Simulator, AFallMovesAndTurnsTheBody) {
@@ -577,11 +589,9 @@ TEST(Simulator, ADownRobotSeesFromItsLyingTorso) {
   EXPECT_NEAR(retried.fallen * cycle_s, rp.getup_time_s + rp.getup_retry_s - rp.getup_busy_tail_s, 2 * cycle_s);
 }
 
-// With robot.imu_sees_unreported_turn, the IMU estimate's yaw is what odometry has not reported
-// of the torso's turn: a kick's turn (a stumble's, robot.kick_big_turn_*) and, down, the lying
-// torso's (robot.lying_turn_sd_rad). The heading summed from odometry plus the yaw's share from
-// the form is the torso's true heading every cycle; without the form the yaw lacks the turn.
-TEST(Simulator, DownTheLegsTellTheTorsoHeightOnlyOnceTheRiseHasTheFeetUnderIt) {
+// Down, the percept gives the torso's height (the live legs' kinematics) once the get-up's rise
+// has the feet under it, and through the get-up's busy tail after the fallen flag clears.
+TEST(Simulator, DownTheLegsTellTheTorsoHeightOnceTheRiseHasTheFeetUnderItThroughTheTail) {
   SimParams params = Quiet();
   params.robot.kick_fall_probability = 1;
   params.robot.kick_fall_after_contact_s = 0;
@@ -591,13 +601,14 @@ TEST(Simulator, DownTheLegsTellTheTorsoHeightOnlyOnceTheRiseHasTheFeetUnderIt) {
   Percepts per;
   Command c;
   c.kick = KickCommand{Foot::kRight, 0.0, 3.0};
-  int lying = 0, rising = 0;
+  int lying = 0, rising = 0, tail = 0;
   for (int i = 0; i < 600; ++i) {
     sim.Sense(0, &per);
     const RobotState& st = sim.truth().robots[0].state;
-    if (!per.fallen) {
+    if (st.fallen_timer < 0) {
       EXPECT_LT(per.torso_height_m, 0) << i;
     } else if (GetUpRise(st, params.robot) > 0) {
+      if (!per.fallen) ++tail;  // the get-up's busy tail: on its feet still
       ++rising;
       EXPECT_NEAR(per.torso_height_m, TorsoHeight(st, params.robot, params.camera.torso_height_m), 1e-12) << i;
       EXPECT_GT(per.torso_height_m, params.robot.lying_height_back_m - 1e-9);
@@ -612,6 +623,7 @@ TEST(Simulator, DownTheLegsTellTheTorsoHeightOnlyOnceTheRiseHasTheFeetUnderIt) {
   EXPECT_EQ(sim.truth().falls, 1);
   EXPECT_GT(lying, 20);
   EXPECT_GT(rising, 10);
+  EXPECT_GT(tail, 10);
 }
 
 TEST(Simulator, AToppledKickersTorsoLiesFromOverItsSupportFoot) {
@@ -647,6 +659,54 @@ TEST(Simulator, AToppledKickersTorsoLiesFromOverItsSupportFoot) {
   EXPECT_NEAR(lying_across(Foot::kRight, 0.0), 0.0, 1e-9);
 }
 
+// With robot.getup_at_topple, a toppled kicker stands up where its torso began to fall: over the
+// support foot's side, and with robot.back_fall_shift_m behind that after a back fall.
+TEST(Simulator, AToppledKickerGetsUpWhereItsTorsoBeganToFall) {
+  auto stood = [](Foot foot, bool at_topple, double back_shift) {
+    SimParams params = Quiet();
+    params.robot.kick_fall_probability = 1;
+    params.robot.kick_fall_after_contact_s = 0;
+    params.robot.topple_torso_shift_m = 0.1;
+    params.robot.topple_torso_along_sd_m = 0;
+    params.robot.topple_torso_across_sd_m = 0;
+    params.robot.getup_at_topple = at_topple;
+    params.robot.back_fall_shift_m = back_shift;
+    params.robot.back_fall_share = 1;
+    const Pose2 start{{1, 2}, 0.5};
+    Simulator sim(params, 5);
+    sim.AddRobot(Team::kLeft, 1, start);
+    const double foot_y = foot == Foot::kLeft ? params.robot.kick_foot_y_m : -params.robot.kick_foot_y_m;
+    sim.PlaceBall({1 + 0.2 * std::cos(0.5) - foot_y * std::sin(0.5), 2 + 0.2 * std::sin(0.5) + foot_y * std::cos(0.5), 0.04027});
+    Command c;
+    c.kick = KickCommand{foot, 0.0, 3.0};
+    bool fell = false;
+    for (int i = 0; i < 600; ++i) {
+      sim.Act(0, c);
+      c.kick.reset();
+      sim.Step();
+      const RobotState& st = sim.truth().robots[0].state;
+      if (st.fallen_timer >= 0) fell = true;
+      if (fell && !MotionBusy(st)) return ToLocal(start, st.pose.p);
+    }
+    ADD_FAILURE() << "no get-up";
+    return Vec2{};
+  };
+  const Vec2 right = stood(Foot::kRight, true, 0), left = stood(Foot::kLeft, true, 0);
+  EXPECT_NEAR(right.y, 0.1, 1e-6);  // over the left foot
+  EXPECT_NEAR(left.y, -0.1, 1e-6);
+  EXPECT_NEAR(right.x, 0.0, 1e-6);
+  const Vec2 off = stood(Foot::kRight, false, 0);
+  EXPECT_NEAR(off.x, 0.0, 1e-9);
+  EXPECT_NEAR(off.y, 0.0, 1e-9);
+  const Vec2 back = stood(Foot::kRight, true, 0.15);
+  EXPECT_NEAR(back.x, -0.15, 1e-6);
+  EXPECT_NEAR(back.y, 0.1, 1e-6);
+}
+
+// With robot.imu_sees_unreported_turn, the IMU estimate's yaw is what odometry has not reported
+// of the torso's turn: a kick's turn (a stumble's, robot.kick_big_turn_*) and, down, the lying
+// torso's (robot.lying_turn_sd_rad). The heading summed from odometry plus the yaw's share from
+// the form is the torso's true heading every cycle; without the form the yaw lacks the turn.
 TEST(Simulator, TheImuSeesTheTurnOdometryHasNotReported) {
   for (bool topples : {false, true}) {
     struct Run {

@@ -130,7 +130,8 @@ struct Percepts {
   Odometry odometry;              // walk engine's belief for the last cycle
   bool fallen = false;            // the agent can tell (accelerometer)
   // m, the torso centre's height above the ground the body senses with a foot on the ground (the
-  // legs' kinematics, live: motion::TorsoHeightOnFeet), given while fallen; < 0: not known
+  // legs' kinematics, live: motion::TorsoHeightOnFeet), given while fallen or in a motion (a get-up's
+  // busy tail); < 0: not known
   double torso_height_m = -1;
   bool motion_busy = false;       // a kick or get-up motion is running; walk commands are ignored
   bool has_vision = false;        // `vision` holds this cycle's frame
