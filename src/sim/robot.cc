@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace ka::sim {
 
@@ -118,6 +119,9 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         std::string(getup_src) + ": 71 falls, across median +0.016 m from there, +0.082 from the stand before the kick; off until 0.6.7");
   r.Add("lying_vision", &p.lying_vision, "the camera goes on working while the robot is down, from the lying torso (robot.lying_pitch_*, robot.lying_height_*); off: blind while down",
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: the real robot's camera sees the ball in 53 % of its cycles down (lying low, the torso under 0.15 m: 49 % on the back, 26 % on the front; docs/calibration.md, 0.6.4); was off (blind) until 0.6.4");
+  r.Add("back_getup_phases", &p.back_getup_phases,
+        "a back fall's torso follows the real back get-up's phases (pitch, height, place along the heading by time: the sit-up, the throw down, the snap onto its feet, the squat, the rise) rather than lying at robot.lying_pitch_back_rad until the rise",
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, seeds 1-10 three times (0.6.7 agent): 59 back falls without a retry, the monitor's torso by 0.125 s from the fallen flag, medians (docs/calibration.md, 0.6.7); off until 0.6.7");
   r.Add("lying_pitch_back_rad", &p.lying_pitch_back_rad, "rad", "down after a fall backwards, the torso's pitch (forward positive)",
         "measured the same way: the monitor's torso tilt, mean over the first 70 % of 42 back falls' down time (5016 cycles), 74.9 deg (docs/calibration.md, 0.6.4)", {-3.1416, 0});
   r.Add("lying_pitch_front_rad", &p.lying_pitch_front_rad, "rad", "down after a fall forwards, the torso's pitch (past flat: the front get-up's pike)",
@@ -164,8 +168,59 @@ double GetUpRise(const RobotState& s, const RobotParams& p) {
   return std::clamp((s.fallen_timer - (DownTime(s, p) - rise_s)) / rise_s, 0.0, 1.0);
 }
 
+// The real back get-up by 0.125 s from the fallen flag (robot.back_getup_phases): the torso's
+// pitch (deg, back negative, the IMU estimate's sign), its centre's height (m) and its place along
+// the heading it stood with (m, from where it stood); the walk resumed at 2.94 s (median).
+namespace {
+struct PhasePoint {
+  double t_s, pitch_deg, height_m, along_m;
+};
+constexpr PhasePoint kBackGetUp[] = {
+    {0.0625, -88.9, 0.056, -0.375}, {0.1875, -86.6, 0.056, -0.375}, {0.3125, -73.1, 0.084, -0.371},
+    {0.4375, -52.4, 0.125, -0.357}, {0.5625, -35.9, 0.145, -0.342}, {0.6875, -37.8, 0.143, -0.346},
+    {0.8125, -53.1, 0.119, -0.379}, {0.9375, -81.4, 0.086, -0.428}, {1.0625, -93.4, 0.068, -0.451},
+    {1.1875, -88.3, 0.062, -0.448}, {1.3125, -54.2, 0.123, -0.410}, {1.4375, 0.0, 0.167, -0.328},
+    {1.5625, 21.6, 0.164, -0.248},  {1.6875, 33.9, 0.205, -0.204},  {1.8125, 19.9, 0.253, -0.184},
+    {1.9375, 8.1, 0.261, -0.149},   {2.0625, 8.1, 0.261, -0.130},   {2.1875, 8.1, 0.279, -0.123},
+    {2.3125, 0.0, 0.312, -0.128},   {2.4375, 0.0, 0.344, -0.132},   {2.5625, 0.0, 0.363, -0.135},
+    {2.6875, 0.0, 0.369, -0.134}};
+constexpr double kBackGetUpEndS = 2.94;  // s, the walk resumed
+}  // namespace
+
+BackGetUpPhase BackGetUpAt(const RobotState& s, const RobotParams& p, double standing_m) {
+  BackGetUpPhase out;
+  if (s.fallen_timer < 0 || !s.fell_back || !p.back_getup_phases || !p.lying_vision || p.getup_time_s <= 0) return out;
+  out.valid = true;
+  // the phases end with the down time (a retry lies flat first)
+  const double t = s.fallen_timer - DownTime(s, p) + kBackGetUpEndS;
+  constexpr int n = static_cast<int>(std::size(kBackGetUp));
+  const PhasePoint& first = kBackGetUp[0];
+  const PhasePoint& last = kBackGetUp[n - 1];
+  // off the feet: the place along, 1 lying as it first lies, 0 where the get-up leaves it
+  auto off_feet = [&](double along) { return (along - last.along_m) / (first.along_m - last.along_m); };
+  if (t <= first.t_s) {
+    out.pitch_rad = first.pitch_deg * kDegToRad, out.height_m = first.height_m, out.off_feet = 1;
+    return out;
+  }
+  if (t >= last.t_s) {
+    // the last of the rise, to standing when the walk resumes
+    const double k = std::clamp((t - last.t_s) / (kBackGetUpEndS - last.t_s), 0.0, 1.0);
+    out.pitch_rad = 0, out.height_m = last.height_m + (standing_m - last.height_m) * k, out.off_feet = 0;
+    return out;
+  }
+  int i = 0;
+  while (i + 2 < n && kBackGetUp[i + 1].t_s < t) ++i;
+  const PhasePoint &a = kBackGetUp[i], &b = kBackGetUp[i + 1];
+  const double k = (t - a.t_s) / (b.t_s - a.t_s);
+  out.pitch_rad = (a.pitch_deg + (b.pitch_deg - a.pitch_deg) * k) * kDegToRad;
+  out.height_m = a.height_m + (b.height_m - a.height_m) * k;
+  out.off_feet = off_feet(a.along_m + (b.along_m - a.along_m) * k);
+  return out;
+}
+
 double TorsoHeight(const RobotState& s, const RobotParams& p, double standing_m) {
   if (s.fallen_timer < 0 || !p.lying_vision) return standing_m;
+  if (const BackGetUpPhase b = BackGetUpAt(s, p, standing_m); b.valid) return b.height_m;
   const double lying = s.fell_back ? p.lying_height_back_m : p.lying_height_front_m;
   return lying + (standing_m - lying) * GetUpRise(s, p);
 }
@@ -178,10 +233,13 @@ double LyingTurn(const RobotState& s, const RobotParams& p) {
 Pose2 TorsoPose(const RobotState& s, const RobotParams& p) {
   Vec2 offset;
   if (s.fallen_timer >= 0 && p.getup_time_s > 0) {
-    // on the ground, then back over the feet during the last 40 % of the get-up
-    const double down = 1.0 - GetUpRise(s, p);
-    // the lying torso twisted from the walking frame's heading, its offset turned with it
-    const double turn = s.lying_turn * down;
+    // on the ground, then back over the feet during the last 40 % of the get-up (a back fall: as
+    // the real back get-up's phases carry it)
+    const BackGetUpPhase b = BackGetUpAt(s, p, 0.0);
+    const double down = b.valid ? b.off_feet : 1.0 - GetUpRise(s, p);
+    // the lying torso twisted from the walking frame's heading (undone by the rise), its offset
+    // turned with it
+    const double turn = LyingTurn(s, p);
     offset = Rotate(s.lying_offset, turn) * down;
     if (s.lying_turn != 0) return {ToGlobal(s.pose, offset), NormalizeAngle(s.pose.theta + turn)};
   } else if (s.kick_timer >= 0 && p.kick_torso_shift_m > 0 && p.kick_duration_s > 0) {
@@ -297,7 +355,8 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, const Ro
   // down: the torso lies pitched back or forward, and the get-up's rise brings it upright
   if (s.fallen_timer >= 0 && p.lying_vision) {
     const double lying = s.fell_back ? p.lying_pitch_back_rad : p.lying_pitch_front_rad;
-    s.sway = {0, lying * (1.0 - GetUpRise(s, p)), 0};
+    const BackGetUpPhase b = BackGetUpAt(s, p, 0.0);
+    s.sway = {0, b.valid ? b.pitch_rad : lying * (1.0 - GetUpRise(s, p)), 0};
   }
 
   // motion timers

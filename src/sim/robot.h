@@ -129,6 +129,13 @@ struct RobotParams {
   // up axis and its height over the first 70 % of the down time (docs/calibration.md, 0.6.4); false:
   // blind while down (until 0.6.4)
   bool lying_vision = true;
+  // a back fall's torso follows the real back get-up's phases rather than lying still until the rise:
+  // its pitch, height and place along the heading by time (the sit-up, the throw down, the snap
+  // onto its feet, the squat and the rise; BackGetUpPhase). Measured on rcssserver3d 0.7.2, type 0,
+  // by simspark track --scenario soccer --trace, seeds 1-10 three times (0.6.7 agent): 59 back falls
+  // without a retry, the monitor's torso by 0.125 s from the fallen flag, medians (docs/calibration.md,
+  // 0.6.7); off: lying at robot.lying_pitch_back_rad until the rise (until 0.6.7)
+  bool back_getup_phases = true;
   double lying_pitch_back_rad = -1.31;  // rad, -74.9 deg: 42 back falls, 5016 cycles down
   double lying_pitch_front_rad = 1.78;  // rad, 101.8 deg: 8 front falls, 2408 cycles (past flat: the front get-up's pike)
   double lying_height_back_m = 0.090;   // m, the torso centre above the ground, the same back falls
@@ -217,6 +224,14 @@ double DownTime(const RobotState& s, const RobotParams& p);
 // Down (fallen_timer >= 0): how far the get-up has brought the torso back over the feet, 0 lying to
 // 1 up, over the last 40 % of robot.getup_time_s before the down time's end; 0 when not down.
 double GetUpRise(const RobotState& s, const RobotParams& p);
+// Where a back fall's torso is in the real back get-up's phases (robot.back_getup_phases): its
+// pitch (back negative), its centre's height, and how far it lies from the body against lying
+// still (1: as robot.lying_torso_offset_m, 0: over the feet). `valid` false: not such a fall.
+struct BackGetUpPhase {
+  bool valid = false;
+  double pitch_rad = 0, height_m = 0, off_feet = 0;
+};
+BackGetUpPhase BackGetUpAt(const RobotState& s, const RobotParams& p, double standing_m);
 // The lying torso's height above the ground while down with robot.lying_vision (the rise brings it
 // to `standing_m`); `standing_m` otherwise.
 double TorsoHeight(const RobotState& s, const RobotParams& p, double standing_m);

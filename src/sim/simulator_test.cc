@@ -549,6 +549,7 @@ TEST(Simulator, ADownRobotSeesFromItsLyingTorso) {
     params.robot.lying_torso_side_sd_m = 0;
     params.robot.lying_turn_sd_rad = 0;
     params.robot.lying_vision = lying_vision;
+    params.robot.back_getup_phases = false;  // lying still until the rise (the phases: below)
     Simulator sim(params, 5);
     sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
     sim.PlaceBall({0.2, -0.045, 0.04027});
@@ -587,6 +588,67 @@ TEST(Simulator, ADownRobotSeesFromItsLyingTorso) {
   // a failed first get-up (robot.getup_retry_probability) keeps it down robot.getup_retry_s longer
   const auto retried = down(true, 1.0);
   EXPECT_NEAR(retried.fallen * cycle_s, rp.getup_time_s + rp.getup_retry_s - rp.getup_busy_tail_s, 2 * cycle_s);
+}
+
+// With robot.back_getup_phases a back fall's torso goes through the real back get-up's phases:
+// it sits up, is thrown down flat again, snaps onto its feet leaning forward and rises, its place
+// coming in from where it lay to over the feet; the fall's camera follows it.
+TEST(Simulator, ABackFallsTorsoGoesThroughTheRealGetUpsPhases) {
+  SimParams params = Quiet();
+  params.robot.kick_fall_probability = 1.0;
+  params.robot.kick_fall_after_contact_s = 0.0;
+  params.robot.back_fall_share = 1.0;
+  params.robot.lying_torso_side_sd_m = 0;
+  params.robot.lying_turn_sd_rad = 0;
+  params.robot.getup_retry_probability = 0;
+  Simulator sim(params, 5);
+  sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
+  sim.PlaceBall({0.2, -0.045, 0.04027});
+  std::vector<double> pitch, height, along;
+  Percepts per;
+  Command c;
+  c.kick = KickCommand{Foot::kRight, 0.0, 3.0};
+  for (int i = 0; i < 600; ++i) {
+    sim.Sense(0, &per);
+    const RobotState& st = sim.truth().robots[0].state;
+    if (st.fallen_timer >= 0) {
+      EXPECT_NEAR(per.torso.pitch_rad, st.sway.pitch_rad, 0.02);  // the IMU reports it, with its small error
+      pitch.push_back(st.sway.pitch_rad);
+      height.push_back(TorsoHeight(st, params.robot, params.camera.torso_height_m));
+      along.push_back(ToLocal(st.pose, TorsoPose(st, params.robot).p).x);
+    }
+    sim.Act(0, c);
+    c.kick.reset();
+    sim.Step();
+  }
+  ASSERT_GT(pitch.size(), 100u);
+  EXPECT_EQ(sim.truth().falls, 1);
+  // flat on its back, then sitting up (about -36 deg), flat again (-93), then leaning forward on its feet
+  const auto lowest = [](const std::vector<double>& v, std::size_t from, std::size_t to) {
+    return *std::min_element(v.begin() + static_cast<std::ptrdiff_t>(from), v.begin() + static_cast<std::ptrdiff_t>(to));
+  };
+  const auto highest = [](const std::vector<double>& v, std::size_t from, std::size_t to) {
+    return *std::max_element(v.begin() + static_cast<std::ptrdiff_t>(from), v.begin() + static_cast<std::ptrdiff_t>(to));
+  };
+  const std::size_t n = pitch.size(), lead = static_cast<std::size_t>(0.41 / params.timing.cycle_s);
+  EXPECT_NEAR(pitch[1], -88.9 * kDegToRad, 1e-9);  // [0]: the cycle it toppled, its sway still upright's
+  const std::size_t c06 = lead + 30, c10 = lead + 53, c17 = lead + 84;  // 0.6 s, 1.06 s, 1.69 s into the phases
+  EXPECT_GT(highest(pitch, c06 - 5, c06 + 5), -40 * kDegToRad);
+  EXPECT_LT(lowest(pitch, c10 - 3, c10 + 3), -90 * kDegToRad);
+  EXPECT_GT(highest(pitch, c17 - 3, c17 + 3), 30 * kDegToRad);
+  EXPECT_NEAR(height[1], 0.056, 1e-9);
+  EXPECT_GT(highest(height, c06 - 5, c06 + 5), 0.14);
+  // the torso lies behind the feet and comes in over them; standing at the end
+  EXPECT_LT(along[0], -0.3);
+  EXPECT_LT(lowest(along, c10 - 3, c10 + 3), along[0]);  // thrown down further back
+  EXPECT_NEAR(along[n - 1], 0.0, 0.01);
+  EXPECT_NEAR(height[n - 1], params.camera.torso_height_m, 0.01);
+  EXPECT_NEAR(pitch[n - 1], 0.0, 1e-9);
+  // continuous: no jump between cycles once down
+  for (std::size_t i = 2; i < n; ++i) {
+    EXPECT_LT(std::abs(pitch[i] - pitch[i - 1]), 0.2) << i;
+    EXPECT_LT(std::abs(along[i] - along[i - 1]), 0.03) << i;
+  }
 }
 
 // Down, the percept gives the torso's height (the live legs' kinematics) once the get-up's rise
