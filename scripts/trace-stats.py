@@ -25,6 +25,14 @@ the odometry), as docs/calibration.md reports them.
                                              torso lies from where it last stood upright (--upright-deg
                                              of tilt, 10 by default): along and across its up axis, its
                                              height, and the belief's error at that moment
+  scripts/trace-stats.py getup TRACE...      where a get-up stands the body: the monitor's torso when the
+                                             walk resumes against its place at the last cycle under
+                                             --upright-deg of tilt (and against the stand before a kick),
+                                             along and across that heading; the belief's error then; the
+                                             time from the fallen flag to walking, back and side falls;
+                                             the back get-up's phases by 0.125 s (the torso's pitch, the
+                                             estimate's, its height and place); and the ball percepts'
+                                             miss while fallen
   scripts/trace-stats.py down TRACE...       the robot down (the percept's fallen on): its time down, back
                                              and front, the torso's tilt, height and heading there, the
                                              get-up's busy end, the ball a toppled kick leaves, the ball in
@@ -361,6 +369,96 @@ def pct(v, q):
     return v[int(q * (len(v) - 1))] if v else float('nan')
 
 
+def getup(rs, args):
+    """Where the get-ups stand the body, how long they take, and the back get-up's phases."""
+    if 'up' not in rs[0]:
+        print('trace-stats: getup needs the torso estimate and the monitor\'s up axis (0.6.4 traces on)', file=sys.stderr)
+        return 2
+    tilt = lambda r: math.degrees(math.acos(max(-1.0, min(1.0, r['up'][2]))))
+    # one fall: from the fallen flag rising to the walk resuming (motion 0, not fallen)
+    falls_, cur, upright, stand = [], None, None, None
+    for i, r in enumerate(rs):
+        if i == 0 or r['run'] != rs[i - 1]['run']:
+            cur, upright, stand = None, None, None
+        if cur is None:
+            if not r['fallen']:
+                if tilt(r) < args.upright_deg:
+                    upright = r
+                    if r['motion'] == 0:
+                        stand = r
+                continue
+            if upright is None or stand is None:
+                continue
+            # on the side: rolled far with the pitch near level (near +-90 deg of pitch the roll is
+            # not defined); on the back: pitched back otherwise
+            side = abs(r['est_pitch']) < 45 and abs(r['est_roll']) >= 50
+            cur = {'upright': upright, 'stand': stand, 'rows': [], 'back': r['est_pitch'] < 0 and not side,
+                   'side': side, 'cleared': None, 'retried': False}
+        cur['rows'].append(r)
+        t = r['t'] - cur['rows'][0]['t']
+        if not r['fallen'] and cur['cleared'] is None:
+            cur['cleared'] = t
+        if r['fallen'] and cur['cleared'] is not None:
+            cur['retried'] = True
+        if not r['fallen'] and r['motion'] == 0:
+            cur['end'], cur['walk_s'] = r, t
+            falls_.append(cur)
+            cur, upright, stand = None, None, None
+
+    def in_heading(origin, p):
+        h = origin[2]
+        dx, dy = p[0] - origin[0], p[1] - origin[1]
+        return dx * math.cos(h) + dy * math.sin(h), -dx * math.sin(h) + dy * math.cos(h)
+
+    def line(name, v):
+        if v:
+            print(f'  {name}: n {len(v)}, median {st.median(v):+.3f}, mean {st.mean(v):+.3f}, sd {st.pstdev(v):.3f}, '
+                  f'10 % {pct(v, 0.1):+.3f}, 90 % {pct(v, 0.9):+.3f}')
+
+    print(f'{len(falls_)} falls timed to the walk resuming')
+    back_along = [in_heading(f['upright']['true'], f['end']['true'])[0] for f in falls_ if f['back']]
+    across = [in_heading(f['upright']['true'], f['end']['true'])[1] for f in falls_]
+    stand_across = [in_heading(f['stand']['true'], f['end']['true'])[1] for f in falls_]
+    print('the torso when the walk resumes (m), against its place at the last upright cycle:')
+    line('along, back falls', back_along)
+    line('across, every fall', across)
+    line('across, against the stand before the motion', stand_across)
+    line('the belief\'s error then (m)', [math.hypot(f['end']['self'][0] - f['end']['true'][0], f['end']['self'][1] - f['end']['true'][1]) for f in falls_])
+    for name, sel in (('back', lambda f: f['back']), ('side', lambda f: f['side'])):
+        v = [f['walk_s'] for f in falls_ if sel(f)]
+        if v:
+            print(f'walking again after a {name} fall: n {len(v)}, median {st.median(v):.2f} s, within 4 s {sum(x <= 4 for x in v) / len(v):.0%}')
+    # the phases of the back falls stood at the first attempt, by 0.125 s from the fallen flag
+    plain = [f for f in falls_ if f['back'] and not f['retried']]
+    if plain:
+        print(f'the back get-up by 0.125 s ({len(plain)} falls without a retry; fallen flag cleared at median '
+              f'{st.median(f["cleared"] for f in plain):.2f} s, walking at {st.median(f["walk_s"] for f in plain):.2f} s):')
+        print('  t (s)  pitch (deg)  est pitch (deg)  height (m)  along (m)')
+        bins = collections.defaultdict(list)
+        for f in plain:
+            t0 = f['rows'][0]['t']
+            for r in f['rows']:
+                # the monitor's pitch, signed as the estimate's (forward positive): the up axis's lean
+                # along the heading the robot stood with
+                h = f['upright']['true'][2]
+                lean = r['up'][0] * math.cos(h) + r['up'][1] * math.sin(h)
+                pitch = math.degrees(math.atan2(lean, r['up'][2]))
+                bins[int((r['t'] - t0) / 0.125)].append((pitch, r['est_pitch'], r['z'], in_heading(f['upright']['true'], r['true'])[0]))
+        for k in sorted(bins):
+            b = bins[k]
+            if len(b) < len(plain) // 2:
+                break
+            print(f'  {k * 0.125 + 0.0625:5.3f}  {st.median(x[0] for x in b):10.1f}  {st.median(x[1] for x in b):15.1f}  '
+                  f'{st.median(x[2] for x in b):10.3f}  {st.median(x[3] for x in b):+9.3f}')
+    miss = [math.hypot(r['est'][0] - r['ball'][0], r['est'][1] - r['ball'][1]) for r in rs
+            if r['fallen'] and r.get('pd', -1) >= 0 and 'est' in r]
+    walk = [math.hypot(r['est'][0] - r['ball'][0], r['est'][1] - r['ball'][1]) for r in rs
+            if not r['fallen'] and r['motion'] == 0 and r.get('pd', -1) >= 0 and 'est' in r]
+    if miss:
+        print(f'a ball percept\'s miss, placed with the belief: fallen median {st.median(miss):.3f} m (n {len(miss)}), '
+              f'walking {st.median(walk):.3f} m; a Rayleigh per-axis sd of {st.median(miss) / math.sqrt(2 * math.log(2)):.3f} m')
+
+
 def down(rs, _):
     """The robot down, as docs/calibration.md (0.6.4) reports it."""
     spells = [sp for sp in down_spells(rs) if len(sp['rows']) > 20]
@@ -534,10 +632,10 @@ def sway(rs, _):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    ap.add_argument('what', choices=['selfloc', 'speed', 'odometry', 'lag', 'parts', 'skills', 'sway', 'falls', 'down', 'camera'])
+    ap.add_argument('what', choices=['selfloc', 'speed', 'odometry', 'lag', 'parts', 'skills', 'sway', 'falls', 'down', 'camera', 'getup'])
     ap.add_argument('traces', nargs='+')
     ap.add_argument('--window', type=int, default=50, help='odometry: cycles per window; lag: cycles of smoothing (docs/calibration.md: 25)')
-    ap.add_argument('--upright-deg', type=float, default=10.0, help='camera: the tilt under which the torso counts as upright (deg)')
+    ap.add_argument('--upright-deg', type=float, default=10.0, help='camera, getup: the tilt under which the torso counts as upright (deg)')
     args = ap.parse_args()
     try:
         rs = rows(args.traces)
@@ -549,7 +647,7 @@ def main():
         return 2
     # a statistic returns 2 when the traces lack what it needs
     return {'selfloc': selfloc, 'speed': speed, 'odometry': odometry, 'lag': lag, 'parts': parts, 'skills': skills, 'sway': sway,
-            'falls': falls, 'down': down, 'camera': camera}[args.what](rs, args) or 0
+            'falls': falls, 'down': down, 'camera': camera, 'getup': getup}[args.what](rs, args) or 0
 
 
 if __name__ == '__main__':

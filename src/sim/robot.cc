@@ -86,12 +86,12 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         "(robot.kick_fall_probability); was 0.027, every fall in play counted as a walking fall", {0, 100});
   const char* getup_src = "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, seeds 1-10 (0.6.7 agent): the monitor's torso on the first walking cycle after a get-up against its place at the last cycle under 10 deg of tilt, along and across its heading (docs/calibration.md, 0.6.7)";
   r.Add("fall_shift_sd_m", &p.fall_shift_sd_m, "m", "sd in x and in y of the shift a fall's get-up gives the body, carried over the get-up's rise (its last 40 %), unknown to odometry",
-        std::string(getup_src) + ": 71 falls, sd 0.087 m along (back falls), 0.090 across; was 0 (off) until 0.6.7, when the body moved at the get-up's end and made contacts with an impact the real robots do not show", {0, 10});
+        std::string(getup_src) + ": 71 falls (the first pass), sd 0.087 m along (back falls), 0.090 across; was 0 (off) until 0.6.7, when the body moved at the get-up's end and made contacts with an impact the real robots do not show", {0, 10});
   r.Add("fall_turn_sd_rad", &p.fall_turn_sd_rad, "rad", "sd of the turn a fall's get-up gives the body, unknown to odometry",
         "measured on rcssserver3d 0.7.2, type 0, by simspark getup --trials 20 --trace: rms 10.9 deg backwards, 0.6 deg forwards, weighted by robot.back_fall_share (docs/calibration.md); was 0", {0, 3.1416});
   r.Add("back_fall_shift_m", &p.back_fall_shift_m, "m",
         "mean shift backwards along the heading that a fall backwards and its get-up give the body (besides robot.fall_shift_sd_m), carried over the get-up's rise, unknown to odometry",
-        std::string(getup_src) + ": 60 back falls, median 0.159 m back, mean 0.146; was 0 (off) until 0.6.7", {0, 10});
+        std::string(getup_src) + ": 187 back falls over three passes, median 0.159 m back, mean 0.152 (scripts/trace-stats.py getup); was 0 (off) until 0.6.7", {0, 10});
   r.Add("back_fall_share", &p.back_fall_share, "1", "share of the falls that go backwards (drawn for the forms that need it: robot.back_fall_shift_m, robot.lying_*)",
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer: 37 of 42 falls began their get-up on the back (falls_back, seeds 2-5, docs/calibration.md); was 0.5", unit);
   r.Add("beam_noise_xy_m", &p.beam_noise_xy_m, "m", "a beam lands uniformly within +- this of the commanded x and y",
@@ -121,7 +121,7 @@ void Describe(RobotParams& p, ParamRegistry& r) {
         "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace: the real robot's camera sees the ball in 53 % of its cycles down (lying low, the torso under 0.15 m: 49 % on the back, 26 % on the front; docs/calibration.md, 0.6.4); was off (blind) until 0.6.4");
   r.Add("back_getup_phases", &p.back_getup_phases,
         "a back fall's torso follows the real back get-up's phases (pitch, height, place along the heading by time: the sit-up, the throw down, the snap onto its feet, the squat, the rise) rather than lying at robot.lying_pitch_back_rad until the rise",
-        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, seeds 1-10 three times (0.6.7 agent): 59 back falls without a retry, the monitor's torso by 0.125 s from the fallen flag, medians (docs/calibration.md, 0.6.7); off until 0.6.7");
+        "measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, seeds 1-10 three times (0.6.7 agent): 169 back falls without a retry, the monitor's torso by 0.125 s from the fallen flag, medians (scripts/trace-stats.py getup; docs/calibration.md, 0.6.7); off until 0.6.7");
   r.Add("lying_pitch_back_rad", &p.lying_pitch_back_rad, "rad", "down after a fall backwards, the torso's pitch (forward positive)",
         "measured the same way: the monitor's torso tilt, mean over the first 70 % of 42 back falls' down time (5016 cycles), 74.9 deg (docs/calibration.md, 0.6.4)", {-3.1416, 0});
   r.Add("lying_pitch_front_rad", &p.lying_pitch_front_rad, "rad", "down after a fall forwards, the torso's pitch (past flat: the front get-up's pike)",
@@ -168,23 +168,24 @@ double GetUpRise(const RobotState& s, const RobotParams& p) {
   return std::clamp((s.fallen_timer - (DownTime(s, p) - rise_s)) / rise_s, 0.0, 1.0);
 }
 
-// The real back get-up by 0.125 s from the fallen flag (robot.back_getup_phases): the torso's
-// pitch (deg, back negative, the IMU estimate's sign), its centre's height (m) and its place along
-// the heading it stood with (m, from where it stood); the walk resumed at 2.94 s (median).
+// The real back get-up by 0.125 s from the fallen flag (robot.back_getup_phases; `scripts/trace-stats.py
+// getup`): the monitor's torso pitch (deg, back negative, as the IMU estimate's), its centre's
+// height (m) and its place along the heading it stood with (m, from its last upright place),
+// medians of 169 back falls without a retry; the walk resumed at 3.04 s (median).
 namespace {
 struct PhasePoint {
   double t_s, pitch_deg, height_m, along_m;
 };
 constexpr PhasePoint kBackGetUp[] = {
-    {0.0625, -88.9, 0.056, -0.375}, {0.1875, -86.6, 0.056, -0.375}, {0.3125, -73.1, 0.084, -0.371},
-    {0.4375, -52.4, 0.125, -0.357}, {0.5625, -35.9, 0.145, -0.342}, {0.6875, -37.8, 0.143, -0.346},
-    {0.8125, -53.1, 0.119, -0.379}, {0.9375, -81.4, 0.086, -0.428}, {1.0625, -93.4, 0.068, -0.451},
-    {1.1875, -88.3, 0.062, -0.448}, {1.3125, -54.2, 0.123, -0.410}, {1.4375, 0.0, 0.167, -0.328},
-    {1.5625, 21.6, 0.164, -0.248},  {1.6875, 33.9, 0.205, -0.204},  {1.8125, 19.9, 0.253, -0.184},
-    {1.9375, 8.1, 0.261, -0.149},   {2.0625, 8.1, 0.261, -0.130},   {2.1875, 8.1, 0.279, -0.123},
-    {2.3125, 0.0, 0.312, -0.128},   {2.4375, 0.0, 0.344, -0.132},   {2.5625, 0.0, 0.363, -0.135},
-    {2.6875, 0.0, 0.369, -0.134}};
-constexpr double kBackGetUpEndS = 2.94;  // s, the walk resumed
+    {0.0625, -89.3, 0.060, -0.380}, {0.1875, -89.7, 0.062, -0.381}, {0.3125, -84.2, 0.065, -0.379},
+    {0.4375, -67.7, 0.091, -0.366}, {0.5625, -48.9, 0.125, -0.351}, {0.6875, -47.8, 0.126, -0.358},
+    {0.8125, -62.4, 0.102, -0.390}, {0.9375, -89.4, 0.072, -0.433}, {1.0625, -92.4, 0.067, -0.459},
+    {1.1875, -90.6, 0.065, -0.456}, {1.3125, -83.0, 0.066, -0.429}, {1.4375, -35.2, 0.147, -0.362},
+    {1.5625, 1.7, 0.160, -0.291},   {1.6875, 20.1, 0.172, -0.245},  {1.8125, 20.0, 0.227, -0.222},
+    {1.9375, 14.5, 0.256, -0.197},  {2.0625, 6.1, 0.260, -0.166},   {2.1875, 4.0, 0.266, -0.145},
+    {2.3125, 3.8, 0.290, -0.139},   {2.4375, 2.5, 0.325, -0.145},   {2.5625, 1.3, 0.353, -0.144},
+    {2.6875, 0.5, 0.366, -0.145}};
+constexpr double kBackGetUpEndS = 3.04;  // s, the walk resumed
 }  // namespace
 
 BackGetUpPhase BackGetUpAt(const RobotState& s, const RobotParams& p, double standing_m) {

@@ -89,7 +89,7 @@ struct RobotParams {
   double walk_fall_rate_per_s = 0.0022;
   double fall_shift_sd_m = 0.09;   // m, sd in x and in y of where a fall's get-up leaves the body (carried there over the get-up's rise), was 0 (off); measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace (71 falls, docs/calibration.md, 0.6.7)
   double fall_turn_sd_rad = 0.18;  // rad, sd of the heading a fall's get-up turns the body by, was 0; measured on rcssserver3d 0.7.2, type 0, by simspark getup --trace (40 falls) and the back share (docs/calibration.md)
-  double back_fall_shift_m = 0.15;  // m, how far a fall backwards and the back get-up move the body back along its heading (mean), was 0 (off); measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace (60 back falls, docs/calibration.md, 0.6.7)
+  double back_fall_shift_m = 0.15;  // m, how far a fall backwards and the back get-up move the body back along its heading (mean), was 0 (off); measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer --trace, three passes (187 back falls, scripts/trace-stats.py getup, docs/calibration.md, 0.6.7)
   double back_fall_share = 0.88;   // 1, share of the falls that go backwards (for robot.back_fall_shift_m and the lying forms), was 0.5; measured on rcssserver3d 0.7.2, type 0, by simspark track --scenario soccer (37 of 42 falls, docs/calibration.md)
   double beam_noise_xy_m = 0.05;      // m, a beam lands uniformly within +-this of the commanded x and y (simspark-measured.md)
   double beam_noise_rad = 0.17453;    // rad, and within +-10 degrees of the commanded heading (simspark-measured.md)
@@ -132,9 +132,9 @@ struct RobotParams {
   // a back fall's torso follows the real back get-up's phases rather than lying still until the rise:
   // its pitch, height and place along the heading by time (the sit-up, the throw down, the snap
   // onto its feet, the squat and the rise; BackGetUpPhase). Measured on rcssserver3d 0.7.2, type 0,
-  // by simspark track --scenario soccer --trace, seeds 1-10 three times (0.6.7 agent): 59 back falls
-  // without a retry, the monitor's torso by 0.125 s from the fallen flag, medians (docs/calibration.md,
-  // 0.6.7); off: lying at robot.lying_pitch_back_rad until the rise (until 0.6.7)
+  // by simspark track --scenario soccer --trace, seeds 1-10 three times (0.6.7 agent): 169 back falls
+  // without a retry, the monitor's torso by 0.125 s from the fallen flag, medians (scripts/trace-stats.py
+  // getup; docs/calibration.md, 0.6.7); off: lying at robot.lying_pitch_back_rad until the rise (until 0.6.7)
   bool back_getup_phases = true;
   double lying_pitch_back_rad = -1.31;  // rad, -74.9 deg: 42 back falls, 5016 cycles down
   double lying_pitch_front_rad = 1.78;  // rad, 101.8 deg: 8 front falls, 2408 cycles (past flat: the front get-up's pike)

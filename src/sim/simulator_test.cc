@@ -623,21 +623,22 @@ TEST(Simulator, ABackFallsTorsoGoesThroughTheRealGetUpsPhases) {
   }
   ASSERT_GT(pitch.size(), 100u);
   EXPECT_EQ(sim.truth().falls, 1);
-  // flat on its back, then sitting up (about -36 deg), flat again (-93), then leaning forward on its feet
+  // flat on its back, then sitting up (about -48 deg), flat again (-92), then leaning forward on its feet
   const auto lowest = [](const std::vector<double>& v, std::size_t from, std::size_t to) {
     return *std::min_element(v.begin() + static_cast<std::ptrdiff_t>(from), v.begin() + static_cast<std::ptrdiff_t>(to));
   };
   const auto highest = [](const std::vector<double>& v, std::size_t from, std::size_t to) {
     return *std::max_element(v.begin() + static_cast<std::ptrdiff_t>(from), v.begin() + static_cast<std::ptrdiff_t>(to));
   };
-  const std::size_t n = pitch.size(), lead = static_cast<std::size_t>(0.41 / params.timing.cycle_s);
-  EXPECT_NEAR(pitch[1], -88.9 * kDegToRad, 1e-9);  // [0]: the cycle it toppled, its sway still upright's
-  const std::size_t c06 = lead + 30, c10 = lead + 53, c17 = lead + 84;  // 0.6 s, 1.06 s, 1.69 s into the phases
-  EXPECT_GT(highest(pitch, c06 - 5, c06 + 5), -40 * kDegToRad);
+  // the phases end with the down time, 3.04 s after they begin
+  const std::size_t n = pitch.size(), lead = static_cast<std::size_t>((params.robot.getup_time_s - 3.04) / params.timing.cycle_s);
+  EXPECT_NEAR(pitch[1], -89.3 * kDegToRad, 1e-9);  // [0]: the cycle it toppled, its sway still upright's
+  const std::size_t c06 = lead + 31, c10 = lead + 53, c17 = lead + 87;  // 0.62 s, 1.06 s, 1.75 s into the phases
+  EXPECT_GT(highest(pitch, c06 - 5, c06 + 5), -50 * kDegToRad);
   EXPECT_LT(lowest(pitch, c10 - 3, c10 + 3), -90 * kDegToRad);
-  EXPECT_GT(highest(pitch, c17 - 3, c17 + 3), 30 * kDegToRad);
-  EXPECT_NEAR(height[1], 0.056, 1e-9);
-  EXPECT_GT(highest(height, c06 - 5, c06 + 5), 0.14);
+  EXPECT_GT(highest(pitch, c17 - 3, c17 + 3), 15 * kDegToRad);
+  EXPECT_NEAR(height[1], 0.060, 1e-9);
+  EXPECT_GT(highest(height, c06 - 5, c06 + 5), 0.12);
   // the torso lies behind the feet and comes in over them; standing at the end
   EXPECT_LT(along[0], -0.3);
   EXPECT_LT(lowest(along, c10 - 3, c10 + 3), along[0]);  // thrown down further back
