@@ -150,11 +150,21 @@ def walking_spans(rs, min_len):
     return spans
 
 
+def in_heading(origin, p):
+    """Point p (x, y) from origin (x, y, heading), along and across that heading."""
+    h = origin[2]
+    dx, dy = p[0] - origin[0], p[1] - origin[1]
+    return dx * math.cos(h) + dy * math.sin(h), -dx * math.sin(h) + dy * math.cos(h)
+
+
 def along_across(r):
     """The belief's position error in the true heading's frame."""
-    (sx, sy, _), (tx, ty, th) = r['self'], r['true']
-    dx, dy = sx - tx, sy - ty
-    return dx * math.cos(th) + dy * math.sin(th), -dx * math.sin(th) + dy * math.cos(th)
+    return in_heading(r['true'], r['self'])
+
+
+def tilt_deg(r):
+    """The monitor's torso tilt from upright (deg)."""
+    return math.degrees(math.acos(max(-1.0, min(1.0, r['up'][2]))))
 
 
 def selfloc(rs, _):
@@ -374,7 +384,6 @@ def getup(rs, args):
     if 'up' not in rs[0]:
         print('trace-stats: getup needs the torso estimate and the monitor\'s up axis (0.6.4 traces on)', file=sys.stderr)
         return 2
-    tilt = lambda r: math.degrees(math.acos(max(-1.0, min(1.0, r['up'][2]))))
     # one fall: from the fallen flag rising to the walk resuming (motion 0, not fallen)
     falls_, cur, upright, stand = [], None, None, None
     for i, r in enumerate(rs):
@@ -382,7 +391,7 @@ def getup(rs, args):
             cur, upright, stand = None, None, None
         if cur is None:
             if not r['fallen']:
-                if tilt(r) < args.upright_deg:
+                if tilt_deg(r) < args.upright_deg:
                     upright = r
                     if r['motion'] == 0:
                         stand = r
@@ -404,11 +413,6 @@ def getup(rs, args):
             cur['end'], cur['walk_s'] = r, t
             falls_.append(cur)
             cur, upright, stand = None, None, None
-
-    def in_heading(origin, p):
-        h = origin[2]
-        dx, dy = p[0] - origin[0], p[1] - origin[1]
-        return dx * math.cos(h) + dy * math.sin(h), -dx * math.sin(h) + dy * math.cos(h)
 
     def line(name, v):
         if v:
@@ -477,7 +481,7 @@ def down(rs, _):
             for sp in sps:
                 n = len(sp['rows'])
                 first = sp['rows'][:max(1, int(0.7 * n))]
-                tilt.append(st.mean(math.degrees(math.acos(max(-1.0, min(1.0, r['up'][2])))) for r in first))
+                tilt.append(st.mean(tilt_deg(r) for r in first))
                 height.append(st.mean(r['z'] for r in first))
                 # the lying torso's heading (its up axis points back on the back, ahead on the front)
                 sgn = -1 if kind == 'back' else 1

@@ -130,11 +130,10 @@ void WorldModel::Update(const sim::Percepts& p) {
   }
   if (!p.fallen && !p.motion_busy) getting_up_ = false;
   const PerceptionParams& pp = config_.perception;
-  // on its feet while getting up: the torso's tilt from upright by the IMU estimate, and the legs'
-  // height under it
-  const double tilt = std::acos(std::clamp(std::cos(p.torso.roll_rad) * std::cos(p.torso.pitch_rad), -1.0, 1.0));
+  // on its feet while getting up: the legs' height under the torso known, and the torso tilted from
+  // upright (by the IMU estimate; its cosine is cos roll cos pitch) less than the limit
   const bool on_feet = getting_up_ && pp.lying_camera && pp.feet_camera && p.torso_height_m >= 0 &&
-                       tilt < pp.feet_camera_max_tilt_deg * kDegToRad;
+                       std::cos(p.torso.roll_rad) * std::cos(p.torso.pitch_rad) > std::cos(pp.feet_camera_max_tilt_deg * kDegToRad);
   // the back get-up's feet land behind where it stood: the body's belief moves back once, the
   // first cycle on its feet, with the trackers' frame
   sim::Odometry odo = p.odometry;
@@ -176,9 +175,8 @@ void WorldModel::Update(const sim::Percepts& p) {
   for (auto& t : trackers_) t->Predict(motion, config_.cycle_s);
 
   // the ball percept, turned into the torso frame with the believed camera pose
-  if (p.has_vision && p.vision.ball && (config_.perception.ball_while_fallen || !p.fallen)) {
+  if (p.has_vision && p.vision.ball && (pp.ball_while_fallen || !p.fallen)) {
     const Spherical sph = sim::ToSpherical(*p.vision.ball);
-    const PerceptionParams& pp = config_.perception;
     const Vec3 w = pp.ball_by_distance ? sim::CameraToWalkAtHeight(camera_, sph, config_.ball_radius_m, pp.by_distance_max_steep)
                                        : sim::CameraToWalk(camera_, sph);
     const track::BallMeasurement z = MakeBallMeasurement({w.x, w.y}, odo, config_.perception, config_.cycle_s, p.fallen);

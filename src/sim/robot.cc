@@ -188,7 +188,7 @@ constexpr PhasePoint kBackGetUp[] = {
 constexpr double kBackGetUpEndS = 3.04;  // s, the walk resumed
 }  // namespace
 
-BackGetUpPhase BackGetUpAt(const RobotState& s, const RobotParams& p, double standing_m) {
+BackGetUpPhase BackGetUpAt(const RobotState& s, const RobotParams& p) {
   BackGetUpPhase out;
   if (s.fallen_timer < 0 || !s.fell_back || !p.back_getup_phases || !p.lying_vision || p.getup_time_s <= 0) return out;
   out.valid = true;
@@ -205,8 +205,8 @@ BackGetUpPhase BackGetUpAt(const RobotState& s, const RobotParams& p, double sta
   }
   if (t >= last.t_s) {
     // the last of the rise, to standing when the walk resumes
-    const double k = std::clamp((t - last.t_s) / (kBackGetUpEndS - last.t_s), 0.0, 1.0);
-    out.pitch_rad = 0, out.height_m = last.height_m + (standing_m - last.height_m) * k, out.off_feet = 0;
+    out.to_standing = std::clamp((t - last.t_s) / (kBackGetUpEndS - last.t_s), 0.0, 1.0);
+    out.pitch_rad = 0, out.height_m = last.height_m, out.off_feet = 0;
     return out;
   }
   int i = 0;
@@ -221,7 +221,7 @@ BackGetUpPhase BackGetUpAt(const RobotState& s, const RobotParams& p, double sta
 
 double TorsoHeight(const RobotState& s, const RobotParams& p, double standing_m) {
   if (s.fallen_timer < 0 || !p.lying_vision) return standing_m;
-  if (const BackGetUpPhase b = BackGetUpAt(s, p, standing_m); b.valid) return b.height_m;
+  if (const BackGetUpPhase b = BackGetUpAt(s, p); b.valid) return b.height_m + (standing_m - b.height_m) * b.to_standing;
   const double lying = s.fell_back ? p.lying_height_back_m : p.lying_height_front_m;
   return lying + (standing_m - lying) * GetUpRise(s, p);
 }
@@ -236,7 +236,7 @@ Pose2 TorsoPose(const RobotState& s, const RobotParams& p) {
   if (s.fallen_timer >= 0 && p.getup_time_s > 0) {
     // on the ground, then back over the feet during the last 40 % of the get-up (a back fall: as
     // the real back get-up's phases carry it)
-    const BackGetUpPhase b = BackGetUpAt(s, p, 0.0);
+    const BackGetUpPhase b = BackGetUpAt(s, p);
     const double down = b.valid ? b.off_feet : 1.0 - GetUpRise(s, p);
     // the lying torso twisted from the walking frame's heading (undone by the rise), its offset
     // turned with it
@@ -356,7 +356,7 @@ void StepRobot(RobotState& s, const RobotParams& p, const Command& cmd, const Ro
   // down: the torso lies pitched back or forward, and the get-up's rise brings it upright
   if (s.fallen_timer >= 0 && p.lying_vision) {
     const double lying = s.fell_back ? p.lying_pitch_back_rad : p.lying_pitch_front_rad;
-    const BackGetUpPhase b = BackGetUpAt(s, p, 0.0);
+    const BackGetUpPhase b = BackGetUpAt(s, p);
     s.sway = {0, b.valid ? b.pitch_rad : lying * (1.0 - GetUpRise(s, p)), 0};
   }
 

@@ -225,13 +225,14 @@ double DownTime(const RobotState& s, const RobotParams& p);
 // 1 up, over the last 40 % of robot.getup_time_s before the down time's end; 0 when not down.
 double GetUpRise(const RobotState& s, const RobotParams& p);
 // Where a back fall's torso is in the real back get-up's phases (robot.back_getup_phases): its
-// pitch (back negative), its centre's height, and how far it lies from the body against lying
-// still (1: as robot.lying_torso_offset_m, 0: over the feet). `valid` false: not such a fall.
+// pitch (back negative), its centre's height, the share of the way from there to standing height
+// that the last of the rise has gone, and how far it lies from the body against lying still (1: as
+// robot.lying_torso_offset_m, 0: over the feet). `valid` false: not such a fall.
 struct BackGetUpPhase {
   bool valid = false;
-  double pitch_rad = 0, height_m = 0, off_feet = 0;
+  double pitch_rad = 0, height_m = 0, to_standing = 0, off_feet = 0;
 };
-BackGetUpPhase BackGetUpAt(const RobotState& s, const RobotParams& p, double standing_m);
+BackGetUpPhase BackGetUpAt(const RobotState& s, const RobotParams& p);
 // The lying torso's height above the ground while down with robot.lying_vision (the rise brings it
 // to `standing_m`); `standing_m` otherwise.
 double TorsoHeight(const RobotState& s, const RobotParams& p, double standing_m);

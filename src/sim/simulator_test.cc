@@ -28,6 +28,14 @@ SimParams Quiet() {
   return p;
 }
 
+// Quiet, with a kick that topples its kicker at the ball's contact.
+SimParams Toppling() {
+  SimParams p = Quiet();
+  p.robot.kick_fall_probability = 1;
+  p.robot.kick_fall_after_contact_s = 0;
+  return p;
+}
+
 TEST(Simulator, VisionEveryThirdCycleAtTheRobotsPhase) {
   Simulator sim(Quiet(), 1);
   sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
@@ -541,10 +549,8 @@ TEST(Simulator, ATopplingKickLeavesTheBall) {
 // keeps it down longer.
 TEST(Simulator, ADownRobotSeesFromItsLyingTorso) {
   auto down = [](bool lying_vision, double retry_probability = 0) {
-    SimParams params = Quiet();
+    SimParams params = Toppling();
     params.robot.getup_retry_probability = retry_probability;
-    params.robot.kick_fall_probability = 1.0;
-    params.robot.kick_fall_after_contact_s = 0.0;
     params.robot.back_fall_share = 1.0;  // on its back
     params.robot.lying_torso_side_sd_m = 0;
     params.robot.lying_turn_sd_rad = 0;
@@ -594,9 +600,7 @@ TEST(Simulator, ADownRobotSeesFromItsLyingTorso) {
 // it sits up, is thrown down flat again, snaps onto its feet leaning forward and rises, its place
 // coming in from where it lay to over the feet; the fall's camera follows it.
 TEST(Simulator, ABackFallsTorsoGoesThroughTheRealGetUpsPhases) {
-  SimParams params = Quiet();
-  params.robot.kick_fall_probability = 1.0;
-  params.robot.kick_fall_after_contact_s = 0.0;
+  SimParams params = Toppling();
   params.robot.back_fall_share = 1.0;
   params.robot.lying_torso_side_sd_m = 0;
   params.robot.lying_turn_sd_rad = 0;
@@ -630,10 +634,13 @@ TEST(Simulator, ABackFallsTorsoGoesThroughTheRealGetUpsPhases) {
   const auto highest = [](const std::vector<double>& v, std::size_t from, std::size_t to) {
     return *std::max_element(v.begin() + static_cast<std::ptrdiff_t>(from), v.begin() + static_cast<std::ptrdiff_t>(to));
   };
-  // the phases end with the down time, 3.04 s after they begin
-  const std::size_t n = pitch.size(), lead = static_cast<std::size_t>((params.robot.getup_time_s - 3.04) / params.timing.cycle_s);
+  // the cycle `t_s` into the phases, which end with the down time, 3.04 s after they begin
+  const std::size_t n = pitch.size();
+  const auto at = [&](double t_s) {
+    return static_cast<std::size_t>(std::lround((params.robot.getup_time_s - 3.04 + t_s) / params.timing.cycle_s));
+  };
   EXPECT_NEAR(pitch[1], -89.3 * kDegToRad, 1e-9);  // [0]: the cycle it toppled, its sway still upright's
-  const std::size_t c06 = lead + 31, c10 = lead + 53, c17 = lead + 87;  // 0.62 s, 1.06 s, 1.75 s into the phases
+  const std::size_t c06 = at(0.62), c10 = at(1.06), c17 = at(1.75);
   EXPECT_GT(highest(pitch, c06 - 5, c06 + 5), -50 * kDegToRad);
   EXPECT_LT(lowest(pitch, c10 - 3, c10 + 3), -90 * kDegToRad);
   EXPECT_GT(highest(pitch, c17 - 3, c17 + 3), 15 * kDegToRad);
@@ -655,9 +662,7 @@ TEST(Simulator, ABackFallsTorsoGoesThroughTheRealGetUpsPhases) {
 // Down, the percept gives the torso's height (the live legs' kinematics) once the get-up's rise
 // has the feet under it, and through the get-up's busy tail after the fallen flag clears.
 TEST(Simulator, DownTheLegsTellTheTorsoHeightOnceTheRiseHasTheFeetUnderItThroughTheTail) {
-  SimParams params = Quiet();
-  params.robot.kick_fall_probability = 1;
-  params.robot.kick_fall_after_contact_s = 0;
+  SimParams params = Toppling();
   Simulator sim(params, 3);
   sim.AddRobot(Team::kLeft, 1, {{0, 0}, 0});
   sim.PlaceBall({0.16, -params.robot.kick_foot_y_m, 0.04027});
@@ -692,9 +697,7 @@ TEST(Simulator, DownTheLegsTellTheTorsoHeightOnceTheRiseHasTheFeetUnderItThrough
 TEST(Simulator, AToppledKickersTorsoLiesFromOverItsSupportFoot) {
   // the lying torso across the walking frame's heading, a cycle after the fall
   auto lying_across = [](Foot foot, double shift) {
-    SimParams params = Quiet();
-    params.robot.kick_fall_probability = 1;
-    params.robot.kick_fall_after_contact_s = 0;
+    SimParams params = Toppling();
     params.robot.lying_turn_sd_rad = 0;
     params.robot.lying_torso_side_sd_m = 0;
     params.robot.topple_torso_shift_m = shift;
@@ -726,9 +729,7 @@ TEST(Simulator, AToppledKickersTorsoLiesFromOverItsSupportFoot) {
 // support foot's side, and with robot.back_fall_shift_m behind that after a back fall.
 TEST(Simulator, AToppledKickerGetsUpWhereItsTorsoBeganToFall) {
   auto stood = [](Foot foot, bool at_topple, double back_shift) {
-    SimParams params = Quiet();
-    params.robot.kick_fall_probability = 1;
-    params.robot.kick_fall_after_contact_s = 0;
+    SimParams params = Toppling();
     params.robot.topple_torso_shift_m = 0.1;
     params.robot.topple_torso_along_sd_m = 0;
     params.robot.topple_torso_across_sd_m = 0;
